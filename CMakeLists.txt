@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(parkfx VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PARKFX_BUILD_TESTS "Build the unit and GL tests" ON)
+option(PARKFX_BUILD_VIEWER "Build the GLFW + ImGui viewer" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+if(PARKFX_BUILD_VIEWER)
+    find_package(glfw3 REQUIRED)
+    pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
+
+add_library(parkfx_warnings INTERFACE)
+target_compile_options(parkfx_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion)
+
+add_subdirectory(src)
+add_subdirectory(apps)
+
+if(PARKFX_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,137 @@
+#include "cli/CliOptions.h"
+
+#include "core/Error.h"
+
+#include <CLI/CLI.hpp>
+
+namespace pfx::cli {
+namespace {
+
+void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::string>& sets) {
+    app.add_option("--size", size, "image size WxH, e.g. 800x600");
+    app.add_option("--set", sets, "set a parameter: --set key=value (repeatable)")
+        ->take_all();
+    app.add_option("--shaders", o.shaderDir,
+                   "load shaders from this directory instead of the built-in copy");
+}
+
+} // namespace
+
+std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
+    Options o;
+    CLI::App app{"parkfx: eight classic shader techniques on one procedural park.\n"
+                 "With no subcommand, opens the viewer."};
+    app.set_version_flag("--version", "parkfx 0.1");
+    app.require_subcommand(0, 1);
+    app.fallthrough(false);
+
+    std::string size;
+    std::vector<std::string> sets;
+    std::string camera;
+    int frames = 0;
+
+    CLI::App* view = app.add_subcommand("view", "open the viewer (the default)");
+    CLI::App* render = app.add_subcommand("render", "render one preset headless to a PNG");
+    CLI::App* gallery = app.add_subcommand("gallery", "render every preset headless, one PNG each");
+    CLI::App* list = app.add_subcommand("list", "list presets (and parameters)");
+    CLI::App* bench = app.add_subcommand("bench", "measure per-pass GPU and CPU time");
+
+    // The viewer's options are accepted with and without the `view` word.
+    for (CLI::App* a : {&app, view}) {
+        a->add_option("--preset", o.preset, "preset name or .json file");
+        addCommon(*a, o, size, sets);
+        a->add_option("--frames", o.viewFrames, "quit after N frames (for tests)")
+            ->check(CLI::Range(1, 1000000));
+        a->add_option("--screenshot", o.screenshot, "write the last frame to this PNG on exit");
+    }
+
+    render->add_option("--preset", o.preset, "preset name or .json file");
+    addCommon(*render, o, size, sets);
+    render->add_option("--frames", frames, "frames to render with a fixed time step")
+        ->check(CLI::Range(1, 100000));
+    render->add_option("--time-step", o.timeStep, "seconds per frame")
+        ->check(CLI::Range(0.0f, 1.0f));
+    render->add_option("--camera", camera, "camera x,y,z,yaw,pitch (metres, degrees)");
+    render->add_option("--dump-targets", o.dumpTargets,
+                       "write every named render target to this directory");
+    render->add_option("-o,--output", o.output, "output PNG file")->required();
+    render->add_flag("!--no-gl-debug", o.glDebug, "do not install the GL debug callback");
+
+    addCommon(*gallery, o, size, sets);
+    gallery->add_option("-o,--output", o.output, "output directory")->required();
+
+    list->add_flag("--params", o.listParams, "also list every parameter");
+    list->add_flag("--json", o.listJson, "print JSON");
+
+    std::string benchPreset;
+    bench->add_option("--preset", benchPreset, "one preset (default: every preset)");
+    addCommon(*bench, o, size, sets);
+    bench->add_option("--frames", frames, "measured frames per preset")
+        ->check(CLI::Range(1, 100000));
+    bench->add_option("--warmup", o.warmup, "frames before measuring")->check(CLI::Range(0, 10000));
+    bench->add_option("--json", o.benchJson, "write the results as JSON");
+    bench->add_option("--compare", o.compare, "compare two bench JSON files: OLD NEW")
+        ->expected(2);
+
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    try {
+        app.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+        return Exit{0, app.help(), false};
+    } catch (const CLI::CallForAllHelp&) {
+        return Exit{0, app.help("", CLI::AppFormatMode::All), false};
+    } catch (const CLI::CallForVersion& e) {
+        return Exit{0, e.what(), false};
+    } catch (const CLI::ParseError& e) {
+        std::string msg = e.what();
+        CLI::App* failed = &app;
+        for (CLI::App* sub : {render, gallery, list, bench, view}) {
+            if (sub->parsed()) {
+                failed = sub;
+            }
+        }
+        return Exit{kExitUsage,
+                    "parkfx: " + msg + "\nRun 'parkfx " +
+                        (failed == &app ? std::string() : failed->get_name() + " ") +
+                        "--help' for usage.",
+                    true};
+    }
+
+    try {
+        if (render->parsed()) {
+            o.command = Command::Render;
+        } else if (gallery->parsed()) {
+            o.command = Command::Gallery;
+        } else if (list->parsed()) {
+            o.command = Command::List;
+        } else if (bench->parsed()) {
+            o.command = Command::Bench;
+            if (!benchPreset.empty()) {
+                o.preset = benchPreset;
+                o.benchAllPresets = false;
+            }
+        } else {
+            o.command = Command::View;
+        }
+        if (!size.empty()) {
+            o.size = parseSize(size, "--size");
+        }
+        if (!camera.empty()) {
+            o.camera = parseCameraPose(camera);
+        }
+        if (frames > 0) {
+            o.frames = frames;
+        }
+        for (const std::string& s : sets) {
+            if (s.find('=') == std::string::npos || s.front() == '=') {
+                throw UsageError("--set expects key=value, got '" + s + "'");
+            }
+        }
+        o.sets = sets;
+    } catch (const UsageError& e) {
+        return Exit{kExitUsage, std::string("parkfx: ") + e.what(), true};
+    }
+    return o;
+}
+
+} // namespace pfx::cli

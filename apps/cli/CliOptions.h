@@ -1,0 +1,60 @@
+#pragma once
+/// The command line of parkfx (DESIGN "Command line"), parsed into a plain
+/// struct so the parser is unit-tested without running anything.
+///
+///   parkfx [view] [--preset NAME] [--size WxH] [--set key=value]...
+///   parkfx render --preset NAME [--size WxH] [--set key=value]... [--frames N]
+///                 [--camera x,y,z,yaw,pitch] [--dump-targets DIR] -o FILE.png
+///   parkfx gallery [--size WxH] -o DIR
+///   parkfx list [--params] [--json]
+///   parkfx bench [--preset NAME] [--size WxH] [--frames N] [--warmup N] [--json FILE]
+///   parkfx bench --compare OLD.json NEW.json
+
+#include "core/Camera.h"
+#include "core/Params.h"
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace pfx::cli {
+
+enum class Command { View, Render, Gallery, List, Bench };
+
+struct Options {
+    Command command = Command::View;
+    std::string preset = "park";
+    std::optional<Size2> size;
+    std::vector<std::string> sets; ///< key=value, in order
+    std::optional<int> frames;
+    std::optional<CameraPose> camera;
+    float timeStep = 1.0f / 60.0f;
+    std::string output;       ///< render: PNG file; gallery: directory
+    std::string dumpTargets;  ///< render: directory
+    std::string shaderDir;    ///< load shaders from here instead of the embedded copy
+    bool glDebug = true;
+    // list
+    bool listParams = false;
+    bool listJson = false;
+    // bench
+    bool benchAllPresets = true;
+    int warmup = 10;
+    std::string benchJson;
+    std::vector<std::string> compare;
+    // view (testing aids)
+    int viewFrames = 0;        ///< quit after this many frames (0 = run until closed)
+    std::string screenshot;    ///< write the last frame here on exit
+};
+
+/// What to do instead of running: print `text` and exit with `code`.
+struct Exit {
+    int code = 0;
+    std::string text;
+    bool error = false; ///< print to stderr
+};
+
+/// Parses argv (without the program name); never throws.
+std::variant<Options, Exit> parse(const std::vector<std::string>& args);
+
+} // namespace pfx::cli

@@ -1,0 +1,305 @@
+// The viewer loop: input -> camera, Renderer::render(), the output blitted
+// to the window, ImGui on top, swap. Hot reload polls the shader directory;
+// F12 writes screenshots/parkfx-<time>.png.
+
+#include "viewer/Viewer.h"
+
+#include "cli/Commands.h"
+#include "core/Error.h"
+#include "core/Image.h"
+#include "render/Presets.h"
+#include "render/Renderer.h"
+#include "viewer/Panels.h"
+#include "viewer/Window.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+namespace pfx::viewer {
+namespace {
+
+/// ImGui's lifetime inside the window's context.
+struct ImGuiScope {
+    explicit ImGuiScope(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // no imgui.ini written next to the user's files
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ~ImGuiScope() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    ImGuiScope(const ImGuiScope&) = delete;
+    ImGuiScope& operator=(const ImGuiScope&) = delete;
+};
+
+/// Where hot reload reads shaders: --shaders DIR, else the source tree this
+/// binary was built from (when it is still there), else nowhere (embedded only).
+std::string reloadDirectory(const cli::Options& o) {
+    if (!o.shaderDir.empty()) {
+        return o.shaderDir;
+    }
+    std::error_code ec;
+    if (std::filesystem::is_directory(PARKFX_SOURCE_SHADER_DIR, ec)) {
+        return PARKFX_SOURCE_SHADER_DIR;
+    }
+    return {};
+}
+
+struct Input {
+    double lastX = 0.0;
+    double lastY = 0.0;
+    bool dragging = false;
+    float scroll = 0.0f;
+};
+
+void scrollCallback(GLFWwindow* window, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+    if (!ImGui::GetIO().WantCaptureMouse) {
+        static_cast<Input*>(glfwGetWindowUserPointer(window))->scroll += static_cast<float>(dy);
+    }
+}
+
+bool keyDown(GLFWwindow* w, int key) { return glfwGetKey(w, key) == GLFW_PRESS; }
+
+void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
+    double x = 0.0;
+    double y = 0.0;
+    glfwGetCursorPos(w, &x, &y);
+    const auto dx = static_cast<float>(x - input.lastX);
+    const auto dy = static_cast<float>(y - input.lastY);
+    input.lastX = x;
+    input.lastY = y;
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool right = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    const bool middle = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    if (!left && !right && !middle) {
+        input.dragging = false;
+    } else if (!input.dragging && !io.WantCaptureMouse) {
+        input.dragging = true;
+    }
+    if (camera.mode() == Camera::Mode::Fly) {
+        if (input.dragging && (right || left)) {
+            camera.look(dx, dy);
+        }
+        if (!io.WantCaptureKeyboard) {
+            glm::vec3 move{0.0f};
+            move.x = (keyDown(w, GLFW_KEY_D) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_A) ? 1.0f : 0.0f);
+            move.y = (keyDown(w, GLFW_KEY_E) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_Q) ? 1.0f : 0.0f);
+            move.z = (keyDown(w, GLFW_KEY_W) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_S) ? 1.0f : 0.0f);
+            const bool fast = keyDown(w, GLFW_KEY_LEFT_SHIFT) || keyDown(w, GLFW_KEY_RIGHT_SHIFT);
+            camera.fly(move, dt, fast);
+        }
+        camera.changeSpeed(input.scroll);
+    } else {
+        if (input.dragging && left) {
+            camera.orbit(dx, dy);
+        } else if (input.dragging && (right || middle)) {
+            camera.pan(dx, dy);
+        }
+        camera.zoom(input.scroll);
+    }
+    input.scroll = 0.0f;
+}
+
+std::string screenshotPath() {
+    const std::time_t t = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof(buf), "screenshots/parkfx-%Y%m%d-%H%M%S.png", std::localtime(&t));
+    return buf;
+}
+
+} // namespace
+
+int run(const cli::Options& o) {
+    const Preset first = findPreset(o.preset);
+    {
+        Settings check; // report bad --set values before opening a window
+        check.applyPreset(first);
+        for (const std::string& s : o.sets) {
+            check.params().assign(s);
+        }
+    }
+    const Size2 size = o.size.value_or(Size2{1280, 800});
+    auto window = WindowContext::create({size.width, size.height}, "parkfx");
+    ImGuiScope imgui(window->window());
+    Input input;
+    glfwSetWindowUserPointer(window->window(), &input);
+    glfwSetScrollCallback(window->window(), scrollCallback);
+
+    UiState ui;
+    const std::string reloadDir = reloadDirectory(o);
+    std::shared_ptr<const gl::ShaderFiles> files = cli::shaderFiles(reloadDir);
+    ui.reloadAvailable = !reloadDir.empty();
+    ui.shaderSource = files->describe();
+    Renderer renderer(*window, files);
+
+    Camera camera;
+    Preset preset = first;
+    const auto applyPreset = [&](const Preset& p) {
+        renderer.applyPreset(p);
+        for (const std::string& s : o.sets) {
+            renderer.params().assign(s);
+        }
+        if (p.camera) {
+            camera.setPose(*p.camera);
+        }
+        preset = p;
+        ui.presetName = p.name;
+        ui.time = 0.0;
+    };
+    applyPreset(first);
+
+    long long shaderStamp = files->stamp();
+    auto lastStampCheck = std::chrono::steady_clock::now();
+    auto last = std::chrono::steady_clock::now();
+    int frame = 0;
+    bool keyLatch[GLFW_KEY_LAST + 1] = {};
+    const auto pressed = [&](int key) {
+        const bool down = keyDown(window->window(), key);
+        const bool edge = down && !keyLatch[key];
+        keyLatch[key] = down;
+        return edge && !ImGui::GetIO().WantCaptureKeyboard;
+    };
+
+    while (!glfwWindowShouldClose(window->window())) {
+        glfwPollEvents();
+        if (window->minimised()) {
+            glfwWaitEventsTimeout(0.1); // nothing to draw while minimised
+            last = std::chrono::steady_clock::now();
+            continue;
+        }
+        const auto now = std::chrono::steady_clock::now();
+        const float dt = std::min(std::chrono::duration<float>(now - last).count(), 0.1f);
+        last = now;
+        if (!ui.paused) {
+            ui.time += static_cast<double>(dt * ui.timeScale);
+        }
+
+        // Keys.
+        if (pressed(GLFW_KEY_ESCAPE)) {
+            glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
+        }
+        if (pressed(GLFW_KEY_TAB)) {
+            ui.visible = !ui.visible;
+        }
+        if (pressed(GLFW_KEY_C)) {
+            camera.setMode(camera.mode() == Camera::Mode::Fly ? Camera::Mode::Orbit
+                                                              : Camera::Mode::Fly);
+        }
+        if (pressed(GLFW_KEY_B)) {
+            ui.requestBookmark = true;
+        }
+        if (pressed(GLFW_KEY_F5)) {
+            ui.requestReload = true;
+        }
+        if (pressed(GLFW_KEY_F12)) {
+            ui.requestScreenshot = true;
+        }
+        for (auto& effect : renderer.settings().effects) {
+            for (const EffectAction& a : effect->actions()) {
+                if (a.key != 0 && pressed(a.key)) {
+                    a.run();
+                }
+            }
+        }
+        moveCamera(window->window(), camera, input, dt);
+
+        // Auto reload: poll the directory twice a second.
+        if (ui.autoReload && now - lastStampCheck > std::chrono::milliseconds(500)) {
+            lastStampCheck = now;
+            const long long stamp = files->stamp();
+            if (stamp != shaderStamp) {
+                shaderStamp = stamp;
+                ui.requestReload = true;
+            }
+        }
+        if (ui.requestReload && ui.reloadAvailable) {
+            const auto result = renderer.shaders().reload();
+            ui.reloadErrors = result.errors;
+            ui.reloadStatus = std::to_string(result.rebuilt) + " programs rebuilt, " +
+                              std::to_string(result.errors.size()) +
+                              " failed (those keep their last good version)";
+        }
+        ui.requestReload = false;
+
+        FrameInput in;
+        in.size = window->framebufferSize();
+        in.camera = camera.pose();
+        in.time = ui.time;
+        in.dt = ui.paused ? 0.0f : dt * ui.timeScale;
+        double cx = 0.0;
+        double cy = 0.0;
+        glfwGetCursorPos(window->window(), &cx, &cy);
+        glm::ivec2 winSize{1};
+        glfwGetWindowSize(window->window(), &winSize.x, &winSize.y);
+        const glm::vec2 scale = glm::vec2(in.size) / glm::vec2(glm::max(winSize, glm::ivec2(1)));
+        in.cursor = glm::ivec2(static_cast<int>(cx * scale.x),
+                               in.size.y - 1 - static_cast<int>(cy * scale.y));
+        try {
+            renderer.render(in);
+        } catch (const UsageError& e) {
+            ui.lastError = e.what();
+        }
+        renderer.blitOutputToDefault(in.size);
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        drawPanels(renderer, camera, ui);
+        ImGui::Render();
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        glfwSwapBuffers(window->window());
+
+        if (ui.requestPreset >= 0) {
+            try {
+                applyPreset(builtinPresets()[static_cast<std::size_t>(ui.requestPreset)]);
+            } catch (const UsageError& e) {
+                ui.lastError = e.what();
+            }
+            ui.requestPreset = -1;
+        }
+        if (ui.requestBookmark && preset.camera) {
+            camera.setPose(*preset.camera);
+        }
+        ui.requestBookmark = false;
+        if (ui.requestScreenshot) {
+            const std::string path = screenshotPath();
+            savePng(path, renderer.readOutput());
+            ui.lastScreenshot = path;
+            std::cout << "screenshot: " << path << "\n";
+        }
+        ui.requestScreenshot = false;
+
+        ++frame;
+        if (o.viewFrames > 0 && frame >= o.viewFrames) {
+            break;
+        }
+    }
+    if (!o.screenshot.empty() && frame > 0) {
+        savePng(o.screenshot, renderer.readOutput());
+        std::cout << o.screenshot << "\n";
+    }
+    window->debug().checkErrors();
+    if (window->debug().errorCount() > 0) {
+        for (const std::string& m : window->debug().messages()) {
+            std::cerr << m << "\n";
+        }
+        throw RuntimeError("GL errors in the viewer (see above)");
+    }
+    return kExitOk;
+}
+
+} // namespace pfx::viewer

@@ -1,0 +1,13 @@
+#pragma once
+/// The interactive viewer: a GLFW window, the Renderer, ImGui panels
+/// (presets, parameters, timings, buffers, shaders), fly and orbit camera,
+/// F12 screenshots, shader hot reload.
+
+#include "cli/CliOptions.h"
+
+namespace pfx::viewer {
+
+/// Runs until the window closes (or `o.viewFrames` frames); returns the exit code.
+int run(const cli::Options& o);
+
+} // namespace pfx::viewer

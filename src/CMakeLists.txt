@@ -1,0 +1,26 @@
+# parkfx_engine: everything but the window and the command line.
+
+file(GLOB_RECURSE PARKFX_ENGINE_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+
+file(GLOB_RECURSE PARKFX_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*")
+file(GLOB PARKFX_PRESET_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/assets/presets/*.json")
+set(PARKFX_EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedResources.cpp")
+add_custom_command(
+    OUTPUT "${PARKFX_EMBEDDED}"
+    COMMAND "${CMAKE_COMMAND}" -DOUTPUT=${PARKFX_EMBEDDED}
+            -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+            -DPRESET_DIR=${PROJECT_SOURCE_DIR}/assets/presets
+            -P "${PROJECT_SOURCE_DIR}/cmake/Embed.cmake"
+    DEPENDS ${PARKFX_SHADER_FILES} ${PARKFX_PRESET_FILES} "${PROJECT_SOURCE_DIR}/cmake/Embed.cmake"
+    COMMENT "Embedding shaders and presets"
+    VERBATIM)
+
+add_library(parkfx_engine STATIC ${PARKFX_ENGINE_SOURCES} "${PARKFX_EMBEDDED}")
+target_include_directories(parkfx_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(parkfx_engine
+    PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json
+    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader parkfx_warnings)
+target_compile_definitions(parkfx_engine PUBLIC
+    PARKFX_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+    PARKFX_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

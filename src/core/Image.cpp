@@ -1,0 +1,122 @@
+#include "core/Image.h"
+
+#include "core/Error.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <memory>
+
+namespace pfx {
+
+Image loadImage(const std::filesystem::path& path, int channels, const std::string& what) {
+    const std::string name = path.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) {
+        throw UsageError(what + " '" + name + "' does not exist");
+    }
+    if (std::filesystem::is_directory(path, ec)) {
+        throw UsageError(what + " '" + name + "' is a directory, not an image file");
+    }
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (ec) {
+        throw UsageError(what + " '" + name + "' cannot be read: " + ec.message());
+    }
+    if (bytes == 0) {
+        throw UsageError(what + " '" + name + "' is empty");
+    }
+    std::FILE* f = std::fopen(name.c_str(), "rb");
+    if (f == nullptr) {
+        throw UsageError(what + " '" + name + "' cannot be opened: " + std::strerror(errno));
+    }
+    int w = 0;
+    int h = 0;
+    int n = 0;
+    if (stbi_info_from_file(f, &w, &h, &n) == 0) {
+        std::fclose(f);
+        throw UsageError(what + " '" + name + "' is not a readable image (PNG, JPEG, BMP or TGA): " +
+                         stbi_failure_reason());
+    }
+    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
+        std::fclose(f);
+        throw UsageError(what + " '" + name + "' is " + std::to_string(w) + "x" +
+                         std::to_string(h) + "; images up to " + std::to_string(kMaxImageSide) +
+                         "x" + std::to_string(kMaxImageSide) + " are accepted");
+    }
+    std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_file(f, &w, &h, &n, channels),
+                                                   stbi_image_free);
+    std::fclose(f);
+    if (!data) {
+        throw UsageError(what + " '" + name + "' could not be decoded (truncated or corrupt?): " +
+                         stbi_failure_reason());
+    }
+    Image img(w, h, channels);
+    std::memcpy(img.pixels.data(), data.get(), img.pixels.size());
+    return img;
+}
+
+void ensureParentDirectory(const std::filesystem::path& path) {
+    const auto parent = path.parent_path();
+    if (parent.empty()) {
+        return;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(parent, ec);
+    if (ec || !std::filesystem::is_directory(parent)) {
+        throw UsageError("cannot create directory '" + parent.string() + "' for '" +
+                         path.string() + "': " + (ec ? ec.message() : "not a directory"));
+    }
+}
+
+void savePng(const std::filesystem::path& path, const Image& image) {
+    ensureParentDirectory(path);
+    const int ok = stbi_write_png(path.string().c_str(), image.width, image.height, image.channels,
+                                  image.pixels.data(), image.width * image.channels);
+    if (ok == 0) {
+        throw UsageError("cannot write PNG '" + path.string() +
+                         "' (is the directory writable and the disk not full?)");
+    }
+}
+
+void savePfm(const std::filesystem::path& path, const ImageF& image) {
+    if (image.channels != 1 && image.channels != 3) {
+        throw RuntimeError("internal error: PFM needs 1 or 3 channels");
+    }
+    ensureParentDirectory(path);
+    std::ofstream out(path, std::ios::binary);
+    if (!out) {
+        throw UsageError("cannot write '" + path.string() + "'");
+    }
+    out << (image.channels == 3 ? "PF" : "Pf") << "\n"
+        << image.width << " " << image.height << "\n-1.0\n"; // negative scale: little endian
+    // PFM stores the bottom row first.
+    const std::size_t row = std::size_t(image.width) * image.channels;
+    for (int y = image.height - 1; y >= 0; --y) {
+        out.write(reinterpret_cast<const char*>(&image.pixels[std::size_t(y) * row]),
+                  static_cast<std::streamsize>(row * sizeof(float)));
+    }
+    if (!out) {
+        throw UsageError("cannot write '" + path.string() + "' (disk full?)");
+    }
+}
+
+namespace {
+template <class Img>
+void flip(Img& image) {
+    const std::size_t row = std::size_t(image.width) * image.channels;
+    for (int y = 0; y < image.height / 2; ++y) {
+        std::swap_ranges(image.pixels.begin() + std::ptrdiff_t(y * row),
+                         image.pixels.begin() + std::ptrdiff_t((y + 1) * row),
+                         image.pixels.begin() + std::ptrdiff_t((image.height - 1 - y) * row));
+    }
+}
+} // namespace
+
+void flipRows(Image& image) { flip(image); }
+void flipRows(ImageF& image) { flip(image); }
+
+} // namespace pfx

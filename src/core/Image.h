@@ -1,0 +1,60 @@
+#pragma once
+/// 8-bit and float images on the CPU, PNG/JPEG reading (stb_image), PNG and
+/// PFM writing. Rows are stored top row first (image order); GL read-backs
+/// are bottom row first and are flipped with flipRows().
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pfx {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    int channels = 4;
+    std::vector<std::uint8_t> pixels;
+
+    Image() = default;
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c) {}
+
+    std::uint8_t* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * channels]; }
+    const std::uint8_t* at(int x, int y) const {
+        return &pixels[(std::size_t(y) * width + x) * channels];
+    }
+    bool empty() const { return pixels.empty(); }
+};
+
+struct ImageF {
+    int width = 0;
+    int height = 0;
+    int channels = 1;
+    std::vector<float> pixels;
+
+    ImageF() = default;
+    ImageF(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c) {}
+    float* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * channels]; }
+    const float* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * channels]; }
+};
+
+/// Largest side accepted when loading an image file.
+inline constexpr int kMaxImageSide = 16384;
+
+/// Reads a PNG/JPEG/BMP/TGA file as `channels` channels (1..4). Throws
+/// UsageError naming the file and the reason for missing, unreadable, empty,
+/// truncated or oversized files. `what` names the role ("paint image").
+Image loadImage(const std::filesystem::path& path, int channels, const std::string& what);
+
+/// Writes a PNG; throws UsageError when the path cannot be written.
+void savePng(const std::filesystem::path& path, const Image& image);
+/// Writes a PFM (portable float map, 1 or 3 channels, bottom row first as the format says).
+void savePfm(const std::filesystem::path& path, const ImageF& image);
+
+void flipRows(Image& image);
+void flipRows(ImageF& image);
+
+/// Creates the parent directories of `path`; throws UsageError if impossible.
+void ensureParentDirectory(const std::filesystem::path& path);
+
+} // namespace pfx

@@ -1,0 +1,129 @@
+#include "gl/Debug.h"
+
+#include "core/Error.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pfx::gl {
+namespace {
+
+void GLAPIENTRY debugCallback(GLenum source, GLenum type, GLuint id, GLenum severity,
+                              GLsizei /*length*/, const GLchar* message, const void* user) {
+    auto* self = static_cast<DebugOutput*>(const_cast<void*>(user));
+    self->onMessage(source, type, id, severity, message);
+}
+
+std::string glString(GLenum name) {
+    const auto* s = reinterpret_cast<const char*>(glGetString(name));
+    return s != nullptr ? s : "";
+}
+
+} // namespace
+
+int GlInfo::maxTargetSize() const {
+    return std::min({maxTextureSize, maxRenderbufferSize, maxViewport.x, maxViewport.y});
+}
+
+std::string GlInfo::summary() const { return renderer + " | " + version; }
+
+GlInfo queryGlInfo() {
+    GlInfo info;
+    info.vendor = glString(GL_VENDOR);
+    info.renderer = glString(GL_RENDERER);
+    info.version = glString(GL_VERSION);
+    const int v = epoxy_gl_version();
+    info.major = v / 10;
+    info.minor = v % 10;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info.maxRenderbufferSize);
+    GLint dims[2] = {0, 0};
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+    info.maxViewport = {dims[0], dims[1]};
+    glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &info.uniformBufferOffsetAlignment);
+    info.hasDebugOutput = v >= 43 || epoxy_has_gl_extension("GL_KHR_debug");
+    info.hasTimerQuery = v >= 33 || epoxy_has_gl_extension("GL_ARB_timer_query");
+    info.hasAnisotropy = v >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
+                         epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+    return info;
+}
+
+void requireGl33(const GlInfo& info, const std::string& contextKind) {
+    if (info.major * 10 + info.minor < 33) {
+        throw RuntimeError(contextKind + " gives OpenGL " + std::to_string(info.major) + "." +
+                           std::to_string(info.minor) + " (" + info.renderer +
+                           "); parkfx needs OpenGL 3.3 core: update the GPU driver or Mesa");
+    }
+}
+
+void checkTargetSize(const GlInfo& info, glm::ivec2 size, const std::string& what) {
+    const int limit = info.maxTargetSize();
+    if (size.x > limit || size.y > limit) {
+        throw UsageError(what + " " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                         " exceeds this GPU's limit of " + std::to_string(limit) + "x" +
+                         std::to_string(limit) + " (" + info.renderer + ")");
+    }
+}
+
+void DebugOutput::uninstall() {
+    if (m_installed) {
+        glDebugMessageCallback(nullptr, nullptr);
+        glDisable(GL_DEBUG_OUTPUT);
+        m_installed = false;
+    }
+}
+
+bool DebugOutput::install(const GlInfo& info) {
+    if (!info.hasDebugOutput) {
+        return false;
+    }
+    glEnable(GL_DEBUG_OUTPUT);
+    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    glDebugMessageCallback(debugCallback, this);
+    glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+    m_installed = true;
+    return true;
+}
+
+int DebugOutput::checkErrors() {
+    int found = 0;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+        char text[64];
+        std::snprintf(text, sizeof(text), "glGetError: 0x%04x", e);
+        m_messages.emplace_back(text);
+        ++found;
+    }
+    m_errors += found;
+    while (m_messages.size() > 64) {
+        m_messages.pop_front();
+    }
+    return found;
+}
+
+void DebugOutput::clear() {
+    m_errors = 0;
+    m_messages.clear();
+}
+
+void DebugOutput::onMessage(GLenum source, GLenum type, GLuint id, GLenum severity,
+                            const char* text) {
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) {
+        return; // compile logs reach the user through ShaderError, not as GL errors
+    }
+    if (type == GL_DEBUG_TYPE_ERROR) {
+        ++m_errors;
+    } else if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) {
+        return; // chatter (buffer placement hints and the like)
+    }
+    const char* kind = type == GL_DEBUG_TYPE_ERROR                ? "error"
+                       : type == GL_DEBUG_TYPE_PERFORMANCE        ? "performance"
+                       : type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR ? "deprecated"
+                       : type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR ? "undefined behaviour"
+                                                                  : "message";
+    m_messages.emplace_back(std::string("GL ") + kind + " " + std::to_string(id) + ": " + text);
+    while (m_messages.size() > 64) {
+        m_messages.pop_front();
+    }
+}
+
+} // namespace pfx::gl

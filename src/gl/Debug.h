@@ -1,0 +1,72 @@
+#pragma once
+/// GL debug output (KHR_debug / OpenGL 4.3) and the GL facts parkfx checks.
+///
+/// When the extension is present, every message of type ERROR is counted;
+/// tests assert the count stays 0, so a GL error anywhere fails them. Without
+/// the extension, checkErrors() falls back to glGetError.
+
+#include "gl/Gl.h"
+
+#include <glm/vec2.hpp>
+
+#include <deque>
+#include <string>
+
+namespace pfx::gl {
+
+struct GlInfo {
+    std::string vendor;
+    std::string renderer;
+    std::string version;
+    int major = 0;
+    int minor = 0;
+    int maxTextureSize = 0;
+    int maxRenderbufferSize = 0;
+    glm::ivec2 maxViewport{0};
+    int uniformBufferOffsetAlignment = 256;
+    bool hasDebugOutput = false;
+    bool hasTimerQuery = false;
+    bool hasAnisotropy = false;
+
+    /// Largest width/height a render target may have here.
+    int maxTargetSize() const;
+    /// "renderer | version", as the bench reports it.
+    std::string summary() const;
+};
+
+/// Reads GlInfo from the current context.
+GlInfo queryGlInfo();
+/// Throws RuntimeError naming what is missing when the context is below 3.3 core.
+void requireGl33(const GlInfo& info, const std::string& contextKind);
+
+/// Checks a requested target size against the GL limits; throws UsageError naming both.
+void checkTargetSize(const GlInfo& info, glm::ivec2 size, const std::string& what);
+
+class DebugOutput {
+public:
+    DebugOutput() = default;
+    DebugOutput(const DebugOutput&) = delete;
+    DebugOutput& operator=(const DebugOutput&) = delete;
+
+    /// Installs the message callback if the context supports it; false if not.
+    bool install(const GlInfo& info);
+    bool installed() const { return m_installed; }
+    /// Removes the callback; the owning context calls it while still current.
+    void uninstall();
+
+    /// Errors seen so far (debug messages of type ERROR, or glGetError results).
+    int errorCount() const { return m_errors; }
+    /// Polls glGetError (a stall: call outside the frame loop or at its end in tests).
+    int checkErrors();
+    const std::deque<std::string>& messages() const { return m_messages; }
+    void clear();
+
+    void onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, const char* text);
+
+private:
+    bool m_installed = false;
+    int m_errors = 0;
+    std::deque<std::string> m_messages;
+};
+
+} // namespace pfx::gl

@@ -1,0 +1,63 @@
+#pragma once
+/// Framebuffer and renderbuffer objects. A framebuffer is checked for
+/// completeness once its attachments are set; an incomplete one throws a
+/// RuntimeError naming the framebuffer and the reason.
+
+#include "gl/Object.h"
+#include "gl/Texture.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <string>
+
+namespace pfx::gl {
+
+class Renderbuffer : public Object<ObjectType::Renderbuffer> {
+public:
+    Renderbuffer() = default;
+    Renderbuffer(glm::ivec2 size, GLenum internalFormat, int samples = 0);
+
+    glm::ivec2 size() const { return m_size; }
+    GLenum internalFormat() const { return m_format; }
+
+private:
+    glm::ivec2 m_size{0};
+    GLenum m_format = GL_DEPTH_COMPONENT24;
+};
+
+class Framebuffer : public Object<ObjectType::Framebuffer> {
+public:
+    Framebuffer() = default;
+    /// Creates a framebuffer with no attachments; `name` appears in errors.
+    static Framebuffer create(std::string name);
+
+    void attachColor(int index, const Texture2D& texture, int level = 0);
+    void attachColorLayer(int index, const Texture& texture, int layer, int level = 0);
+    void attachCubeFace(int index, const TextureCube& texture, int face, int level = 0);
+    void attachDepth(const Texture2D& texture, int level = 0);
+    void attachDepthLayer(const Texture& texture, int layer, int level = 0);
+    void attachDepth(const Renderbuffer& renderbuffer);
+    /// Routes fragment outputs 0..count-1 to colour attachments 0..count-1
+    /// (count 0: no colour, depth only).
+    void setDrawBuffers(int count);
+
+    /// Throws RuntimeError when the framebuffer is incomplete.
+    void check() const;
+
+    void bind() const;
+    /// Binds the framebuffer and sets the viewport to `size`.
+    void bindWithViewport(glm::ivec2 size) const;
+    static void bindDefault();
+
+    const std::string& name() const { return m_name; }
+
+private:
+    explicit Framebuffer(GLuint id, std::string name) : Object(id), m_name(std::move(name)) {}
+    std::string m_name;
+};
+
+/// Human-readable name of a glCheckFramebufferStatus result.
+std::string framebufferStatusName(GLenum status);
+
+} // namespace pfx::gl

@@ -1,0 +1,162 @@
+#include "gl/Program.h"
+
+#include "gl/ShaderError.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace pfx::gl {
+namespace {
+
+/// A compiled shader stage, deleted once the program is linked.
+class Shader : public Object<ObjectType::Shader> {
+public:
+    explicit Shader(GLenum stage) : Object(glCreateShader(stage)) {}
+};
+
+std::string infoLog(GLuint object, bool program) {
+    GLint length = 0;
+    if (program) {
+        glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    } else {
+        glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    }
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    if (program) {
+        glGetProgramInfoLog(object, length, nullptr, log.data());
+    } else {
+        glGetShaderInfoLog(object, length, nullptr, log.data());
+    }
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) {
+        log.pop_back();
+    }
+    return log;
+}
+
+Shader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
+               const ShaderFiles& files) {
+    const ExpandedShader source = expandShader(files, path, desc.defines);
+    Shader shader(stage);
+    const char* text = source.text.c_str();
+    glShaderSource(shader.id(), 1, &text, nullptr);
+    glCompileShader(shader.id());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        throw ShaderError("program '" + desc.name + "': " + path + " failed to compile:\n" +
+                          translateLog(infoLog(shader.id(), false), source.files));
+    }
+    return shader;
+}
+
+bool isSamplerType(GLenum type) {
+    switch (type) {
+    case GL_SAMPLER_2D:
+    case GL_SAMPLER_3D:
+    case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_2D_SHADOW:
+    case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_2D_ARRAY_SHADOW:
+    case GL_SAMPLER_CUBE_SHADOW:
+    case GL_INT_SAMPLER_2D:
+    case GL_UNSIGNED_INT_SAMPLER_2D: return true;
+    default: return false;
+    }
+}
+
+} // namespace
+
+std::string ProgramDesc::key() const {
+    std::string k = name + "|" + vertex + "|" + fragment;
+    for (const std::string& d : defines) {
+        k += "|" + d;
+    }
+    return k;
+}
+
+const std::vector<std::pair<std::string, GLuint>>& blockBindings() {
+    static const std::vector<std::pair<std::string, GLuint>> table = {
+        {"Frame", kFrameBlock},       {"Lights", kLightsBlock}, {"Effect", kEffectBlock},
+        {"Material", kMaterialBlock}, {"Shadow", kShadowBlock},
+    };
+    return table;
+}
+
+Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
+    Shader vs = compile(GL_VERTEX_SHADER, desc, desc.vertex, files);
+    Shader fs = compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files);
+
+    Program program(glCreateProgram(), desc);
+    const GLuint id = program.id();
+    glAttachShader(id, vs.id());
+    glAttachShader(id, fs.id());
+    glLinkProgram(id);
+    GLint ok = GL_FALSE;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    glDetachShader(id, vs.id());
+    glDetachShader(id, fs.id());
+    if (ok != GL_TRUE) {
+        throw ShaderError("program '" + desc.name + "' failed to link:\n" + infoLog(id, true));
+    }
+
+    // Uniform blocks by name.
+    GLint blockCount = 0;
+    glGetProgramiv(id, GL_ACTIVE_UNIFORM_BLOCKS, &blockCount);
+    for (GLint b = 0; b < blockCount; ++b) {
+        char name[128] = {};
+        glGetActiveUniformBlockName(id, static_cast<GLuint>(b), sizeof(name), nullptr, name);
+        const auto& table = blockBindings();
+        const auto it = std::find_if(table.begin(), table.end(),
+                                     [&](const auto& e) { return e.first == name; });
+        if (it == table.end()) {
+            throw ShaderError("program '" + desc.name + "': uniform block '" + name +
+                              "' has no binding point (known: Frame, Lights, Effect, Material, "
+                              "Shadow)");
+        }
+        glUniformBlockBinding(id, static_cast<GLuint>(b), it->second);
+    }
+
+    // Samplers: each active one must have a unit in the desc; set once.
+    glUseProgram(id);
+    GLint uniformCount = 0;
+    glGetProgramiv(id, GL_ACTIVE_UNIFORMS, &uniformCount);
+    for (GLint u = 0; u < uniformCount; ++u) {
+        char name[128] = {};
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(id, static_cast<GLuint>(u), sizeof(name), nullptr, &size, &type, name);
+        if (!isSamplerType(type)) {
+            continue;
+        }
+        const auto it = std::find_if(desc.samplers.begin(), desc.samplers.end(),
+                                     [&](const auto& s) { return s.first == name; });
+        if (it == desc.samplers.end()) {
+            throw ShaderError("program '" + desc.name + "': sampler '" + name +
+                              "' has no texture unit in its ProgramDesc");
+        }
+        glUniform1i(glGetUniformLocation(id, name), it->second);
+    }
+
+    program.m_locations.reserve(desc.uniforms.size());
+    for (const std::string& u : desc.uniforms) {
+        program.m_locations.push_back(glGetUniformLocation(id, u.c_str()));
+    }
+    return program;
+}
+
+void Program::use() const { glUseProgram(id()); }
+
+void Program::set(int slot, float v) const { glUniform1f(location(slot), v); }
+void Program::set(int slot, int v) const { glUniform1i(location(slot), v); }
+void Program::set(int slot, glm::vec2 v) const { glUniform2fv(location(slot), 1, &v.x); }
+void Program::set(int slot, glm::vec3 v) const { glUniform3fv(location(slot), 1, &v.x); }
+void Program::set(int slot, glm::vec4 v) const { glUniform4fv(location(slot), 1, &v.x); }
+void Program::set(int slot, const glm::mat3& v) const {
+    glUniformMatrix3fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(int slot, const glm::mat4& v) const {
+    glUniformMatrix4fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+} // namespace pfx::gl

@@ -1,0 +1,43 @@
+#pragma once
+/// Owns every program of the renderer and rebuilds them on hot reload.
+///
+/// get() builds a program the first time its desc (name + defines) is asked
+/// for and returns a reference that stays valid for the library's lifetime.
+/// reload() recompiles all of them from the current source: a program that
+/// fails keeps its last good version, and the errors are kept for the UI.
+
+#include "gl/Program.h"
+#include "gl/ShaderSource.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pfx::gl {
+
+class ShaderLibrary {
+public:
+    explicit ShaderLibrary(std::shared_ptr<const ShaderFiles> files);
+
+    /// Builds on first use; throws ShaderError when that first build fails.
+    const Program& get(const ProgramDesc& desc);
+
+    struct ReloadResult {
+        int rebuilt = 0;
+        std::vector<std::string> errors; ///< one message per program that failed
+    };
+    /// Rebuilds every program from `files` (or the current source); failures keep the old program.
+    ReloadResult reload(std::shared_ptr<const ShaderFiles> files = nullptr);
+
+    const ShaderFiles& files() const { return *m_files; }
+    const std::vector<std::string>& lastErrors() const { return m_lastErrors; }
+    std::size_t size() const { return m_programs.size(); }
+
+private:
+    std::shared_ptr<const ShaderFiles> m_files;
+    std::map<std::string, std::unique_ptr<Program>> m_programs;
+    std::vector<std::string> m_lastErrors;
+};
+
+} // namespace pfx::gl

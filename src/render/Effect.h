@@ -1,0 +1,103 @@
+#pragma once
+/// The interface of one technique, and the render-time context it sees.
+///
+/// An effect declares its parameters (describe), and in init() asks for its
+/// programs, registers the passes it contributes at their stage of the pass
+/// list and names the render targets the buffers panel may show. Adding a
+/// technique means adding an Effect and one line in the registry; the viewer
+/// and the command line read the registry and never change.
+
+#include "core/Params.h"
+#include "gl/Program.h"
+#include "gl/Texture.h"
+
+#include <glm/vec2.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pfx {
+
+class Renderer;
+struct FrameContext;
+
+namespace gl {
+class ShaderLibrary;
+struct GlInfo;
+} // namespace gl
+
+/// Stages of the ordered pass list (DESIGN "Rendering model").
+enum class Stage {
+    ShadowMaps = 10,
+    Environment = 20,
+    Simulation = 30,
+    GBuffer = 40,
+    AmbientOcclusion = 50,
+    Main = 60,
+    Post = 70,
+    Present = 80,
+};
+
+/// One pass of the frame: run when enabled(), timed by its own GPU timer.
+struct PassDesc {
+    std::string name;
+    Stage stage = Stage::Main;
+    std::function<bool()> enabled;
+    std::function<void(FrameContext&)> run;
+};
+
+/// How a named render target is shown (buffers panel, --dump-targets).
+enum class TargetChannels { Rgb, R, G, B, A, RG };
+
+struct TargetDesc {
+    std::string name;                ///< "scene.color", "shadows.moments"
+    std::function<const gl::Texture*()> texture; ///< current texture (targets are re-created on resize)
+    glm::vec2 range{0.0f, 1.0f};     ///< values mapped to black..white in the PNG view
+    TargetChannels channels = TargetChannels::Rgb;
+    bool linearColor = false;        ///< scene colour: sRGB-encode for display
+    std::string note;                ///< what the values mean
+};
+
+/// What an effect may use while it sets itself up.
+struct EffectSetup {
+    gl::ShaderLibrary& shaders;
+    const gl::GlInfo& glInfo;
+    std::function<void(PassDesc)> addPass;
+    std::function<void(TargetDesc)> addTarget;
+};
+
+/// A one-shot command of an effect (a UI button, and a key in the viewer),
+/// e.g. the paint simulation's reset on R.
+struct EffectAction {
+    std::string label;
+    char key = 0; ///< 'R'; 0 for none
+    std::function<void()> run;
+};
+
+class Effect {
+public:
+    virtual ~Effect() = default;
+    /// Its parameter group and registry name, e.g. "dof".
+    virtual std::string_view name() const = 0;
+    virtual void describe(ParamBuilder& b) = 0;
+    virtual void init(EffectSetup& setup) = 0;
+    /// Called before the first frame and whenever the frame size changes.
+    virtual void resize(glm::ivec2 /*size*/) {}
+    virtual std::vector<EffectAction> actions() { return {}; }
+};
+
+/// A registry entry: how to make the effect and every program variant it may
+/// use (for the shader lint test, which runs without GL).
+struct EffectInfo {
+    std::string name;
+    std::function<std::unique_ptr<Effect>()> create;
+    std::function<std::vector<gl::ProgramDesc>()> programVariants;
+};
+
+/// Every technique of parkfx, in pass-list order (src/effects/Registry.cpp).
+const std::vector<EffectInfo>& effectRegistry();
+
+} // namespace pfx

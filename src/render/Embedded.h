@@ -1,0 +1,16 @@
+#pragma once
+/// Files built into the binary (generated at build time by cmake/Embed.cmake):
+/// every shader under shaders/ and every preset under assets/presets/, so
+/// parkfx runs from any directory.
+
+#include <map>
+#include <string>
+
+namespace pfx {
+
+/// Path relative to shaders/ (e.g. "common/frame.glsl") -> file text.
+const std::map<std::string, std::string>& embeddedShaders();
+/// File name (e.g. "park.json") -> file text.
+const std::map<std::string, std::string>& embeddedPresets();
+
+} // namespace pfx

@@ -1,0 +1,143 @@
+#include "render/GpuScene.h"
+
+#include "gl/Program.h"
+#include "render/GpuMesh.h"
+#include "render/Uniforms.h"
+#include "scene/ProceduralTextures.h"
+
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <tuple>
+
+namespace pfx {
+namespace {
+
+/// Per-instance data: the model matrix and its inverse-transpose 3x3 (padded to vec4 columns).
+struct InstanceData {
+    glm::mat4 model;
+    glm::vec4 normal[3];
+};
+static_assert(sizeof(InstanceData) == 112);
+
+constexpr std::uint32_t kSurfaceSeed = 20160127u;
+
+} // namespace
+
+gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
+    gl::Texture2DArray tex({size, size}, kSurfaceCount, GL_SRGB8_ALPHA8, gl::kFullMipChain);
+    for (int i = 0; i < kSurfaceCount; ++i) {
+        const Image img = makeSurfaceTexture(static_cast<Surface>(i), size,
+                                             kSurfaceSeed + static_cast<std::uint32_t>(i));
+        tex.uploadLayer(i, img.pixels.data());
+    }
+    tex.generateMipmaps();
+    tex.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    tex.setWrap(GL_REPEAT);
+    if (info.hasAnisotropy) {
+        tex.bind(0);
+        glTexParameterf(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+    }
+    return tex;
+}
+
+GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) {
+    // One vertex and one index buffer for every mesh.
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (const MeshData& mesh : scene.meshes) {
+        m_meshes.push_back({static_cast<int>(indices.size()), static_cast<int>(mesh.indices.size()),
+                            static_cast<int>(vertices.size())});
+        vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+    }
+    m_vertices = gl::Buffer::fromSpan<Vertex>(GL_ARRAY_BUFFER, vertices);
+    m_indices = gl::Buffer::fromSpan<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices);
+
+    // Instances sorted by material, then mesh: one batch per run of equal keys.
+    std::vector<int> order(scene.instances.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto key = [&](int i) {
+        const Instance& in = scene.instances[static_cast<std::size_t>(i)];
+        return std::make_tuple(in.tags, in.index, in.material, in.mesh, !in.castsShadow);
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+    std::vector<InstanceData> data;
+    data.reserve(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const Instance& in = scene.instances[static_cast<std::size_t>(order[k])];
+        const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(in.model)));
+        data.push_back({in.model, {glm::vec4(n[0], 0), glm::vec4(n[1], 0), glm::vec4(n[2], 0)}});
+        if (k == 0 || key(order[k]) != key(order[k - 1])) {
+            m_batches.push_back({in.mesh, in.material, static_cast<int>(k), 0, in.tags, in.index,
+                                 in.castsShadow});
+        }
+        ++m_batches.back().instanceCount;
+    }
+    m_instances = gl::Buffer::fromSpan<InstanceData>(GL_ARRAY_BUFFER, data);
+
+    // Materials at the uniform-buffer offset alignment.
+    const auto align = static_cast<std::size_t>(std::max(info.uniformBufferOffsetAlignment, 16));
+    m_materialStride = (sizeof(MaterialBlock) + align - 1) / align * align;
+    std::vector<std::byte> blocks(m_materialStride * std::max<std::size_t>(scene.materials.size(), 1));
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const Material& mat = scene.materials[i];
+        MaterialBlock b;
+        b.ambient = glm::vec4(mat.ambient, 0.0f);
+        b.diffuse = glm::vec4(mat.diffuse, mat.opacity);
+        b.specular = glm::vec4(mat.specular, mat.shininess);
+        b.emissive = glm::vec4(mat.emissive, 0.0f);
+        b.texture = glm::vec4(static_cast<float>(mat.surface), mat.uvScale, 0.0f, 0.0f);
+        std::memcpy(blocks.data() + i * m_materialStride, &b, sizeof(b));
+    }
+    m_materials = gl::Buffer(GL_UNIFORM_BUFFER, blocks.size(), blocks.data());
+
+    m_vao = gl::VertexArray::create();
+    setVertexLayout(m_vao, m_vertices);
+    m_vao.indices(m_indices);
+    pointInstances(0);
+}
+
+void GpuScene::pointInstances(int firstInstance) const {
+    constexpr auto stride = static_cast<GLsizei>(sizeof(InstanceData));
+    const std::size_t base = static_cast<std::size_t>(firstInstance) * sizeof(InstanceData);
+    for (GLuint c = 0; c < 4; ++c) {
+        m_vao.attribute(m_instances, {4 + c, 4, GL_FLOAT, stride, base + c * sizeof(glm::vec4), 1});
+    }
+    for (GLuint c = 0; c < 3; ++c) {
+        m_vao.attribute(m_instances, {8 + c, 3, GL_FLOAT, stride,
+                                      base + sizeof(glm::mat4) + c * sizeof(glm::vec4), 1});
+    }
+}
+
+void GpuScene::bindMaterial(int index) const {
+    m_materials.bindRange(gl::kMaterialBlock, static_cast<std::size_t>(index) * m_materialStride,
+                          sizeof(MaterialBlock));
+}
+
+int GpuScene::draw(const DrawFilter& filter) const {
+    int calls = 0;
+    int boundMaterial = -1;
+    m_vao.bind();
+    for (const Batch& b : m_batches) {
+        if (!filter.accepts(b.tags, b.castsShadow)) {
+            continue;
+        }
+        if (filter.materials && b.material != boundMaterial) {
+            bindMaterial(b.material);
+            boundMaterial = b.material;
+        }
+        pointInstances(b.firstInstance);
+        const MeshRange& r = m_meshes[static_cast<std::size_t>(b.mesh)];
+        glDrawElementsInstancedBaseVertex(
+            GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(static_cast<std::size_t>(r.firstIndex) * 4u),
+            b.instanceCount, r.baseVertex);
+        ++calls;
+    }
+    return calls;
+}
+
+} // namespace pfx

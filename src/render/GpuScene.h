@@ -1,0 +1,77 @@
+#pragma once
+/// The park on the GPU: every mesh in one vertex and one index buffer, the
+/// instances sorted into batches of (mesh, material, tags) drawn instanced,
+/// every material in one uniform buffer (one aligned range each), and the
+/// surface textures in one sRGB, mipmapped 2D array.
+
+#include "gl/Buffer.h"
+#include "gl/Debug.h"
+#include "gl/Texture.h"
+#include "gl/VertexArray.h"
+#include "scene/Scene.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pfx {
+
+/// Which batches a pass draws: those with none of `exclude`'s tags and, when
+/// `only` is non-zero, at least one of its tags.
+struct DrawFilter {
+    std::uint32_t exclude = kTagNone;
+    std::uint32_t only = kTagNone;
+    bool shadowCastersOnly = false;
+    bool materials = true; ///< bind each batch's material range (off for depth-only passes)
+
+    bool accepts(std::uint32_t tags, bool castsShadow) const {
+        return (tags & exclude) == 0 && (only == 0 || (tags & only) != 0) &&
+               (!shadowCastersOnly || castsShadow);
+    }
+};
+
+/// The surface textures of the park (Surface order), sRGB with full mip chains.
+gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info);
+
+class GpuScene {
+public:
+    struct Batch {
+        int mesh = 0;
+        int material = 0;
+        int firstInstance = 0;
+        int instanceCount = 0;
+        std::uint32_t tags = 0;
+        int index = 0;
+        bool castsShadow = true;
+    };
+
+    GpuScene(const Scene& scene, const gl::GlInfo& info);
+
+    /// Draws the accepted batches with the program in use; returns the draw calls made.
+    int draw(const DrawFilter& filter) const;
+    /// Binds material `index`'s range to the Material block.
+    void bindMaterial(int index) const;
+
+    const Scene& scene() const { return m_scene; }
+    const std::vector<Batch>& batches() const { return m_batches; }
+
+private:
+    struct MeshRange {
+        int firstIndex = 0;
+        int indexCount = 0;
+        int baseVertex = 0;
+    };
+
+    void pointInstances(int firstInstance) const;
+
+    const Scene& m_scene;
+    std::vector<MeshRange> m_meshes;
+    std::vector<Batch> m_batches;
+    gl::Buffer m_vertices;
+    gl::Buffer m_indices;
+    gl::Buffer m_instances;
+    gl::Buffer m_materials;
+    std::size_t m_materialStride = 256;
+    mutable gl::VertexArray m_vao;
+};
+
+} // namespace pfx

@@ -1,0 +1,152 @@
+#include "render/Presets.h"
+
+#include "core/Error.h"
+#include "render/Embedded.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace pfx {
+namespace {
+
+constexpr std::size_t kMaxPresetBytes = 1 << 20;
+
+/// Built-in presets in the order the gallery shows them (brief task order).
+constexpr const char* kOrder[] = {"park",     "dusk",        "fisheye",     "glass",
+                                  "dof",      "hatching",    "paint",       "shadows-vsm",
+                                  "shadows-pcf", "shadows-csm", "relief",   "ssao",
+                                  "all"};
+
+float number(const nlohmann::json& j, const char* key, const std::string& where) {
+    if (!j.contains(key) || !j[key].is_number()) {
+        throw UsageError(where + ": camera." + key + " must be a number");
+    }
+    return j[key].get<float>();
+}
+
+} // namespace
+
+Preset parsePreset(const std::string& text, const std::string& where) {
+    if (text.size() > kMaxPresetBytes) {
+        throw UsageError(where + ": preset is larger than 1 MiB");
+    }
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw UsageError(where + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+    if (!j.is_object()) {
+        throw UsageError(where + ": a preset must be a JSON object");
+    }
+    static const char* kKnown[] = {"name", "description", "camera", "frames", "params"};
+    for (const auto& [key, value] : j.items()) {
+        if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
+            throw UsageError(where + ": unknown key '" + key +
+                             "' (allowed: name, description, camera, frames, params)");
+        }
+    }
+    Preset p;
+    if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty()) {
+        throw UsageError(where + ": \"name\" must be a non-empty string");
+    }
+    p.name = j["name"].get<std::string>();
+    if (j.contains("description")) {
+        if (!j["description"].is_string()) {
+            throw UsageError(where + ": \"description\" must be a string");
+        }
+        p.description = j["description"].get<std::string>();
+    }
+    if (j.contains("frames")) {
+        if (!j["frames"].is_number_integer() || j["frames"].get<long long>() < 1 ||
+            j["frames"].get<long long>() > 100000) {
+            throw UsageError(where + ": \"frames\" must be an integer in [1, 100000]");
+        }
+        p.frames = j["frames"].get<int>();
+    }
+    if (j.contains("camera")) {
+        const auto& c = j["camera"];
+        if (!c.is_object() || !c.contains("position") || !c["position"].is_array() ||
+            c["position"].size() != 3 ||
+            !std::all_of(c["position"].begin(), c["position"].end(),
+                         [](const auto& v) { return v.is_number(); })) {
+            throw UsageError(where +
+                             ": \"camera\" must be {\"position\": [x, y, z], \"yaw\": deg, "
+                             "\"pitch\": deg}");
+        }
+        CameraPose pose;
+        pose.position = {c["position"][0].get<float>(), c["position"][1].get<float>(),
+                         c["position"][2].get<float>()};
+        pose.yaw = number(c, "yaw", where);
+        pose.pitch = number(c, "pitch", where);
+        if (pose.pitch < -89.0f || pose.pitch > 89.0f) {
+            throw UsageError(where + ": camera.pitch must be in [-89, 89] degrees");
+        }
+        p.camera = pose;
+    }
+    if (j.contains("params")) {
+        if (!j["params"].is_object()) {
+            throw UsageError(where + ": \"params\" must be an object of \"key\": value");
+        }
+        p.params = j["params"];
+    }
+    return p;
+}
+
+Preset loadPresetFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw UsageError("preset file '" + path.string() + "' does not exist or is not a file");
+    }
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxPresetBytes) {
+        throw UsageError("preset file '" + path.string() + "' is larger than 1 MiB");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw UsageError("preset file '" + path.string() + "' cannot be read");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parsePreset(text.str(), "preset file '" + path.string() + "'");
+}
+
+const std::vector<Preset>& builtinPresets() {
+    static const std::vector<Preset> presets = [] {
+        std::vector<Preset> out;
+        const auto& files = embeddedPresets();
+        for (const char* name : kOrder) {
+            const auto it = files.find(std::string(name) + ".json");
+            if (it != files.end()) {
+                out.push_back(parsePreset(it->second, "built-in preset " + it->first));
+            }
+        }
+        // Any preset file not in kOrder comes last, alphabetically.
+        for (const auto& [file, text] : files) {
+            const std::string stem = file.substr(0, file.size() - 5);
+            if (std::find(std::begin(kOrder), std::end(kOrder), stem) == std::end(kOrder)) {
+                out.push_back(parsePreset(text, "built-in preset " + file));
+            }
+        }
+        return out;
+    }();
+    return presets;
+}
+
+Preset findPreset(const std::string& nameOrPath) {
+    if (nameOrPath.size() > 5 && nameOrPath.ends_with(".json")) {
+        return loadPresetFile(nameOrPath);
+    }
+    std::string names;
+    for (const Preset& p : builtinPresets()) {
+        if (p.name == nameOrPath) {
+            return p;
+        }
+        names += (names.empty() ? "" : ", ") + p.name;
+    }
+    throw UsageError("unknown preset '" + nameOrPath + "'; presets: " + names +
+                     " (or a path to a .json preset file)");
+}
+
+} // namespace pfx

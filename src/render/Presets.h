@@ -1,0 +1,39 @@
+#pragma once
+/// Presets: one JSON file per brief task (assets/presets/*.json, built into
+/// the binary) naming the parameters to set and the camera bookmark.
+///
+///   { "name": "park", "description": "...",
+///     "camera": {"position": [x, y, z], "yaw": deg, "pitch": deg},
+///     "frames": 1,
+///     "params": {"light.sun": true, "dof.s": 0.02} }
+
+#include "core/Camera.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pfx {
+
+struct Preset {
+    std::string name;
+    std::string description;
+    std::optional<CameraPose> camera;
+    int frames = 1;               ///< frames rendered by `parkfx render`/`gallery` by default
+    nlohmann::json params = nlohmann::json::object();
+};
+
+/// Parses a preset; throws UsageError naming `where` and the problem.
+Preset parsePreset(const std::string& text, const std::string& where);
+Preset loadPresetFile(const std::filesystem::path& path);
+
+/// The built-in presets, in gallery order.
+const std::vector<Preset>& builtinPresets();
+/// A built-in preset by name, or a preset file when `nameOrPath` ends in .json;
+/// throws UsageError listing the known names.
+Preset findPreset(const std::string& nameOrPath);
+
+} // namespace pfx

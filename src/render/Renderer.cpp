@@ -1,0 +1,474 @@
+// The renderer's frame: uniforms, the ordered pass list, the shared targets,
+// the base passes (main: Phong park + sky dome; present: sRGB encode), and
+// the views of named targets for the buffers panel and --dump-targets.
+
+#include "render/Renderer.h"
+
+#include "core/Error.h"
+#include "gl/ShaderError.h"
+#include "render/Presets.h"
+#include "render/TextureUnits.h"
+#include "scene/MeshGen.h"
+#include "scene/Park.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+namespace pfx {
+namespace {
+
+gl::ProgramDesc sceneProgram() {
+    return {"phong", "scene/scene.vert", "scene/phong.frag", {}, {{"uSurfaces", kUnitSurfaces}}, {}};
+}
+gl::ProgramDesc skyProgram() { return {"sky", "scene/sky.vert", "scene/sky.frag", {}, {}, {}}; }
+gl::ProgramDesc presentProgram() {
+    return {"present", "common/fullscreen.vert", "post/present.frag", {}, {{"uScene", kUnitSource}},
+            {}};
+}
+
+enum ViewSlot { kViewKind, kViewLayer, kViewChannels, kViewRange, kViewSrgb };
+gl::ProgramDesc targetViewProgram() {
+    return {"target-view",
+            "common/fullscreen.vert",
+            "post/targetview.frag",
+            {},
+            {{"uSource2D", kUnitSource},
+             {"uSourceArray", kUnitViewArray},
+             {"uSourceCube", kUnitViewCube}},
+            {"uKind", "uLayer", "uChannels", "uRange", "uSrgb"}};
+}
+
+/// Baseline GL state every pass starts from.
+void resetState(glm::ivec2 size) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glDisable(GL_BLEND);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glViewport(0, 0, size.x, size.y);
+}
+
+int layerCount(const gl::Texture& t) {
+    if (t.target() == GL_TEXTURE_CUBE_MAP) {
+        return 6;
+    }
+    return t.target() == GL_TEXTURE_2D_ARRAY ? t.layers() : 1;
+}
+
+} // namespace
+
+void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.draw(filter); }
+
+void FrameContext::drawSky() {
+    const gl::Program& sky = shaders.get(skyProgram());
+    sky.use();
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE); // seen from inside
+    renderer.skyDome().draw();
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    ++drawCalls;
+}
+
+void FrameContext::drawFullscreen() {
+    renderer.emptyVao().bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++drawCalls;
+}
+
+Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders)
+    : m_context(context), m_shaders(std::move(shaders)),
+      m_settings(std::make_unique<Settings>()), m_frameBlock(gl::kFrameBlock),
+      m_lightsBlock(gl::kLightsBlock) {
+
+    m_skyDome = GpuMesh(meshgen::sphere(1.0f, 48, 24));
+    m_emptyVao = gl::VertexArray::create();
+    m_viewFbo = gl::Framebuffer::create("target view");
+
+    addPass({"main", Stage::Main, [] { return true; }, [this](FrameContext& c) { mainPass(c); }});
+    addPass({"present", Stage::Present, [] { return true; },
+             [this](FrameContext& c) { presentPass(c); }});
+    m_targetDescs.push_back({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
+                             TargetChannels::Rgb, true, "linear HDR scene colour (RGBA16F)"});
+    m_targetDescs.push_back({"scene.depth", [this] { return &m_targets.depth; }, {0.9f, 1.0f},
+                             TargetChannels::R, false,
+                             "window-space depth of the main pass, 0.9..1 shown"});
+    m_targetDescs.push_back({"output", [this] { return &m_targets.output; }, {0.0f, 1.0f},
+                             TargetChannels::Rgb, false, "final image (sRGB, RGBA8)"});
+
+    EffectSetup setup{m_shaders, m_context.info(), [this](PassDesc d) { addPass(std::move(d)); },
+                      [this](TargetDesc d) { m_targetDescs.push_back(std::move(d)); }};
+    for (auto& e : m_settings->effects) {
+        e->init(setup);
+    }
+    // Build the base programs now so a broken shader is reported at start-up.
+    for (const gl::ProgramDesc& d : programVariants()) {
+        m_shaders.get(d);
+    }
+}
+
+Renderer::~Renderer() = default;
+
+std::vector<gl::ProgramDesc> Renderer::programVariants() {
+    return {sceneProgram(), skyProgram(), presentProgram(), targetViewProgram()};
+}
+
+void Renderer::addPass(PassDesc desc) {
+    const Stage stage = desc.stage;
+    const auto pos = std::upper_bound(m_passes.begin(), m_passes.end(), stage,
+                                      [](Stage s, const Pass& p) { return s < p.desc.stage; });
+    const auto index = pos - m_passes.begin();
+    PassStats stats{desc.name, stage, false, std::nullopt};
+    m_passes.insert(pos, Pass{std::move(desc), std::make_unique<gl::GpuTimer>()});
+    m_passStats.insert(m_passStats.begin() + index, std::move(stats));
+}
+
+void Renderer::rebuildSceneIfNeeded() {
+    const SceneSettings& s = m_settings->scene;
+    if (s.textureSide() != m_surfaceSide) {
+        m_surfaces = makeSurfaceTextures(s.textureSide(), m_context.info());
+        m_surfaceSide = s.textureSide();
+    }
+    if (m_customScene || (m_scene && s.seed == m_builtScene.seed &&
+                          s.trees == m_builtScene.trees && s.bushes == m_builtScene.bushes)) {
+        return;
+    }
+    ParkOptions options;
+    options.seed = static_cast<std::uint32_t>(s.seed);
+    options.trees = s.trees;
+    options.bushes = s.bushes;
+    m_gpuScene.reset();
+    m_scene = std::make_unique<Scene>(buildPark(options));
+    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info());
+    m_builtScene = s;
+}
+
+void Renderer::prepare() { rebuildSceneIfNeeded(); }
+
+void Renderer::setCustomScene(std::unique_ptr<Scene> scene) {
+    m_gpuScene.reset();
+    m_scene = std::move(scene);
+    m_scene->computeBounds();
+    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info());
+    m_customScene = true;
+}
+
+const Scene& Renderer::scene() {
+    rebuildSceneIfNeeded();
+    return *m_scene;
+}
+
+const GpuScene& Renderer::gpuScene() {
+    rebuildSceneIfNeeded();
+    return *m_gpuScene;
+}
+
+void Renderer::resizeTargets(glm::ivec2 size) {
+    SharedTargets& t = m_targets;
+    t.size = size;
+    t.color = gl::Texture2D(size, GL_RGBA16F);
+    t.depth = gl::Texture2D(size, GL_DEPTH_COMPONENT24);
+    t.sceneFbo = gl::Framebuffer::create("scene");
+    t.sceneFbo.attachColor(0, t.color);
+    t.sceneFbo.attachDepth(t.depth);
+    t.sceneFbo.setDrawBuffers(1);
+    t.sceneFbo.check();
+    t.output = gl::Texture2D(size, GL_RGBA8);
+    t.outputFbo = gl::Framebuffer::create("output");
+    t.outputFbo.attachColor(0, t.output);
+    t.outputFbo.setDrawBuffers(1);
+    t.outputFbo.check();
+    for (auto& e : m_settings->effects) {
+        e->resize(size);
+    }
+}
+
+glm::mat4 Renderer::projection(glm::ivec2 size) const {
+    const float aspect = static_cast<float>(size.x) / static_cast<float>(std::max(size.y, 1));
+    return glm::perspective(glm::radians(m_settings->camera.fov), aspect,
+                            m_settings->camera.nearPlane, m_settings->camera.farPlane);
+}
+
+void Renderer::updateUniforms(const FrameInput& input) {
+    const Camera camera(input.camera);
+    FrameBlock& f = m_frameData;
+    f.view = camera.view();
+    f.proj = projection(input.size);
+    f.viewProj = f.proj * f.view;
+    f.invView = glm::inverse(f.view);
+    f.invProj = glm::inverse(f.proj);
+    f.cameraPos = glm::vec4(camera.position(), static_cast<float>(input.time));
+    f.viewport = {input.size.x, input.size.y, 1.0f / static_cast<float>(input.size.x),
+                  1.0f / static_cast<float>(input.size.y)};
+    f.projection = {m_settings->camera.nearPlane, m_settings->camera.farPlane, 0.0f, 0.0f};
+    f.misc = {input.dt, static_cast<float>(m_frameStats.frameIndex), m_settings->render.exposure, 0};
+    m_frameBlock.upload(f);
+
+    const LightSettings& ls = m_settings->light;
+    const ParkLayout& layout = m_scene->layout;
+    LightsBlock& l = m_lightsData;
+    l = LightsBlock{};
+    l.ambient = glm::vec4(ls.ambient, 0.0f);
+    const glm::vec3 sunDir = glm::length(ls.sunDirection) > 1e-6f ? glm::normalize(ls.sunDirection)
+                                                                   : glm::vec3(0, 1, 0);
+    l.sunDirection = glm::vec4(sunDir, ls.sun ? 1.0f : 0.0f);
+    l.sunColor = glm::vec4(ls.sunColor, 0.0f);
+    l.spotPosition = glm::vec4(layout.spotPosition, ls.spot ? 1.0f : 0.0f);
+    const float outer = glm::radians(ls.spotAngle);
+    const float inner = glm::radians(std::max(ls.spotAngle - ls.spotSoftness, 0.0f));
+    l.spotDirection = glm::vec4(layout.spotDirection, std::cos(outer));
+    l.spotColor = glm::vec4(ls.spotColor * ls.spotIntensity, std::cos(inner));
+    l.spotRange = {ls.spotRange, 0, 0, 0};
+    int n = 0;
+    if (ls.intensity > 0.0f) {
+        l.pointPosition[n] = glm::vec4(ls.position, 0.0f);
+        l.pointColor[n] = glm::vec4(ls.color * ls.intensity, 0.0f);
+        ++n;
+    }
+    if (ls.lamps) {
+        for (const glm::vec3& p : layout.lampLights) {
+            if (n == kMaxPointLights) {
+                break;
+            }
+            l.pointPosition[n] = glm::vec4(p, ls.lampRange);
+            l.pointColor[n] = glm::vec4(ls.lampColor * ls.lampIntensity, 0.0f);
+            ++n;
+        }
+    }
+    l.counts = {n, 0, 0, 0};
+    if (ls.sky == 0) {
+        l.skyZenith = {0.16f, 0.34f, 0.75f, 0};
+        l.skyHorizon = {0.62f, 0.75f, 0.9f, 0};
+        l.skyGround = {0.28f, 0.3f, 0.28f, 0};
+        l.skySun = {1.0f, 0.9f, 0.7f, 0};
+    } else {
+        l.skyZenith = {0.05f, 0.07f, 0.2f, 0};
+        l.skyHorizon = {0.8f, 0.42f, 0.22f, 0};
+        l.skyGround = {0.07f, 0.06f, 0.06f, 0};
+        l.skySun = {1.0f, 0.45f, 0.15f, 0};
+    }
+    m_lightsBlock.upload(l);
+}
+
+void Renderer::render(const FrameInput& input) {
+    if (input.size.x <= 0 || input.size.y <= 0) {
+        return; // minimised: nothing to draw, nothing to resize
+    }
+    gl::checkTargetSize(m_context.info(), input.size, "frame size");
+    const auto start = std::chrono::steady_clock::now();
+    rebuildSceneIfNeeded();
+    if (input.size != m_targets.size) {
+        resizeTargets(input.size);
+    }
+    updateUniforms(input);
+    m_frameBlock.bind();
+    m_lightsBlock.bind();
+    m_surfaces.bind(kUnitSurfaces);
+
+    FrameContext ctx{*this, input, m_frameData, *m_scene, *m_gpuScene, m_targets, m_shaders, 0};
+    for (std::size_t i = 0; i < m_passes.size(); ++i) {
+        Pass& pass = m_passes[i];
+        PassStats& stats = m_passStats[i];
+        pass.timer->poll();
+        stats.gpuMs = pass.timer->lastMs();
+        stats.ranLastFrame = pass.desc.enabled();
+        if (!stats.ranLastFrame) {
+            continue;
+        }
+        resetState(input.size);
+        pass.timer->begin();
+        pass.desc.run(ctx);
+        pass.timer->end();
+    }
+    gl::Framebuffer::bindDefault();
+    m_frameStats.drawCalls = ctx.drawCalls;
+    m_frameStats.cpuMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ++m_frameStats.frameIndex;
+}
+
+void Renderer::mainPass(FrameContext& ctx) {
+    ctx.targets.sceneFbo.bindWithViewport(ctx.targets.size);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m_shaders.get(sceneProgram()).use();
+    ctx.drawScene({});
+    ctx.drawSky();
+}
+
+void Renderer::presentPass(FrameContext& ctx) {
+    ctx.targets.outputFbo.bindWithViewport(ctx.targets.size);
+    glDisable(GL_DEPTH_TEST);
+    m_shaders.get(presentProgram()).use();
+    ctx.targets.color.bind(kUnitSource);
+    ctx.drawFullscreen();
+}
+
+void Renderer::blitOutputToDefault(glm::ivec2 windowSize) const {
+    if (m_targets.size.x <= 0) {
+        return;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m_targets.outputFbo.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, m_targets.size.x, m_targets.size.y, 0, 0, windowSize.x, windowSize.y,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl::Framebuffer::bindDefault();
+}
+
+Image Renderer::readOutput() const {
+    if (m_targets.size.x <= 0) {
+        throw RuntimeError("internal error: readOutput() before the first frame");
+    }
+    Image img(m_targets.size.x, m_targets.size.y, 4);
+    m_targets.outputFbo.bind();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+    gl::Framebuffer::bindDefault();
+    flipRows(img);
+    return img;
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> Renderer::takeTimerSamples() {
+    std::vector<std::pair<std::string, std::vector<double>>> out;
+    for (Pass& p : m_passes) {
+        p.timer->poll();
+        out.emplace_back(p.desc.name, p.timer->takeSamples());
+    }
+    return out;
+}
+
+void Renderer::finishTimers() {
+    glFinish();
+    for (Pass& p : m_passes) {
+        p.timer->finish();
+    }
+}
+
+const TargetDesc* Renderer::findTarget(const std::string& name) const {
+    for (const TargetDesc& t : m_targetDescs) {
+        if (t.name == name) {
+            return &t;
+        }
+    }
+    return nullptr;
+}
+
+void Renderer::viewTargetInto(const TargetDesc& desc, int layer, gl::Texture2D& dst) {
+    const gl::Texture* src = desc.texture();
+    if (src == nullptr || src->id() == 0) {
+        return;
+    }
+    const gl::Program& view = m_shaders.get(targetViewProgram());
+    m_viewFbo.attachColor(0, dst);
+    m_viewFbo.setDrawBuffers(1);
+    m_viewFbo.bindWithViewport(dst.size());
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    view.use();
+    int kind = 0;
+    if (src->target() == GL_TEXTURE_2D_ARRAY) {
+        kind = 1;
+        src->bind(kUnitViewArray);
+    } else if (src->target() == GL_TEXTURE_CUBE_MAP) {
+        kind = 2;
+        src->bind(kUnitViewCube);
+    } else {
+        src->bind(kUnitSource);
+    }
+    view.set(kViewKind, kind);
+    view.set(kViewLayer, std::clamp(layer, 0, layerCount(*src) - 1));
+    view.set(kViewChannels, static_cast<int>(desc.channels));
+    view.set(kViewRange, desc.range);
+    view.set(kViewSrgb, desc.linearColor ? 1 : 0);
+    m_emptyVao.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl::Framebuffer::bindDefault();
+}
+
+Image Renderer::viewTarget(const TargetDesc& desc, int layer) {
+    const gl::Texture* src = desc.texture();
+    if (src == nullptr || src->id() == 0) {
+        throw RuntimeError("target '" + desc.name + "' has no texture yet (render a frame first)");
+    }
+    gl::Texture2D dst(src->size(), GL_RGBA8);
+    viewTargetInto(desc, layer, dst);
+    m_viewFbo.attachColor(0, dst);
+    m_viewFbo.bind();
+    Image img(dst.size().x, dst.size().y, 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+    gl::Framebuffer::bindDefault();
+    flipRows(img);
+    return img;
+}
+
+std::vector<std::filesystem::path> Renderer::dumpTargets(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir)) {
+        throw UsageError("--dump-targets: cannot create directory '" + dir.string() + "'");
+    }
+    std::vector<std::filesystem::path> written;
+    nlohmann::json index = nlohmann::json::array();
+    for (const TargetDesc& desc : m_targetDescs) {
+        const gl::Texture* src = desc.texture();
+        if (src == nullptr || src->id() == 0) {
+            continue;
+        }
+        const int layers = layerCount(*src);
+        const gl::FormatInfo& fmt = src->info();
+        for (int layer = 0; layer < layers; ++layer) {
+            const std::string stem =
+                desc.name + (layers > 1 ? "-" + std::to_string(layer) : std::string());
+            const auto png = dir / (stem + ".png");
+            savePng(png, viewTarget(desc, layer));
+            written.push_back(png);
+            nlohmann::json entry = {{"name", desc.name},
+                                    {"layer", layer},
+                                    {"png", png.filename().string()},
+                                    {"format", std::string(fmt.name)},
+                                    {"size", {src->size().x, src->size().y}},
+                                    {"png_range", {desc.range.x, desc.range.y}},
+                                    {"note", desc.note}};
+            if (fmt.floating && layer == 0 && src->target() == GL_TEXTURE_2D) {
+                const std::vector<std::byte> raw = src->read(0, 0, GL_FLOAT);
+                const auto* values = reinterpret_cast<const float*>(raw.data());
+                const int c = fmt.components;
+                ImageF f(src->size().x, src->size().y, c == 1 ? 1 : 3);
+                for (std::size_t p = 0; p < std::size_t(f.width) * f.height; ++p) {
+                    for (int k = 0; k < f.channels; ++k) {
+                        f.pixels[p * f.channels + k] = k < c ? values[p * c + k] : 0.0f;
+                    }
+                }
+                flipRows(f); // GL rows are bottom first; ImageF is top first
+                const auto pfm = dir / (stem + ".pfm");
+                savePfm(pfm, f);
+                written.push_back(pfm);
+                entry["raw"] = pfm.filename().string();
+            }
+            index.push_back(entry);
+        }
+    }
+    const auto indexPath = dir / "index.json";
+    std::ofstream out(indexPath);
+    out << index.dump(2) << "\n";
+    if (!out) {
+        throw UsageError("cannot write '" + indexPath.string() + "'");
+    }
+    written.push_back(indexPath);
+    return written;
+}
+
+} // namespace pfx

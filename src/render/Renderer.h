@@ -1,0 +1,186 @@
+#pragma once
+/// The renderer: one scene, an explicit ordered pass list, the same code for
+/// the window and for headless runs.
+///
+/// Each frame: upload the Frame and Lights blocks, run every enabled pass in
+/// stage order (shadow maps, environment, simulation, G-buffer, AO, main,
+/// post, present), each timed by its own GPU timer, and leave the final
+/// 8-bit sRGB image in output(). The renderer owns the shared targets (scene
+/// colour and depth, output); effects own theirs.
+
+#include "core/Camera.h"
+#include "core/Image.h"
+#include "core/Params.h"
+#include "gl/Context.h"
+#include "gl/Framebuffer.h"
+#include "gl/GpuTimer.h"
+#include "gl/ShaderLibrary.h"
+#include "render/BaseSettings.h"
+#include "render/Effect.h"
+#include "render/GpuMesh.h"
+#include "render/GpuScene.h"
+#include "render/Settings.h"
+#include "render/Uniforms.h"
+#include "scene/Scene.h"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pfx {
+
+struct Preset;
+
+/// What the caller supplies for one frame.
+struct FrameInput {
+    glm::ivec2 size{0};           ///< 0 in either side (a minimised window): nothing is drawn
+    CameraPose camera;
+    double time = 0.0;            ///< animation time, s
+    float dt = 1.0f / 60.0f;      ///< frame time, s (fixed in headless runs)
+    std::optional<glm::ivec2> cursor; ///< pixel under the mouse, origin bottom-left
+};
+
+/// The shared targets every pass can use.
+struct SharedTargets {
+    glm::ivec2 size{0};
+    gl::Texture2D color;  ///< linear HDR scene colour, RGBA16F
+    gl::Texture2D depth;  ///< depth of the main pass, DEPTH24
+    gl::Framebuffer sceneFbo;
+    gl::Texture2D output; ///< the final image, RGBA8 sRGB-encoded
+    gl::Framebuffer outputFbo;
+};
+
+/// What a pass sees while it runs.
+struct FrameContext {
+    Renderer& renderer;
+    const FrameInput& input;
+    const FrameBlock& frame;
+    const Scene& scene;
+    const GpuScene& gpuScene;
+    SharedTargets& targets;
+    gl::ShaderLibrary& shaders;
+    int drawCalls = 0;
+
+    /// Draws the scene's batches accepted by `filter` with the program in use.
+    void drawScene(const DrawFilter& filter);
+    /// The sky dome with the sky program (into whatever framebuffer is bound).
+    void drawSky();
+    void drawFullscreen();
+};
+
+struct PassStats {
+    std::string name;
+    Stage stage = Stage::Main;
+    bool ranLastFrame = false;
+    std::optional<double> gpuMs; ///< most recent timer result
+};
+
+struct FrameStats {
+    double cpuMs = 0.0;
+    int drawCalls = 0;
+    std::uint64_t frameIndex = 0;
+};
+
+class Renderer {
+public:
+    /// `shaders` is where programs come from (embedded copy or a directory).
+    Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    Settings& settings() { return *m_settings; }
+    ParamSet& params() { return m_settings->params(); }
+    const ParamSet& params() const { return m_settings->params(); }
+    /// Resets every parameter to its default, then applies the preset's.
+    void applyPreset(const Preset& preset) { m_settings->applyPreset(preset); }
+
+    /// Renders one frame into output(); throws UsageError when the size exceeds the GPU's limits.
+    void render(const FrameInput& input);
+
+    const gl::Texture2D& output() const { return m_targets.output; }
+    glm::ivec2 size() const { return m_targets.size; }
+    /// The last frame's output as an image, top row first (a read-back: not for the frame loop).
+    Image readOutput() const;
+
+    const std::vector<PassStats>& passStats() const { return m_passStats; }
+    const FrameStats& frameStats() const { return m_frameStats; }
+    /// Every timer result per pass since the last call (the benchmark's samples).
+    std::vector<std::pair<std::string, std::vector<double>>> takeTimerSamples();
+    /// Copies output() to the window's framebuffer (the viewer).
+    void blitOutputToDefault(glm::ivec2 windowSize) const;
+    /// Waits for the GPU and all outstanding timer queries (the benchmark's end).
+    void finishTimers();
+
+    const std::vector<TargetDesc>& targets() const { return m_targetDescs; }
+    const TargetDesc* findTarget(const std::string& name) const;
+    /// Renders target `desc` (layer / cube face `layer`) as 8-bit colour into an image.
+    Image viewTarget(const TargetDesc& desc, int layer);
+    /// Renders it into `dst` (the buffers panel); dst's size is kept.
+    void viewTargetInto(const TargetDesc& desc, int layer, gl::Texture2D& dst);
+    /// Writes every target: PNG views, raw float files for float targets, index.json.
+    std::vector<std::filesystem::path> dumpTargets(const std::filesystem::path& dir);
+
+    gl::ShaderLibrary& shaders() { return m_shaders; }
+    gl::Context& context() { return m_context; }
+    const gl::Context& context() const { return m_context; }
+    /// Builds the park (or uploads the custom scene) now if the settings changed.
+    void prepare();
+    /// Replaces the park with `scene` (test scenes); scene.* settings stop applying.
+    void setCustomScene(std::unique_ptr<Scene> scene);
+    /// The scene being drawn; prepare() or render() builds it first.
+    const Scene& scene();
+    const GpuScene& gpuScene();
+    const LightsBlock& lights() const { return m_lightsData; }
+    const FrameBlock& frame() const { return m_frameData; }
+    const GpuMesh& skyDome() const { return m_skyDome; }
+    const gl::VertexArray& emptyVao() const { return m_emptyVao; }
+    /// Projection of the current camera settings at `size`.
+    glm::mat4 projection(glm::ivec2 size) const;
+
+    /// Every program variant of the base renderer (for the shader lint).
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    struct Pass {
+        PassDesc desc;
+        std::unique_ptr<gl::GpuTimer> timer;
+    };
+
+    void rebuildSceneIfNeeded();
+    void resizeTargets(glm::ivec2 size);
+    void updateUniforms(const FrameInput& input);
+    void mainPass(FrameContext& ctx);
+    void presentPass(FrameContext& ctx);
+    void addPass(PassDesc desc);
+
+    gl::Context& m_context;
+    gl::ShaderLibrary m_shaders;
+    std::unique_ptr<Settings> m_settings;
+
+    std::unique_ptr<Scene> m_scene;
+    std::unique_ptr<GpuScene> m_gpuScene;
+    bool m_customScene = false;
+    SceneSettings m_builtScene{-1, -1, -1, -1};
+    gl::Texture2DArray m_surfaces;
+    int m_surfaceSide = 0;
+    GpuMesh m_skyDome;
+    gl::VertexArray m_emptyVao;
+
+    SharedTargets m_targets;
+    std::vector<TargetDesc> m_targetDescs;
+    FrameBlock m_frameData;
+    LightsBlock m_lightsData;
+    gl::UniformBlock<FrameBlock> m_frameBlock;
+    gl::UniformBlock<LightsBlock> m_lightsBlock;
+
+    std::vector<Pass> m_passes;
+    std::vector<PassStats> m_passStats;
+    FrameStats m_frameStats;
+
+    gl::Framebuffer m_viewFbo;
+};
+
+} // namespace pfx

@@ -1,0 +1,14 @@
+#pragma once
+/// Texture units, one table for the whole program so no two samplers of a
+/// frame collide. Programs name their samplers' units in their ProgramDesc.
+
+namespace pfx {
+
+enum TextureUnit : int {
+    kUnitSurfaces = 0,   ///< the park's surface texture array (every scene shader)
+    kUnitSource = 1,     ///< the input image of a full-screen pass
+    kUnitViewArray = 2,  ///< target view: array layer
+    kUnitViewCube = 3,   ///< target view: cube face
+};
+
+} // namespace pfx

@@ -1,0 +1,175 @@
+#include "scene/Noise.h"
+
+#include <cmath>
+
+namespace pfx::noise {
+
+namespace {
+
+/// Improved-noise gradients: the 12 cube edges, padded to 16 with four repeats
+/// so that 4 hash bits pick one without a modulo.
+constexpr float kGrad[16][3] = {
+    {1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0}, {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+    {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}, {1, 1, 0}, {0, -1, 1}, {-1, 1, 0}, {0, -1, -1}};
+
+constexpr std::uint32_t kGolden = 0x9e3779b9u;
+
+/// floor() as an int, without the libm call (inputs are far inside the int range).
+int fastFloor(float x) {
+    const int i = static_cast<int>(x);
+    return static_cast<float>(i) > x ? i - 1 : i;
+}
+
+float fade(float t) {
+    return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
+}
+
+float lerp(float a, float b, float t) {
+    return a + (b - a) * t;
+}
+
+/// Lattice coordinate wrapped into [0, period) (no wrap for period <= 0).
+std::uint32_t wrap(int i, int period) {
+    if (period <= 0) {
+        return static_cast<std::uint32_t>(i);
+    }
+    if ((period & (period - 1)) == 0) {
+        return static_cast<std::uint32_t>(i) & static_cast<std::uint32_t>(period - 1);
+    }
+    int m = i % period;
+    if (m < 0) {
+        m += period;
+    }
+    return static_cast<std::uint32_t>(m);
+}
+
+/// Gradient of the lattice corner hashed to `h`, dotted with the offset (x, y, z).
+float gradDot(std::uint32_t h, float x, float y, float z) {
+    const float* g = kGrad[h >> 28];
+    return g[0] * x + g[1] * y + g[2] * z;
+}
+
+/// The seed turned into the first stage of the lattice hash (the "permutation").
+std::uint32_t seedKey(std::uint32_t seed) {
+    return hash(seed ^ 0x5bd1e995u) + kGolden;
+}
+
+/// Hashes of the four lattice corners of the cell (x0..x1, y0..y1) in layer z; the layer is
+/// folded into the key so that a layer costs six hashes.
+struct CornerHashes {
+    std::uint32_t h00, h10, h01, h11;
+};
+
+CornerHashes cornerHashes(std::uint32_t key, std::uint32_t x0, std::uint32_t x1, std::uint32_t y0,
+                          std::uint32_t y1, std::uint32_t z) {
+    const std::uint32_t layerKey = key + z * 0x632be5abu;
+    const std::uint32_t hx0 = hash(layerKey + x0);
+    const std::uint32_t hx1 = hash(layerKey + x1);
+    return {hash(hx0 + y0), hash(hx1 + y0), hash(hx0 + y1), hash(hx1 + y1)};
+}
+
+} // namespace
+
+std::uint32_t hash(std::uint32_t x) {
+    // lowbias32 (Chris Wellons' hash-prospector): full avalanche, bijective.
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+float hashToUnit(std::uint32_t h) {
+    return static_cast<float>(h >> 8) * (1.0f / 16777216.0f);
+}
+
+float perlin(float x, float y, float z, int period, std::uint32_t seed) {
+    const int ix = fastFloor(x);
+    const int iy = fastFloor(y);
+    const int iz = fastFloor(z);
+    const float fx = x - static_cast<float>(ix);
+    const float fy = y - static_cast<float>(iy);
+    const float fz = z - static_cast<float>(iz);
+    const std::uint32_t x0 = wrap(ix, period);
+    const std::uint32_t x1 = wrap(ix + 1, period);
+    const std::uint32_t y0 = wrap(iy, period);
+    const std::uint32_t y1 = wrap(iy + 1, period);
+    const std::uint32_t z0 = static_cast<std::uint32_t>(iz);
+    const std::uint32_t key = seedKey(seed);
+    const float u = fade(fx);
+    const float v = fade(fy);
+
+    const CornerHashes a = cornerHashes(key, x0, x1, y0, y1, z0);
+    const float layer0 =
+        lerp(lerp(gradDot(a.h00, fx, fy, fz), gradDot(a.h10, fx - 1, fy, fz), u),
+             lerp(gradDot(a.h01, fx, fy - 1, fz), gradDot(a.h11, fx - 1, fy - 1, fz), u), v);
+    float value = layer0;
+    if (fz != 0.0f) {
+        // The z = integer slice needs only one layer of corners (the common 2D case).
+        const CornerHashes b = cornerHashes(key, x0, x1, y0, y1, z0 + 1u);
+        const float gz = fz - 1.0f;
+        const float layer1 =
+            lerp(lerp(gradDot(b.h00, fx, fy, gz), gradDot(b.h10, fx - 1, fy, gz), u),
+                 lerp(gradDot(b.h01, fx, fy - 1, gz), gradDot(b.h11, fx - 1, fy - 1, gz), u), v);
+        value = lerp(layer0, layer1, fade(fz));
+    }
+    // The sum is within [-1, 1] up to rounding (its extremes, near a cell centre with all four
+    // gradients pointing in, are about 0.9 in practice); the clamp makes the bound exact.
+    return value < -1.0f ? -1.0f : (value > 1.0f ? 1.0f : value);
+}
+
+float fbm(float x, float y, int octaves, int period, std::uint32_t seed, float gain) {
+    float sum = 0.0f;
+    float norm = 0.0f;
+    float amplitude = 1.0f;
+    float frequency = 1.0f;
+    int octavePeriod = period;
+    for (int i = 0; i < octaves; ++i) {
+        const std::uint32_t octaveSeed = hash(seed + static_cast<std::uint32_t>(i) * kGolden);
+        // A per-octave shift keeps the lattice points (where every octave is 0) apart; any shift
+        // keeps the period.
+        const float ox = static_cast<float>(octaveSeed & 0xffffu) * (64.0f / 65536.0f);
+        const float oy = static_cast<float>(octaveSeed >> 16) * (64.0f / 65536.0f);
+        sum += amplitude *
+               perlin(x * frequency + ox, y * frequency + oy, 0.0f, octavePeriod, octaveSeed);
+        norm += amplitude;
+        amplitude *= gain;
+        frequency *= 2.0f;
+        octavePeriod = period > 0 ? octavePeriod * 2 : period;
+    }
+    return norm > 0.0f ? sum / norm : 0.0f;
+}
+
+Cell worley(float x, float y, int period, std::uint32_t seed) {
+    const int cx = fastFloor(x);
+    const int cy = fastFloor(y);
+    const float fx = x - static_cast<float>(cx);
+    const float fy = y - static_cast<float>(cy);
+    const std::uint32_t key = seedKey(seed ^ 0x85ebca6bu);
+    float d1 = 1e30f;
+    float d2 = 1e30f;
+    std::uint32_t nearest = 0;
+    const std::uint32_t hx[3] = {hash(key + wrap(cx - 1, period)), hash(key + wrap(cx, period)),
+                                 hash(key + wrap(cx + 1, period))};
+    for (int dy = -1; dy <= 1; ++dy) {
+        const std::uint32_t wy = wrap(cy + dy, period);
+        for (int dx = -1; dx <= 1; ++dx) {
+            const std::uint32_t h = hash(hx[dx + 1] + wy);
+            // One feature point per cell, its position taken from the two halves of the hash.
+            const float px =
+                static_cast<float>(dx) + static_cast<float>(h & 0xffffu) * (1.0f / 65536.0f) - fx;
+            const float py =
+                static_cast<float>(dy) + static_cast<float>(h >> 16) * (1.0f / 65536.0f) - fy;
+            const float d = px * px + py * py;
+            // Branch-free update of the two smallest distances (the branches mispredict).
+            nearest = d < d1 ? h : nearest;
+            const float larger = d1 > d ? d1 : d;
+            d2 = d2 < larger ? d2 : larger;
+            d1 = d1 < d ? d1 : d;
+        }
+    }
+    return {std::sqrt(d1), std::sqrt(d2), hash(nearest ^ 0xa511e9b3u)};
+}
+
+} // namespace pfx::noise

@@ -1,0 +1,32 @@
+#pragma once
+/// Procedural surface textures of the park: colour images (sRGB, RGBA8,
+/// alpha 255), square, seamlessly tileable, the same for the same seed.
+
+#include "core/Image.h"
+
+#include <cstdint>
+#include <string_view>
+
+namespace pfx {
+
+enum class Surface {
+    Grass,
+    Bark,
+    Foliage,
+    Wood,
+    Stone,
+    Gravel,
+    Plaster,
+    Metal,
+    Water,
+    Count
+};
+
+inline constexpr int kSurfaceCount = static_cast<int>(Surface::Count);
+
+std::string_view surfaceName(Surface s);
+
+/// A `size` x `size` tileable colour texture (size a power of two, 16..2048).
+Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed);
+
+} // namespace pfx

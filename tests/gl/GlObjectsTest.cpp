@@ -1,0 +1,188 @@
+// The RAII wrappers of src/gl: ownership and moves, texture round trips,
+// framebuffer completeness errors, program build errors with file:line,
+// and hot reload keeping the last good program.
+
+#include "GlTestSupport.h"
+
+#include "gl/Framebuffer.h"
+#include "gl/GpuTimer.h"
+#include "gl/ShaderError.h"
+#include "gl/ShaderLibrary.h"
+
+#include <cstring>
+
+namespace pfx::test {
+namespace {
+
+using GlObjectsTest = GlTest;
+
+TEST_F(GlObjectsTest, MovesTransferOwnershipAndDestructionDeletes) {
+    const long textures = gl::liveObjects()[gl::ObjectType::Texture];
+    {
+        gl::Texture2D a({4, 4}, GL_RGBA8);
+        EXPECT_NE(a.id(), 0u);
+        EXPECT_EQ(gl::liveObjects()[gl::ObjectType::Texture], textures + 1);
+        const GLuint id = a.id();
+        gl::Texture2D b = std::move(a);
+        EXPECT_EQ(a.id(), 0u);
+        EXPECT_EQ(b.id(), id);
+        EXPECT_EQ(gl::liveObjects()[gl::ObjectType::Texture], textures + 1);
+        b = gl::Texture2D({8, 8}, GL_R32F); // the old one is deleted by the assignment
+        EXPECT_EQ(gl::liveObjects()[gl::ObjectType::Texture], textures + 1);
+        EXPECT_EQ(glIsTexture(id), GL_FALSE);
+    }
+    EXPECT_EQ(gl::liveObjects()[gl::ObjectType::Texture], textures);
+}
+
+TEST_F(GlObjectsTest, TextureUploadReadsBackExactly) {
+    std::vector<std::uint8_t> pixels(16 * 8 * 4);
+    for (std::size_t i = 0; i < pixels.size(); ++i) {
+        pixels[i] = static_cast<std::uint8_t>(i * 37 + 11);
+    }
+    gl::Texture2D t({16, 8}, GL_RGBA8, 1, pixels.data());
+    const auto back = t.read();
+    ASSERT_EQ(back.size(), pixels.size());
+    EXPECT_EQ(std::memcmp(back.data(), pixels.data(), pixels.size()), 0);
+
+    std::vector<float> floats(4 * 4 * 2);
+    for (std::size_t i = 0; i < floats.size(); ++i) {
+        floats[i] = static_cast<float>(i) * 0.125f - 1.5f;
+    }
+    gl::Texture2D f({4, 4}, GL_RG32F, 1, floats.data());
+    const auto fb = f.read();
+    EXPECT_EQ(std::memcmp(fb.data(), floats.data(), floats.size() * 4), 0);
+}
+
+TEST_F(GlObjectsTest, MipChainAndArrayLayers) {
+    gl::Texture2DArray a({32, 16}, 3, GL_RGBA8, gl::kFullMipChain);
+    EXPECT_EQ(a.levels(), 6);
+    EXPECT_EQ(a.levelSize(5), glm::ivec2(1, 1));
+    EXPECT_EQ(a.layers(), 3);
+    gl::TextureCube c(8, GL_RGBA16F);
+    EXPECT_EQ(c.target(), static_cast<GLenum>(GL_TEXTURE_CUBE_MAP));
+    EXPECT_EQ(c.read().size(), std::size_t(8 * 8 * 4 * 4 * 6));
+}
+
+TEST_F(GlObjectsTest, IncompleteFramebufferNamesItselfAndTheReason) {
+    gl::Framebuffer fb = gl::Framebuffer::create("empty test target");
+    try {
+        fb.check();
+        FAIL() << "a framebuffer without attachments passed the completeness check";
+    } catch (const RuntimeError& e) {
+        EXPECT_NE(std::string(e.what()).find("empty test target"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("MISSING_ATTACHMENT"), std::string::npos) << e.what();
+    }
+    gl::Framebuffer::bindDefault();
+}
+
+TEST_F(GlObjectsTest, CompleteFramebufferPassesAndRenders) {
+    gl::Texture2D color({8, 8}, GL_RGBA8);
+    gl::Renderbuffer depth({8, 8}, GL_DEPTH_COMPONENT24);
+    gl::Framebuffer fb = gl::Framebuffer::create("test target");
+    fb.attachColor(0, color);
+    fb.attachDepth(depth);
+    fb.setDrawBuffers(1);
+    EXPECT_NO_THROW(fb.check());
+    fb.bindWithViewport({8, 8});
+    glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    gl::Framebuffer::bindDefault();
+    const auto px = color.read();
+    EXPECT_EQ(static_cast<int>(px[0]), 255);
+    EXPECT_NEAR(static_cast<int>(px[1]), 128, 1);
+    EXPECT_EQ(static_cast<int>(px[2]), 0);
+}
+
+const char* kVert = "layout(location = 0) in vec3 aPosition;\n"
+                    "void main() { gl_Position = vec4(aPosition, 1.0); }\n";
+
+gl::ProgramDesc testDesc() {
+    return {"test", "t.vert", "t.frag", {}, {}, {"uColor"}};
+}
+
+TEST_F(GlObjectsTest, CompileErrorsNameTheFileAndLine) {
+    gl::MemoryShaderFiles files({{"t.vert", kVert},
+                                 {"inc.glsl", "vec3 helper() { return vec3(1.0); }\n"
+                                              "vec3 broken() { return undefinedThing; }\n"},
+                                 {"t.frag", "out vec4 c;\n#include \"inc.glsl\"\n"
+                                            "void main() { c = vec4(helper(), 1.0); }\n"}},
+                                "test");
+    try {
+        gl::Program::build(testDesc(), files);
+        FAIL() << "a broken shader compiled";
+    } catch (const gl::ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("inc.glsl:2"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(GlObjectsTest, SamplerWithoutAUnitIsRejected) {
+    gl::MemoryShaderFiles files({{"t.vert", kVert},
+                                 {"t.frag", "uniform sampler2D uTex; out vec4 c;\n"
+                                            "void main() { c = texture(uTex, vec2(0.5)); }\n"}},
+                                "test");
+    EXPECT_THROW(gl::Program::build(testDesc(), files), gl::ShaderError);
+    gl::ProgramDesc d = testDesc();
+    d.samplers = {{"uTex", 3}};
+    EXPECT_NO_THROW(gl::Program::build(d, files));
+}
+
+/// Shader files a test can edit between reloads.
+class EditableFiles : public gl::ShaderFiles {
+public:
+    std::map<std::string, std::string> files;
+    std::optional<std::string> read(const std::string& path) const override {
+        const auto it = files.find(path);
+        return it == files.end() ? std::nullopt : std::optional<std::string>(it->second);
+    }
+    std::string describe() const override { return "editable test files"; }
+};
+
+TEST_F(GlObjectsTest, HotReloadKeepsTheLastGoodProgram) {
+    auto files = std::make_shared<EditableFiles>();
+    files->files = {{"t.vert", kVert},
+                    {"t.frag", "out vec4 c; uniform vec4 uColor; void main() { c = uColor; }\n"}};
+    gl::ShaderLibrary lib(files);
+    const gl::Program& p = lib.get(testDesc());
+    const GLuint goodId = p.id();
+    ASSERT_NE(goodId, 0u);
+
+    for (const char* bad : {"this is not GLSL", "", "#include \"missing.glsl\"\n"}) {
+        files->files["t.frag"] = bad;
+        const auto result = lib.reload();
+        ASSERT_EQ(result.errors.size(), 1u) << "'" << bad << "' compiled";
+        EXPECT_EQ(p.id(), goodId) << "the failed reload replaced the program";
+        EXPECT_EQ(glIsProgram(goodId), GL_TRUE);
+    }
+    files->files.erase("t.frag");
+    EXPECT_EQ(lib.reload().errors.size(), 1u); // deleted file
+    EXPECT_EQ(p.id(), goodId);
+
+    files->files["t.frag"] = "out vec4 c; uniform vec4 uColor; void main() { c = uColor * 0.5; }\n";
+    const auto fixed = lib.reload();
+    EXPECT_TRUE(fixed.errors.empty());
+    EXPECT_EQ(fixed.rebuilt, 1);
+    EXPECT_NE(p.id(), goodId) << "the fixed file was not rebuilt";
+    EXPECT_NE(p.location(0), -1);
+}
+
+TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
+    gl::GpuTimer timer;
+    gl::Texture2D t({64, 64}, GL_RGBA8);
+    gl::Framebuffer fb = gl::Framebuffer::create("timer target");
+    fb.attachColor(0, t);
+    fb.setDrawBuffers(1);
+    fb.bindWithViewport({64, 64});
+    for (int i = 0; i < 3; ++i) {
+        timer.begin();
+        glClear(GL_COLOR_BUFFER_BIT);
+        timer.end();
+        timer.poll();
+    }
+    timer.finish();
+    const auto samples = timer.takeSamples();
+    EXPECT_EQ(samples.size(), 3u);
+    gl::Framebuffer::bindDefault();
+}
+
+} // namespace
+} // namespace pfx::test

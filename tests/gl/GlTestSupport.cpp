@@ -1,0 +1,112 @@
+#include "GlTestSupport.h"
+
+#include "render/Embedded.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace pfx::test {
+
+gl::HeadlessContext& context() {
+    static std::unique_ptr<gl::HeadlessContext> ctx = gl::HeadlessContext::create({true});
+    return *ctx;
+}
+
+std::unique_ptr<Renderer> makeRenderer() {
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    auto r = std::make_unique<Renderer>(context(), files);
+    r->params().set("scene.texture_size", "128");
+    return r;
+}
+
+Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames, float dt) {
+    FrameInput in;
+    in.size = size;
+    in.camera = camera;
+    in.dt = dt;
+    for (int i = 0; i < frames; ++i) {
+        in.time = static_cast<double>(i) * dt;
+        r.render(in);
+    }
+    return r.readOutput();
+}
+
+std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
+                                       const glm::mat4& model) {
+    auto s = std::make_unique<Scene>();
+    const int m = s->addMesh("test-mesh", std::move(mesh));
+    const int mat = s->addMaterial(material);
+    s->add(m, mat, model);
+    return s;
+}
+
+CameraPose lookAt(glm::vec3 eye, glm::vec3 target) {
+    Camera c;
+    c.lookAt(eye, target);
+    return c.pose();
+}
+
+float luma(const Image& img, int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+}
+
+double differingFraction(const Image& a, const Image& b, int threshold) {
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels) {
+        return 1.0;
+    }
+    std::size_t differing = 0;
+    const std::size_t pixels = std::size_t(a.width) * a.height;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        for (int c = 0; c < a.channels; ++c) {
+            const int d = std::abs(int(a.pixels[i * a.channels + c]) - int(b.pixels[i * b.channels + c]));
+            if (d > threshold) {
+                ++differing;
+                break;
+            }
+        }
+    }
+    return static_cast<double>(differing) / static_cast<double>(pixels);
+}
+
+double lumaStdDev(const Image& img) {
+    double sum = 0.0;
+    double sq = 0.0;
+    const double n = static_cast<double>(img.width) * img.height;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const double l = luma(img, x, y);
+            sum += l;
+            sq += l * l;
+        }
+    }
+    const double mean = sum / n;
+    return std::sqrt(std::max(sq / n - mean * mean, 0.0));
+}
+
+std::string saveForInspection(const Image& img, const std::string& name) {
+    const auto dir = std::filesystem::path("test-output");
+    const auto path = dir / (name + ".png");
+    savePng(path, img);
+    return path.string();
+}
+
+void GlTest::SetUp() {
+    context().debug().checkErrors();
+    context().debug().clear();
+}
+
+void GlTest::TearDown() {
+    context().debug().checkErrors();
+    EXPECT_EQ(context().debug().errorCount(), 0) << [] {
+        std::string all;
+        for (const std::string& m : context().debug().messages()) {
+            all += m + "\n";
+        }
+        return all;
+    }();
+}
+
+} // namespace pfx::test

@@ -1,0 +1,52 @@
+#pragma once
+/// Shared pieces of the GL tests: one headless context per test process, a
+/// renderer with the built-in shaders, small test scenes, image helpers, and
+/// a fixture that fails any test during which GL reported an error.
+
+#include "core/Image.h"
+#include "gl/Context.h"
+#include "render/Renderer.h"
+#include "scene/Scene.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+namespace pfx::test {
+
+/// The process's headless context (created on first use, debug output on).
+gl::HeadlessContext& context();
+
+/// A renderer on the test context with small surface textures (fast to build).
+std::unique_ptr<Renderer> makeRenderer();
+
+/// Renders `frames` frames of the current settings and returns the output.
+Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames = 1,
+                  float dt = 1.0f / 60.0f);
+
+/// A scene with one mesh drawn once with one material.
+std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
+                                       const glm::mat4& model = glm::mat4(1.0f));
+
+/// Camera pose at `eye` looking at `target`.
+CameraPose lookAt(glm::vec3 eye, glm::vec3 target);
+
+/// Rec. 709 luma of a pixel, 0..255.
+float luma(const Image& img, int x, int y);
+/// Fraction of pixels that differ by more than `threshold` in any channel.
+double differingFraction(const Image& a, const Image& b, int threshold = 0);
+/// Standard deviation of luma over the image.
+double lumaStdDev(const Image& img);
+
+/// Writes `img` under the test output directory (for looking at failures); returns the path.
+std::string saveForInspection(const Image& img, const std::string& name);
+
+/// Fails the test if GL reported errors while it ran.
+class GlTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+};
+
+} // namespace pfx::test

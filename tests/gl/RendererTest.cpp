@@ -1,0 +1,188 @@
+// The renderer as a whole: reproducible images, no leaked GL objects on
+// resize and re-creation, uniform blocks laid out as the C++ mirrors say,
+// named targets dumped, minimised windows, GL errors counted.
+
+#include "GlTestSupport.h"
+
+#include "core/Error.h"
+#include "render/Presets.h"
+#include "render/Uniforms.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+
+namespace pfx::test {
+namespace {
+
+constexpr glm::ivec2 kSmall{128, 96};
+
+Image renderPark(int seed) {
+    auto r = makeRenderer();
+    r->applyPreset(findPreset("park"));
+    r->params().set("scene.texture_size", "128");
+    r->params().set("scene.seed", std::to_string(seed));
+    return renderImage(*r, kSmall, *findPreset("park").camera);
+}
+
+using RendererTest = GlTest;
+
+TEST_F(RendererTest, SameSeedGivesTheSameImage) {
+    const Image a = renderPark(1);
+    const Image b = renderPark(1);
+    EXPECT_EQ(differingFraction(a, b), 0.0);
+}
+
+TEST_F(RendererTest, OtherSeedGivesAnotherPark) {
+    const Image a = renderPark(1);
+    const Image b = renderPark(2);
+    EXPECT_GT(differingFraction(a, b, 8), 0.01) << saveForInspection(b, "park-seed2");
+}
+
+TEST_F(RendererTest, ResizeAndRecreateLeaveNoGlObjectsBehind) {
+    const gl::LiveCounts before = gl::liveObjects();
+    {
+        auto r = makeRenderer();
+        const CameraPose pose = *findPreset("park").camera;
+        renderImage(*r, kSmall, pose);
+        const gl::LiveCounts afterFirst = gl::liveObjects();
+        EXPECT_GT(afterFirst.total(), before.total());
+        renderImage(*r, {200, 100}, pose);
+        renderImage(*r, {64, 64}, pose);
+        renderImage(*r, kSmall, pose);
+        EXPECT_EQ(gl::liveObjects(), afterFirst) << "resizing changed the number of live objects";
+        r->params().set("scene.seed", "5"); // rebuilds the park's GPU scene
+        renderImage(*r, kSmall, pose);
+        EXPECT_EQ(gl::liveObjects(), afterFirst) << "rebuilding the park leaked";
+    }
+    const gl::LiveCounts after = gl::liveObjects();
+    for (std::size_t i = 0; i < gl::kObjectTypeCount; ++i) {
+        EXPECT_EQ(after.counts[i], before.counts[i])
+            << gl::objectTypeName(static_cast<gl::ObjectType>(i)) << " objects leaked";
+    }
+}
+
+TEST_F(RendererTest, MinimisedFrameDrawsNothingAndDoesNotThrow) {
+    auto r = makeRenderer();
+    FrameInput in;
+    in.size = {0, 0};
+    EXPECT_NO_THROW(r->render(in));
+    EXPECT_EQ(r->size(), glm::ivec2(0));
+    in.size = {0, 50};
+    EXPECT_NO_THROW(r->render(in));
+}
+
+TEST_F(RendererTest, FrameSizeBeyondTheGpuLimitIsAUsageError) {
+    auto r = makeRenderer();
+    FrameInput in;
+    in.size = {context().info().maxTargetSize() + 1, 16};
+    EXPECT_THROW(r->render(in), UsageError);
+}
+
+/// Offsets the driver reports for the members of a block, by member name.
+GLint offsetOf(GLuint program, const char* member) {
+    GLuint index = GL_INVALID_INDEX;
+    glGetUniformIndices(program, 1, &member, &index);
+    if (index == GL_INVALID_INDEX) {
+        return -1;
+    }
+    GLint offset = -1;
+    glGetActiveUniformsiv(program, 1, &index, GL_UNIFORM_OFFSET, &offset);
+    return offset;
+}
+
+TEST_F(RendererTest, UniformBlocksMatchTheirCppMirrors) {
+    auto r = makeRenderer();
+    const gl::Program& p = r->shaders().get(Renderer::programVariants()[0]); // phong
+    const GLuint id = p.id();
+    EXPECT_EQ(offsetOf(id, "uView"), static_cast<GLint>(offsetof(FrameBlock, view)));
+    EXPECT_EQ(offsetOf(id, "uProj"), static_cast<GLint>(offsetof(FrameBlock, proj)));
+    EXPECT_EQ(offsetOf(id, "uInvProj"), static_cast<GLint>(offsetof(FrameBlock, invProj)));
+    EXPECT_EQ(offsetOf(id, "uCameraPos"), static_cast<GLint>(offsetof(FrameBlock, cameraPos)));
+    EXPECT_EQ(offsetOf(id, "uProjection"), static_cast<GLint>(offsetof(FrameBlock, projection)));
+    EXPECT_EQ(offsetOf(id, "uAmbient"), static_cast<GLint>(offsetof(LightsBlock, ambient)));
+    EXPECT_EQ(offsetOf(id, "uSpotRange"), static_cast<GLint>(offsetof(LightsBlock, spotRange)));
+    EXPECT_EQ(offsetOf(id, "uPointPosition[0]"),
+              static_cast<GLint>(offsetof(LightsBlock, pointPosition)));
+    EXPECT_EQ(offsetOf(id, "uPointColor[0]"), static_cast<GLint>(offsetof(LightsBlock, pointColor)));
+    EXPECT_EQ(offsetOf(id, "uLightCounts"), static_cast<GLint>(offsetof(LightsBlock, counts)));
+    EXPECT_EQ(offsetOf(id, "uMatAmbient"), static_cast<GLint>(offsetof(MaterialBlock, ambient)));
+    EXPECT_EQ(offsetOf(id, "uMatTexture"), static_cast<GLint>(offsetof(MaterialBlock, texture)));
+
+    // And the block sizes.
+    const auto blockSize = [&](const char* name) {
+        const GLuint b = glGetUniformBlockIndex(id, name);
+        GLint size = 0;
+        glGetActiveUniformBlockiv(id, b, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+        return size;
+    };
+    EXPECT_EQ(blockSize("Frame"), static_cast<GLint>(sizeof(FrameBlock)));
+    EXPECT_EQ(blockSize("Material"), static_cast<GLint>(sizeof(MaterialBlock)));
+    // The sky's Lights block is the whole struct (phong may drop unused trailing members).
+    const gl::Program& sky = r->shaders().get(Renderer::programVariants()[1]);
+    const GLuint lb = glGetUniformBlockIndex(sky.id(), "Lights");
+    GLint lightsSize = 0;
+    glGetActiveUniformBlockiv(sky.id(), lb, GL_UNIFORM_BLOCK_DATA_SIZE, &lightsSize);
+    EXPECT_EQ(lightsSize, static_cast<GLint>(sizeof(LightsBlock)));
+}
+
+TEST_F(RendererTest, DumpTargetsWritesEveryTargetWithRawFloats) {
+    auto r = makeRenderer();
+    renderImage(*r, kSmall, *findPreset("park").camera);
+    const auto dir = std::filesystem::path("test-output") / "dump";
+    std::filesystem::remove_all(dir);
+    const auto files = r->dumpTargets(dir);
+    for (const TargetDesc& t : r->targets()) {
+        EXPECT_TRUE(std::filesystem::exists(dir / (t.name + ".png"))) << t.name;
+    }
+    // The HDR colour is float: its raw copy is a PFM of the frame's size.
+    std::ifstream pfm(dir / "scene.color.pfm", std::ios::binary);
+    ASSERT_TRUE(pfm.good());
+    std::string magic;
+    int w = 0;
+    int h = 0;
+    pfm >> magic >> w >> h;
+    EXPECT_EQ(magic, "PF");
+    EXPECT_EQ(w, kSmall.x);
+    EXPECT_EQ(h, kSmall.y);
+    EXPECT_TRUE(std::filesystem::exists(dir / "index.json"));
+    const Image depth = loadImage(dir / "scene.depth.png", 4, "depth view");
+    EXPECT_GT(lumaStdDev(depth), 5.0) << "the depth view is flat";
+}
+
+TEST_F(RendererTest, GlErrorsAreCounted) {
+    ASSERT_TRUE(context().debug().installed()) << "llvmpipe has KHR_debug";
+    glBindTexture(GL_TEXTURE_2D, 0xdeadbeef); // not a texture name: GL_INVALID_OPERATION
+    context().debug().checkErrors();
+    EXPECT_GE(context().debug().errorCount(), 1);
+    context().debug().clear();
+}
+
+TEST_F(RendererTest, TimersReportEveryPass) {
+    auto r = makeRenderer();
+    renderImage(*r, kSmall, *findPreset("park").camera, 3);
+    r->finishTimers();
+    for (auto& [name, samples] : r->takeTimerSamples()) {
+        ASSERT_FALSE(samples.empty()) << name;
+        for (double ms : samples) {
+            EXPECT_GE(ms, 0.0) << name;
+        }
+    }
+}
+
+TEST_F(RendererTest, ParkLooksLikeALitPark) {
+    auto r = makeRenderer();
+    r->applyPreset(findPreset("park"));
+    r->params().set("scene.texture_size", "128");
+    const Image img = renderImage(*r, {256, 192}, *findPreset("park").camera);
+    // Sky at the top (blue dominant), lawn at the bottom (green dominant), detail in between.
+    const std::uint8_t* sky = img.at(128, 4);
+    const std::uint8_t* lawn = img.at(128, 186);
+    EXPECT_GT(sky[2], sky[0]);
+    EXPECT_GT(lawn[1], lawn[0]);
+    EXPECT_GT(lawn[1], lawn[2]);
+    EXPECT_GT(lumaStdDev(img), 20.0) << saveForInspection(img, "park");
+}
+
+} // namespace
+} // namespace pfx::test
