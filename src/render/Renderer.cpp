@@ -257,6 +257,7 @@ void Renderer::updateUniforms(const FrameInput& input) {
         l.skyGround = {0.07f, 0.06f, 0.06f, 0};
         l.skySun = {1.0f, 0.45f, 0.15f, 0};
     }
+    l.emission = {ls.lamps ? 1.0f : 0.15f, 0.0f, 0.0f, 0.0f};
     m_lightsBlock.upload(l);
 }
 

@@ -41,8 +41,9 @@ struct LightsBlock {
     glm::vec4 skyHorizon{0.0f}; ///< rgb at the horizon
     glm::vec4 skyGround{0.0f};  ///< rgb below the horizon
     glm::vec4 skySun{0.0f};     ///< rgb of the sun's disc and glow in the sky
+    glm::vec4 emission{1.0f};   ///< x = scale of emissive materials (the lamp globes glow when lit)
 };
-static_assert(sizeof(LightsBlock) == 7 * 16 + 2 * kMaxPointLights * 16 + 16 + 4 * 16);
+static_assert(sizeof(LightsBlock) == 7 * 16 + 2 * kMaxPointLights * 16 + 16 + 5 * 16);
 
 /// shaders/common/material.glsl, block "Material" (binding 3).
 struct MaterialBlock {

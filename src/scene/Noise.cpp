@@ -49,35 +49,39 @@ float gradDot(std::uint32_t h, float x, float y, float z) {
     return g[0] * x + g[1] * y + g[2] * z;
 }
 
-/// The seed turned into the first stage of the lattice hash (the "permutation").
-std::uint32_t seedKey(std::uint32_t seed) {
-    return hash(seed ^ 0x5bd1e995u) + kGolden;
-}
-
-/// Hashes of the four lattice corners of the cell (x0..x1, y0..y1) in layer z; the layer is
-/// folded into the key so that a layer costs six hashes.
-struct CornerHashes {
-    std::uint32_t h00, h10, h01, h11;
-};
-
-CornerHashes cornerHashes(std::uint32_t key, std::uint32_t x0, std::uint32_t x1, std::uint32_t y0,
-                          std::uint32_t y1, std::uint32_t z) {
-    const std::uint32_t layerKey = key + z * 0x632be5abu;
-    const std::uint32_t hx0 = hash(layerKey + x0);
-    const std::uint32_t hx1 = hash(layerKey + x1);
-    return {hash(hx0 + y0), hash(hx1 + y0), hash(hx0 + y1), hash(hx1 + y1)};
-}
-
-} // namespace
-
-std::uint32_t hash(std::uint32_t x) {
-    // lowbias32 (Chris Wellons' hash-prospector): full avalanche, bijective.
+/// lowbias32 (Chris Wellons' hash-prospector): a bijective 32-bit hash with full avalanche.
+/// Kept here so that the noise functions inline it.
+constexpr std::uint32_t lowbias32(std::uint32_t x) {
     x ^= x >> 16;
     x *= 0x7feb352du;
     x ^= x >> 15;
     x *= 0x846ca68bu;
     x ^= x >> 16;
     return x;
+}
+
+/// The seed turned into the key of the lattice hash: each lattice point's hash is
+/// lowbias32(key + x + (y << 16) + z * kLayer), which plays the part of Perlin's permutation
+/// table (a different pseudo-random permutation for every seed).
+std::uint32_t seedKey(std::uint32_t seed) {
+    return lowbias32(seed ^ 0x5bd1e995u) + kGolden;
+}
+
+constexpr std::uint32_t kLayer = 0x632be5abu;
+
+/// Lattice coordinates wrapped into [0, period) for the cell i..i+1.
+struct Wrapped {
+    std::uint32_t i0, i1;
+};
+
+Wrapped wrapPair(int i, int period) {
+    return {wrap(i, period), wrap(i + 1, period)};
+}
+
+} // namespace
+
+std::uint32_t hash(std::uint32_t x) {
+    return lowbias32(x);
 }
 
 float hashToUnit(std::uint32_t h) {
@@ -91,27 +95,32 @@ float perlin(float x, float y, float z, int period, std::uint32_t seed) {
     const float fx = x - static_cast<float>(ix);
     const float fy = y - static_cast<float>(iy);
     const float fz = z - static_cast<float>(iz);
-    const std::uint32_t x0 = wrap(ix, period);
-    const std::uint32_t x1 = wrap(ix + 1, period);
-    const std::uint32_t y0 = wrap(iy, period);
-    const std::uint32_t y1 = wrap(iy + 1, period);
-    const std::uint32_t z0 = static_cast<std::uint32_t>(iz);
-    const std::uint32_t key = seedKey(seed);
+    const Wrapped wx = wrapPair(ix, period);
+    const Wrapped wy = wrapPair(iy, period);
+    const std::uint32_t key = seedKey(seed) + static_cast<std::uint32_t>(iz) * kLayer;
+    const std::uint32_t r0 = key + (wy.i0 << 16);
+    const std::uint32_t r1 = key + (wy.i1 << 16);
     const float u = fade(fx);
     const float v = fade(fy);
 
-    const CornerHashes a = cornerHashes(key, x0, x1, y0, y1, z0);
     const float layer0 =
-        lerp(lerp(gradDot(a.h00, fx, fy, fz), gradDot(a.h10, fx - 1, fy, fz), u),
-             lerp(gradDot(a.h01, fx, fy - 1, fz), gradDot(a.h11, fx - 1, fy - 1, fz), u), v);
+        lerp(lerp(gradDot(lowbias32(r0 + wx.i0), fx, fy, fz),
+                  gradDot(lowbias32(r0 + wx.i1), fx - 1, fy, fz), u),
+             lerp(gradDot(lowbias32(r1 + wx.i0), fx, fy - 1, fz),
+                  gradDot(lowbias32(r1 + wx.i1), fx - 1, fy - 1, fz), u),
+             v);
     float value = layer0;
     if (fz != 0.0f) {
         // The z = integer slice needs only one layer of corners (the common 2D case).
-        const CornerHashes b = cornerHashes(key, x0, x1, y0, y1, z0 + 1u);
         const float gz = fz - 1.0f;
+        const std::uint32_t s0 = r0 + kLayer;
+        const std::uint32_t s1 = r1 + kLayer;
         const float layer1 =
-            lerp(lerp(gradDot(b.h00, fx, fy, gz), gradDot(b.h10, fx - 1, fy, gz), u),
-                 lerp(gradDot(b.h01, fx, fy - 1, gz), gradDot(b.h11, fx - 1, fy - 1, gz), u), v);
+            lerp(lerp(gradDot(lowbias32(s0 + wx.i0), fx, fy, gz),
+                      gradDot(lowbias32(s0 + wx.i1), fx - 1, fy, gz), u),
+                 lerp(gradDot(lowbias32(s1 + wx.i0), fx, fy - 1, gz),
+                      gradDot(lowbias32(s1 + wx.i1), fx - 1, fy - 1, gz), u),
+                 v);
         value = lerp(layer0, layer1, fade(fz));
     }
     // The sum is within [-1, 1] up to rounding (its extremes, near a cell centre with all four
@@ -126,7 +135,7 @@ float fbm(float x, float y, int octaves, int period, std::uint32_t seed, float g
     float frequency = 1.0f;
     int octavePeriod = period;
     for (int i = 0; i < octaves; ++i) {
-        const std::uint32_t octaveSeed = hash(seed + static_cast<std::uint32_t>(i) * kGolden);
+        const std::uint32_t octaveSeed = lowbias32(seed + static_cast<std::uint32_t>(i) * kGolden);
         // A per-octave shift keeps the lattice points (where every octave is 0) apart; any shift
         // keeps the period.
         const float ox = static_cast<float>(octaveSeed & 0xffffu) * (64.0f / 65536.0f);
@@ -150,12 +159,11 @@ Cell worley(float x, float y, int period, std::uint32_t seed) {
     float d1 = 1e30f;
     float d2 = 1e30f;
     std::uint32_t nearest = 0;
-    const std::uint32_t hx[3] = {hash(key + wrap(cx - 1, period)), hash(key + wrap(cx, period)),
-                                 hash(key + wrap(cx + 1, period))};
+    const std::uint32_t wx[3] = {wrap(cx - 1, period), wrap(cx, period), wrap(cx + 1, period)};
     for (int dy = -1; dy <= 1; ++dy) {
-        const std::uint32_t wy = wrap(cy + dy, period);
+        const std::uint32_t row = key + (wrap(cy + dy, period) << 16);
         for (int dx = -1; dx <= 1; ++dx) {
-            const std::uint32_t h = hash(hx[dx + 1] + wy);
+            const std::uint32_t h = lowbias32(row + wx[dx + 1]);
             // One feature point per cell, its position taken from the two halves of the hash.
             const float px =
                 static_cast<float>(dx) + static_cast<float>(h & 0xffffu) * (1.0f / 65536.0f) - fx;
@@ -169,7 +177,7 @@ Cell worley(float x, float y, int period, std::uint32_t seed) {
             d1 = d1 < d ? d1 : d;
         }
     }
-    return {std::sqrt(d1), std::sqrt(d2), hash(nearest ^ 0xa511e9b3u)};
+    return {std::sqrt(d1), std::sqrt(d2), lowbias32(nearest ^ 0xa511e9b3u)};
 }
 
 } // namespace pfx::noise

@@ -108,10 +108,10 @@ Materials addMaterials(Scene& s) {
     m.gravel = mat("gravel", Surface::Gravel, 0.5f, glm::vec3(1.0f), glm::vec3(0.06f), 16.0f);
     m.stone = mat("stone", Surface::Stone, 0.5f, glm::vec3(1.0f), glm::vec3(0.15f), 24.0f);
     m.bark = mat("bark", Surface::Bark, 1.0f, glm::vec3(1.0f), glm::vec3(0.03f), 8.0f);
-    m.foliage = mat("foliage", Surface::Foliage, 1.5f, {0.85f, 1.0f, 0.8f}, glm::vec3(0.08f), 12.0f);
+    m.foliage = mat("foliage", Surface::Foliage, 1.5f, {0.85f, 1.0f, 0.8f}, glm::vec3(0.02f), 8.0f);
     m.foliageLight =
-        mat("foliage-light", Surface::Foliage, 1.5f, {1.1f, 1.2f, 0.75f}, glm::vec3(0.08f), 12.0f);
-    m.conifer = mat("conifer", Surface::Foliage, 2.0f, {0.55f, 0.75f, 0.6f}, glm::vec3(0.06f), 10.0f);
+        mat("foliage-light", Surface::Foliage, 1.5f, {1.1f, 1.2f, 0.75f}, glm::vec3(0.02f), 8.0f);
+    m.conifer = mat("conifer", Surface::Foliage, 2.0f, {0.55f, 0.75f, 0.6f}, glm::vec3(0.02f), 8.0f);
     m.wood = mat("wood", Surface::Wood, 1.0f, glm::vec3(1.0f), glm::vec3(0.18f), 32.0f);
     m.metal = mat("metal", Surface::Metal, 1.0f, {0.8f, 0.9f, 0.85f}, glm::vec3(0.55f), 64.0f);
     m.plaster = mat("plaster", Surface::Plaster, 0.5f, glm::vec3(1.0f), glm::vec3(0.05f), 8.0f);
@@ -123,7 +123,7 @@ Materials addMaterials(Scene& s) {
     m.red = plain("sculpture-red", {0.75f, 0.05f, 0.04f}, glm::vec3(0.5f), 64.0f);
     m.teal = plain("sculpture-teal", {0.03f, 0.45f, 0.45f}, glm::vec3(0.5f), 64.0f);
     m.glass = plain("glass-object", {0.55f, 0.7f, 0.8f}, glm::vec3(1.0f), 128.0f);
-    m.hedge = mat("hedge", Surface::Foliage, 1.0f, {0.65f, 0.85f, 0.6f}, glm::vec3(0.06f), 10.0f);
+    m.hedge = mat("hedge", Surface::Foliage, 1.0f, {0.65f, 0.85f, 0.6f}, glm::vec3(0.02f), 8.0f);
     return m;
 }
 
@@ -417,6 +417,26 @@ Scene buildPark(const ParkOptions& options) {
                 s.add(hedge, m.hedge,
                       rotY(90.0f * static_cast<float>(side)) *
                           at(mid, 0.65f, kParkHalfSize - 1.0f));
+            }
+        }
+    }
+
+    // --- Outside the hedge: a meadow to the horizon and a belt of woodland,
+    // so the horizon, the reflections and the blurred background are not empty.
+    {
+        const int meadow = s.addMesh("meadow", grid({600.0f, 600.0f}, {120, 120}));
+        s.add(meadow, m.grass, at(0, -0.05f, 0), kTagGround);
+        s.instances.back().castsShadow = false;
+        Rng woods(options.seed * 7919u + 13u);
+        for (int i = 0; i < 140; ++i) {
+            const float a = woods.range(0.0f, 2.0f * kPi);
+            const float r = woods.range(kParkHalfSize + 8.0f, kParkHalfSize + 70.0f);
+            const glm::vec3 p{r * std::cos(a), 0.0f, r * std::sin(a)};
+            const float size = woods.range(1.1f, 1.9f);
+            if (woods.uniform() < 0.55f) {
+                b.coniferTree(p, size, woods.range(0.0f, 360.0f));
+            } else {
+                b.deciduousTree(p, size, woods.range(0.0f, 360.0f), woods);
             }
         }
     }

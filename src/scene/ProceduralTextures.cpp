@@ -141,19 +141,21 @@ Blob blobAt(float x, float y, int period, std::uint32_t seed, float major, float
     const auto mask = static_cast<std::uint32_t>(period - 1);
     const float invMajor = 1.0f / major;
     const float invMinor = 1.0f / minor;
-    std::uint32_t hx[3];
+    std::uint32_t wx[3];
     for (int dx = -1; dx <= 1; ++dx) {
-        hx[dx + 1] = hash(seed + (static_cast<std::uint32_t>(cx + dx) & mask));
+        wx[dx + 1] = static_cast<std::uint32_t>(cx + dx) & mask;
     }
     Blob best;
     float bestD2 = 4.0f;
     float secondD2 = 4.0f;
     std::uint32_t bestDepth = 0;
     for (int dy = -1; dy <= 1; ++dy) {
-        const std::uint32_t wy = (static_cast<std::uint32_t>(cy + dy) & mask) * 0x27d4eb2fu;
+        const std::uint32_t row = seed + ((static_cast<std::uint32_t>(cy + dy) & mask) << 16);
         for (int dx = -1; dx <= 1; ++dx) {
-            const std::uint32_t h = hash(hx[dx + 1] + wy);
-            const std::uint32_t g = hash(h ^ 0x9e3779b9u);
+            const std::uint32_t h = hash(row + wx[dx + 1]);
+            // A second set of bits from h: one multiply-xorshift round is enough here.
+            std::uint32_t g = (h ^ (h >> 15)) * 0x2c1b3c6du;
+            g ^= g >> 12;
             // Offset from the blob's centre, its axis (5 bits of g) and its size (8 bits, the
             // blob 80..100 % of full size).
             const float ox = x - (fx0 + static_cast<float>(dx) +
@@ -193,6 +195,7 @@ Blob blobAt(float x, float y, int period, std::uint32_t seed, float major, float
             }
         }
     }
+    best.id = hash(best.id ^ 0x68e31da4u); // decorrelated from the blob's position
     best.dist = std::sqrt(bestD2);
     if (order == BlobOrder::Nearest) {
         best.second = std::sqrt(secondD2);

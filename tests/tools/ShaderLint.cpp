@@ -1,0 +1,314 @@
+// parkfx_shader_lint VALIDATOR [--self-test]: compiles every program variant of the renderer
+// and of every registered effect with glslangValidator, offline and without GL. glslang
+// enforces GLSL 3.30 strictly, so this catches shaders that only a lenient driver accepts.
+// --self-test lints deliberately broken copies of the shaders and succeeds only if the
+// breakage is reported as failing, with the right file:line (so the lint itself can fail).
+
+#include "gl/ShaderSource.h"
+#include "render/Effect.h"
+#include "render/Embedded.h"
+#include "render/Renderer.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+struct ValidatorResult {
+    int exitCode = -1;
+    std::string output;
+};
+
+/// Runs `validator --stdin -S stage` with `text` on stdin. The text goes through a temporary
+/// file that is unlinked as soon as it is open, so nothing is left behind even on a crash.
+ValidatorResult runValidator(const std::string& validator, const std::string& stage,
+                             const std::string& text) {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "parkfx-lint-XXXXXX").string();
+    const int input = mkstemp(tmpl.data());
+    if (input < 0) {
+        return {-1, std::string("cannot create a temporary file: ") + std::strerror(errno)};
+    }
+    unlink(tmpl.c_str());
+    for (std::size_t done = 0; done < text.size();) {
+        const ssize_t n = write(input, text.data() + done, text.size() - done);
+        if (n <= 0) {
+            close(input);
+            return {-1, std::string("cannot write a temporary file: ") + std::strerror(errno)};
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    lseek(input, 0, SEEK_SET);
+
+    int out[2];
+    if (pipe(out) != 0) {
+        close(input);
+        return {-1, std::string("pipe failed: ") + std::strerror(errno)};
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, input, 0);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 2);
+    posix_spawn_file_actions_addclose(&actions, out[0]);
+    std::vector<std::string> args = {validator, "--stdin", "-S", stage};
+    std::vector<char*> argv;
+    for (std::string& a : args) {
+        argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, validator.c_str(), &actions, nullptr, argv.data(),
+                                    environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(out[1]);
+    close(input);
+    if (spawned != 0) {
+        close(out[0]);
+        return {-1, "cannot run '" + validator + "': " + std::strerror(spawned)};
+    }
+    ValidatorResult result;
+    char buf[4096];
+    for (ssize_t n; (n = read(out[0], buf, sizeof(buf))) != 0;) {
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            break;
+        }
+        result.output.append(buf, static_cast<std::size_t>(n));
+    }
+    close(out[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return result;
+}
+
+/// glslang writes "ERROR: 3:12: 'x' : ..."; translateLog knows the Mesa and NVIDIA forms, so
+/// glslang's lines are rewritten to the NVIDIA form "3(12) : ERROR: ..." first. The "stdin"
+/// banner and blank lines are dropped.
+std::string readableLog(const std::string& output, const std::vector<std::string>& files) {
+    static const std::regex kGlslang(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+    std::istringstream in(output);
+    std::string line;
+    std::string reshaped;
+    while (std::getline(in, line)) {
+        while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) {
+            line.pop_back();
+        }
+        if (line.empty() || line == "stdin") {
+            continue;
+        }
+        std::smatch m;
+        if (std::regex_match(line, m, kGlslang)) {
+            line = m[2].str() + "(" + m[3].str() + ") : " + m[1].str() + ": " + m[4].str();
+        }
+        reshaped += line + "\n";
+    }
+    return pfx::gl::translateLog(reshaped, files);
+}
+
+struct StageReport {
+    std::string label; ///< "phong [SHADOW_VSM] frag scene/phong.frag"
+    bool ok = false;
+    std::string log;   ///< file:line messages when not ok
+};
+
+std::vector<StageReport> lintProgram(const std::string& validator,
+                                     const pfx::gl::ShaderFiles& files,
+                                     const pfx::gl::ProgramDesc& desc) {
+    std::vector<StageReport> reports;
+    std::string defines;
+    for (const std::string& d : desc.defines) {
+        defines += (defines.empty() ? "" : ", ") + d;
+    }
+    const std::string name = desc.name + (defines.empty() ? "" : " [" + defines + "]");
+    for (const auto& [stage, path] : {std::pair{std::string("vert"), desc.vertex},
+                                      std::pair{std::string("frag"), desc.fragment}}) {
+        StageReport r;
+        r.label = name + " " + stage + " " + path;
+        try {
+            const pfx::gl::ExpandedShader shader = pfx::gl::expandShader(files, path,
+                                                                         desc.defines);
+            const ValidatorResult v = runValidator(validator, stage, shader.text);
+            r.ok = v.exitCode == 0;
+            if (!r.ok) {
+                r.log = readableLog(v.output, shader.files);
+                if (r.log.empty()) {
+                    r.log = "glslangValidator exited with " + std::to_string(v.exitCode);
+                }
+            }
+        } catch (const std::exception& e) {
+            r.log = e.what();
+        }
+        reports.push_back(std::move(r));
+    }
+    return reports;
+}
+
+/// Every program variant: the base renderer's and every registered effect's, once each.
+std::vector<pfx::gl::ProgramDesc> allVariants() {
+    std::vector<pfx::gl::ProgramDesc> all = pfx::Renderer::programVariants();
+    for (const pfx::EffectInfo& e : pfx::effectRegistry()) {
+        if (e.programVariants) {
+            for (pfx::gl::ProgramDesc& d : e.programVariants()) {
+                all.push_back(std::move(d));
+            }
+        }
+    }
+    std::set<std::string> seen;
+    std::vector<pfx::gl::ProgramDesc> unique;
+    for (pfx::gl::ProgramDesc& d : all) {
+        if (seen.insert(d.key()).second) {
+            unique.push_back(std::move(d));
+        }
+    }
+    return unique;
+}
+
+/// Lints `programs`, printing one line per stage; returns the number of failing stages.
+int lintAll(const std::string& validator, const pfx::gl::ShaderFiles& files,
+            const std::vector<pfx::gl::ProgramDesc>& programs, const std::string& indent = "") {
+    int failures = 0;
+    for (const pfx::gl::ProgramDesc& desc : programs) {
+        for (const StageReport& r : lintProgram(validator, files, desc)) {
+            if (r.ok) {
+                std::cout << indent << "ok    " << r.label << "\n";
+                continue;
+            }
+            ++failures;
+            std::cout << indent << "FAIL  " << r.label << "\n";
+            std::istringstream log(r.log);
+            for (std::string line; std::getline(log, line);) {
+                std::cout << indent << "      " << line << "\n";
+            }
+        }
+    }
+    return failures;
+}
+
+int lineCount(const std::string& text) {
+    int n = 0;
+    for (const char c : text) {
+        n += c == '\n' ? 1 : 0;
+    }
+    return n + (text.empty() || text.back() == '\n' ? 0 : 1);
+}
+
+/// A copy of the shaders with `broken` given one bad line at its end; returns that line's
+/// "file:line" through `where`.
+pfx::gl::MemoryShaderFiles breakFile(const std::string& broken, const std::string& badLine,
+                                     std::string& where) {
+    std::map<std::string, std::string> files = pfx::embeddedShaders();
+    std::string& text = files.at(broken);
+    if (!text.empty() && text.back() != '\n') {
+        text += '\n';
+    }
+    where = broken + ":" + std::to_string(lineCount(text) + 1) + ":";
+    text += badLine + "\n";
+    return pfx::gl::MemoryShaderFiles(std::move(files), "self-test copy breaking " + broken);
+}
+
+/// The first #include of `path`, or "" if it has none.
+std::string firstInclude(const std::string& path) {
+    static const std::regex kInclude(R"(^\s*#\s*include\s+\"([^\"]+)\"\s*$)");
+    std::istringstream in(pfx::embeddedShaders().at(path));
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (std::regex_match(line, m, kInclude)) {
+            return m[1].str();
+        }
+    }
+    return "";
+}
+
+/// Lints the first program untouched (must pass), then with a bad line in its fragment file
+/// and in a file its vertex stage includes (each must fail, naming that file and line).
+int selfTest(const std::string& validator) {
+    const std::vector<pfx::gl::ProgramDesc> programs = allVariants();
+    if (programs.empty()) {
+        std::cout << "self-test: no programs to lint\n";
+        return 1;
+    }
+    const pfx::gl::ProgramDesc& desc = programs.front();
+    bool good = true;
+
+    std::cout << "self-test: the untouched program must pass\n";
+    const pfx::gl::MemoryShaderFiles intact(pfx::embeddedShaders(), "the built-in shaders");
+    if (lintAll(validator, intact, {desc}, "  ") != 0) {
+        std::cout << "self-test: FAILED: the untouched program '" << desc.name
+                  << "' does not pass, so the broken cases would prove nothing\n";
+        good = false;
+    }
+
+    std::vector<std::pair<std::string, std::string>> cases = {
+        {desc.fragment, "float parkfxSelfTest = parkfxUndeclaredIdentifier;"}};
+    const std::string include = firstInclude(desc.vertex);
+    cases.emplace_back(include.empty() ? desc.vertex : include, "#error parkfx self-test");
+    for (const auto& [file, badLine] : cases) {
+        std::string where;
+        const pfx::gl::MemoryShaderFiles broken = breakFile(file, badLine, where);
+        std::cout << "self-test: '" << badLine << "' appended to " << file
+                  << " must fail at " << where << "\n";
+        std::ostringstream captured;
+        std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+        const int failures = lintAll(validator, broken, {desc}, "  ");
+        std::cout.rdbuf(old);
+        std::cout << captured.str();
+        if (failures == 0) {
+            std::cout << "self-test: FAILED: the broken program was reported as passing\n";
+            good = false;
+        } else if (captured.str().find(where) == std::string::npos) {
+            std::cout << "self-test: FAILED: the failure does not name " << where << "\n";
+            good = false;
+        }
+    }
+    std::cout << (good ? "self-test: ok, broken shaders are reported as failing\n"
+                       : "self-test: FAILED\n");
+    return good ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || argc > 3 || (argc == 3 && std::string(argv[2]) != "--self-test")) {
+        std::cerr << "usage: parkfx_shader_lint GLSLANG_VALIDATOR [--self-test]\n";
+        return 1;
+    }
+    const std::string validator = argv[1];
+    struct stat st{};
+    if (stat(validator.c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
+        access(validator.c_str(), X_OK) != 0) {
+        std::cerr << "parkfx_shader_lint: glslangValidator '" << validator
+                  << "' is missing or not an executable file\n";
+        return 1;
+    }
+    if (argc == 3) {
+        return selfTest(validator);
+    }
+    const std::vector<pfx::gl::ProgramDesc> programs = allVariants();
+    const pfx::gl::MemoryShaderFiles files(pfx::embeddedShaders(), "the built-in shaders");
+    const int failures = lintAll(validator, files, programs);
+    std::cout << programs.size() << " programs, " << 2 * programs.size() << " stages, "
+              << failures << " failing\n";
+    return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,100 @@
+// The command-line parser (DESIGN "Command line"): subcommands, flags, the
+// values tests and users rely on, and exit code 2 with a message for misuse.
+
+#include "cli/CliOptions.h"
+#include "core/Error.h"
+
+#include <gtest/gtest.h>
+
+namespace pfx::cli {
+namespace {
+
+Options ok(const std::vector<std::string>& args) {
+    const auto r = parse(args);
+    if (const auto* e = std::get_if<Exit>(&r)) {
+        ADD_FAILURE() << "parse failed: " << e->text;
+        return {};
+    }
+    return std::get<Options>(r);
+}
+
+Exit fails(const std::vector<std::string>& args) {
+    const auto r = parse(args);
+    if (const auto* e = std::get_if<Exit>(&r)) {
+        return *e;
+    }
+    ADD_FAILURE() << "parse accepted bad arguments";
+    return {};
+}
+
+TEST(CliParseTest, NoSubcommandIsTheViewer) {
+    EXPECT_EQ(ok({}).command, Command::View);
+    const Options o = ok({"--preset", "dof", "--set", "camera.fov=50"});
+    EXPECT_EQ(o.command, Command::View);
+    EXPECT_EQ(o.preset, "dof");
+    ASSERT_EQ(o.sets.size(), 1u);
+    EXPECT_EQ(ok({"view", "--frames", "5", "--screenshot", "s.png"}).viewFrames, 5);
+}
+
+TEST(CliParseTest, RenderTakesTheContractsFlags) {
+    const Options o = ok({"render", "--preset", "glass", "--size", "256x192", "--set", "a.b=1",
+                          "--set", "c.d=2", "--frames", "30", "--camera", "1,2,3,90,-10",
+                          "--dump-targets", "dump", "-o", "x.png"});
+    EXPECT_EQ(o.command, Command::Render);
+    EXPECT_EQ(o.preset, "glass");
+    ASSERT_TRUE(o.size);
+    EXPECT_EQ(o.size->width, 256);
+    EXPECT_EQ(o.size->height, 192);
+    EXPECT_EQ(o.sets, (std::vector<std::string>{"a.b=1", "c.d=2"}));
+    EXPECT_EQ(o.frames, 30);
+    ASSERT_TRUE(o.camera);
+    EXPECT_EQ(o.camera->position, glm::vec3(1, 2, 3));
+    EXPECT_FLOAT_EQ(o.camera->yaw, 90.0f);
+    EXPECT_FLOAT_EQ(o.camera->pitch, -10.0f);
+    EXPECT_EQ(o.dumpTargets, "dump");
+    EXPECT_EQ(o.output, "x.png");
+}
+
+TEST(CliParseTest, OtherSubcommands) {
+    EXPECT_EQ(ok({"gallery", "-o", "dir"}).command, Command::Gallery);
+    const Options l = ok({"list", "--params"});
+    EXPECT_EQ(l.command, Command::List);
+    EXPECT_TRUE(l.listParams);
+    const Options b = ok({"bench", "--preset", "park", "--frames", "50", "--json", "b.json"});
+    EXPECT_EQ(b.command, Command::Bench);
+    EXPECT_FALSE(b.benchAllPresets);
+    EXPECT_EQ(b.frames, 50);
+    EXPECT_TRUE(ok({"bench"}).benchAllPresets);
+    EXPECT_EQ(ok({"bench", "--compare", "a.json", "b.json"}).compare.size(), 2u);
+}
+
+TEST(CliParseTest, MisuseExitsWithTwoAndSaysWhat) {
+    EXPECT_EQ(fails({"paint-it-all"}).code, kExitUsage);
+    EXPECT_EQ(fails({"render", "--preset", "park"}).code, kExitUsage); // no -o
+    EXPECT_NE(fails({"render", "--size", "0x0", "-o", "x.png"}).text.find("--size"),
+              std::string::npos);
+    EXPECT_NE(fails({"render", "--size", "100000x100000", "-o", "x.png"}).text.find("too large"),
+              std::string::npos);
+    EXPECT_NE(fails({"render", "--camera", "1,2,3", "-o", "x.png"}).text.find("five"),
+              std::string::npos);
+    EXPECT_NE(fails({"render", "--camera", "1,2,3,4,95", "-o", "x.png"}).text.find("pitch"),
+              std::string::npos);
+    EXPECT_NE(fails({"render", "--set", "nokey", "-o", "x.png"}).text.find("key=value"),
+              std::string::npos);
+    EXPECT_EQ(fails({"render", "--frames", "0", "-o", "x.png"}).code, kExitUsage);
+    EXPECT_EQ(fails({"bench", "--compare", "only-one.json"}).code, kExitUsage);
+    const Exit e = fails({"render", "--bogus", "-o", "x.png"});
+    EXPECT_TRUE(e.error);
+    EXPECT_NE(e.text.find("--help"), std::string::npos);
+}
+
+TEST(CliParseTest, HelpAndVersionExitZero) {
+    const Exit h = fails({"--help"});
+    EXPECT_EQ(h.code, 0);
+    EXPECT_NE(h.text.find("render"), std::string::npos);
+    EXPECT_EQ(fails({"render", "--help"}).code, 0);
+    EXPECT_EQ(fails({"--version"}).code, 0);
+}
+
+} // namespace
+} // namespace pfx::cli
