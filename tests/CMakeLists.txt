@@ -14,3 +14,33 @@ target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main pa
 gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     PROPERTIES LABELS gl TIMEOUT 120)
+
+# --- CLI, lint and smoke tests ---
+# The shader lint: every program variant through glslangValidator (strict GLSL 3.30), no GL.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_executable(parkfx_shader_lint tools/ShaderLint.cpp)
+target_link_libraries(parkfx_shader_lint PRIVATE parkfx_engine parkfx_warnings)
+add_test(NAME shader-lint COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}")
+add_test(NAME shader-lint-self-test COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}" --self-test)
+set_tests_properties(shader-lint shader-lint-self-test PROPERTIES LABELS lint TIMEOUT 120)
+
+# Image statistics for the smoke test: fails on missing, wrongly sized or uniform images.
+add_executable(parkfx_image_check tools/ImageCheck.cpp)
+target_link_libraries(parkfx_image_check PRIVATE parkfx_engine parkfx_warnings)
+
+# The viewer in a real window under Xvfb, its screenshot checked.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME viewer-smoke
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke/viewer-smoke.sh" "$<TARGET_FILE:parkfx>"
+            "$<TARGET_FILE:parkfx_image_check>" "${CMAKE_CURRENT_BINARY_DIR}/viewer-smoke.png"
+            "${XVFB_RUN}")
+set_tests_properties(viewer-smoke PROPERTIES LABELS smoke TIMEOUT 180)
+
+# The real parkfx binary run with good and bad command lines.
+add_executable(parkfx_cli_tests cli/CliTest.cpp)
+target_link_libraries(parkfx_cli_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
+target_compile_definitions(parkfx_cli_tests PRIVATE PARKFX_BINARY="$<TARGET_FILE:parkfx>")
+add_dependencies(parkfx_cli_tests parkfx)
+gtest_discover_tests(parkfx_cli_tests DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    PROPERTIES LABELS cli TIMEOUT 120)

@@ -81,6 +81,7 @@ std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {
 int runRender(const Options& o) {
     const Preset preset = findPreset(o.preset);
     validateSettings(preset, o.sets);
+    checkWritable(o.output, "output file");
     auto files = shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
     const Size2 size = o.size.value_or(kDefaultSize);

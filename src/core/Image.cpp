@@ -72,6 +72,25 @@ void ensureParentDirectory(const std::filesystem::path& path) {
     }
 }
 
+void checkWritable(const std::filesystem::path& path, const std::string& what) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw UsageError(what + " '" + path.string() + "' is a directory");
+    }
+    ensureParentDirectory(path);
+    const bool existed = std::filesystem::exists(path, ec);
+    {
+        std::ofstream probe(path, std::ios::app | std::ios::binary);
+        if (!probe) {
+            throw UsageError(what + " '" + path.string() +
+                             "' cannot be written: " + std::strerror(errno));
+        }
+    }
+    if (!existed) {
+        std::filesystem::remove(path, ec);
+    }
+}
+
 void savePng(const std::filesystem::path& path, const Image& image) {
     ensureParentDirectory(path);
     const int ok = stbi_write_png(path.string().c_str(), image.width, image.height, image.channels,

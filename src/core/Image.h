@@ -57,4 +57,8 @@ void flipRows(ImageF& image);
 /// Creates the parent directories of `path`; throws UsageError if impossible.
 void ensureParentDirectory(const std::filesystem::path& path);
 
+/// Checks, before any work is done, that `path` can be written (creating its
+/// directories); throws UsageError naming the path. Leaves no file behind.
+void checkWritable(const std::filesystem::path& path, const std::string& what);
+
 } // namespace pfx

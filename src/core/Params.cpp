@@ -70,21 +70,27 @@ void checkRange(const Param& p, double v, std::string_view original) {
     }
 }
 
-int levenshtein(std::string_view a, std::string_view b) {
-    std::vector<int> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) {
-        row[j] = static_cast<int>(j);
+/// Optimal-string-alignment distance: a swap of two neighbouring letters costs 1.
+int editDistance(std::string_view a, std::string_view b) {
+    const std::size_t n = a.size();
+    const std::size_t m = b.size();
+    std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
+    for (std::size_t i = 0; i <= n; ++i) {
+        d[i][0] = static_cast<int>(i);
     }
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        int diag = row[0];
-        row[0] = static_cast<int>(i);
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const int up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
+    for (std::size_t j = 0; j <= m; ++j) {
+        d[0][j] = static_cast<int>(j);
+    }
+    for (std::size_t i = 1; i <= n; ++i) {
+        for (std::size_t j = 1; j <= m; ++j) {
+            const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+            }
         }
     }
-    return row[b.size()];
+    return d[n][m];
 }
 
 glm::vec3 parseVec3(const Param& p, std::string_view text) {
@@ -341,7 +347,7 @@ const Param& ParamSet::require(std::string_view key) const {
     }
     std::vector<std::pair<int, std::string>> near;
     for (const Param& p : m_params) {
-        near.emplace_back(levenshtein(key, p.key), p.key);
+        near.emplace_back(editDistance(key, p.key), p.key);
     }
     std::sort(near.begin(), near.end());
     std::string msg = "unknown parameter '" + std::string(key) + "'";

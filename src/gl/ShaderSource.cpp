@@ -3,6 +3,7 @@
 #include "core/Error.h"
 #include "gl/ShaderError.h"
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <set>
@@ -131,9 +132,11 @@ ExpandedShader expandShader(const ShaderFiles& files, const std::string& path,
 }
 
 std::string translateLog(const std::string& log, const std::vector<std::string>& files) {
-    // Mesa: "0:12(3): error: ..."; NVIDIA: "0(12) : error C1008: ...".
+    // Mesa: "0:12(3): error: ..."; NVIDIA: "0(12) : error C1008: ...";
+    // glslang (the lint): "ERROR: 0:12: 'x' : undeclared identifier".
     static const std::regex kMesa(R"(^(\d+):(\d+)\((\d+)\):\s*(.*)$)");
     static const std::regex kNvidia(R"(^(\d+)\((\d+)\)\s*:\s*(.*)$)");
+    static const std::regex kGlslang(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
     std::istringstream in(log);
     std::string line;
     std::string out;
@@ -147,6 +150,11 @@ std::string translateLog(const std::string& log, const std::vector<std::string>&
             out += name(m[1].str()) + ":" + m[2].str() + ":" + m[3].str() + ": " + m[4].str();
         } else if (std::regex_match(line, m, kNvidia)) {
             out += name(m[1].str()) + ":" + m[2].str() + ": " + m[3].str();
+        } else if (std::regex_match(line, m, kGlslang)) {
+            std::string level = m[1].str();
+            std::transform(level.begin(), level.end(), level.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            out += name(m[2].str()) + ":" + m[3].str() + ": " + level + ": " + m[4].str();
         } else {
             out += line;
         }

@@ -48,6 +48,7 @@ Preset parsePreset(const std::string& text, const std::string& where) {
         }
     }
     Preset p;
+    p.source = where;
     if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty()) {
         throw UsageError(where + ": \"name\" must be a non-empty string");
     }

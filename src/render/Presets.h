@@ -24,6 +24,7 @@ struct Preset {
     std::optional<CameraPose> camera;
     int frames = 1;               ///< frames rendered by `parkfx render`/`gallery` by default
     nlohmann::json params = nlohmann::json::object();
+    std::string source; ///< where it was read from, for messages ("preset file 'x.json'")
 };
 
 /// Parses a preset; throws UsageError naming `where` and the problem.

@@ -14,7 +14,7 @@ constexpr float kGrad[16][3] = {
 
 constexpr std::uint32_t kGolden = 0x9e3779b9u;
 
-/// floor() as an int, without the libm call (inputs are far inside the int range).
+/// floor() as an int, without the libm call (noise coordinates are far inside the int range).
 int fastFloor(float x) {
     const int i = static_cast<int>(x);
     return static_cast<float>(i) > x ? i - 1 : i;
@@ -103,28 +103,26 @@ float perlin(float x, float y, float z, int period, std::uint32_t seed) {
     const float u = fade(fx);
     const float v = fade(fy);
 
-    const float layer0 =
-        lerp(lerp(gradDot(lowbias32(r0 + wx.i0), fx, fy, fz),
-                  gradDot(lowbias32(r0 + wx.i1), fx - 1, fy, fz), u),
-             lerp(gradDot(lowbias32(r1 + wx.i0), fx, fy - 1, fz),
-                  gradDot(lowbias32(r1 + wx.i1), fx - 1, fy - 1, fz), u),
-             v);
+    const float layer0 = lerp(lerp(gradDot(lowbias32(r0 + wx.i0), fx, fy, fz),
+                                   gradDot(lowbias32(r0 + wx.i1), fx - 1, fy, fz), u),
+                              lerp(gradDot(lowbias32(r1 + wx.i0), fx, fy - 1, fz),
+                                   gradDot(lowbias32(r1 + wx.i1), fx - 1, fy - 1, fz), u),
+                              v);
     float value = layer0;
     if (fz != 0.0f) {
         // The z = integer slice needs only one layer of corners (the common 2D case).
         const float gz = fz - 1.0f;
         const std::uint32_t s0 = r0 + kLayer;
         const std::uint32_t s1 = r1 + kLayer;
-        const float layer1 =
-            lerp(lerp(gradDot(lowbias32(s0 + wx.i0), fx, fy, gz),
-                      gradDot(lowbias32(s0 + wx.i1), fx - 1, fy, gz), u),
-                 lerp(gradDot(lowbias32(s1 + wx.i0), fx, fy - 1, gz),
-                      gradDot(lowbias32(s1 + wx.i1), fx - 1, fy - 1, gz), u),
-                 v);
+        const float layer1 = lerp(lerp(gradDot(lowbias32(s0 + wx.i0), fx, fy, gz),
+                                       gradDot(lowbias32(s0 + wx.i1), fx - 1, fy, gz), u),
+                                  lerp(gradDot(lowbias32(s1 + wx.i0), fx, fy - 1, gz),
+                                       gradDot(lowbias32(s1 + wx.i1), fx - 1, fy - 1, gz), u),
+                                  v);
         value = lerp(layer0, layer1, fade(fz));
     }
-    // The sum is within [-1, 1] up to rounding (its extremes, near a cell centre with all four
-    // gradients pointing in, are about 0.9 in practice); the clamp makes the bound exact.
+    // The sum is within [-1, 1] up to rounding (the extremes, near a cell centre with all four
+    // gradients pointing at it, come close to +-1); the clamp makes the bound exact.
     return value < -1.0f ? -1.0f : (value > 1.0f ? 1.0f : value);
 }
 
@@ -170,7 +168,9 @@ Cell worley(float x, float y, int period, std::uint32_t seed) {
             const float py =
                 static_cast<float>(dy) + static_cast<float>(h >> 16) * (1.0f / 65536.0f) - fy;
             const float d = px * px + py * py;
-            // Branch-free update of the two smallest distances (the branches mispredict).
+            // Keep the two smallest distances (written without branches). A 3 x 3 search finds
+            // the nearest point exactly; the second nearest can in rare corner cases lie
+            // further out, which only makes f2 a little too large there.
             nearest = d < d1 ? h : nearest;
             const float larger = d1 > d ? d1 : d;
             d2 = d2 < larger ? d2 : larger;

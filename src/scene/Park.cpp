@@ -428,10 +428,14 @@ Scene buildPark(const ParkOptions& options) {
         s.add(meadow, m.grass, at(0, -0.05f, 0), kTagGround);
         s.instances.back().castsShadow = false;
         Rng woods(options.seed * 7919u + 13u);
-        for (int i = 0; i < 140; ++i) {
+        for (int placed = 0; placed < 140;) {
             const float a = woods.range(0.0f, 2.0f * kPi);
             const float r = woods.range(kParkHalfSize + 8.0f, kParkHalfSize + 70.0f);
             const glm::vec3 p{r * std::cos(a), 0.0f, r * std::sin(a)};
+            if (std::max(std::abs(p.x), std::abs(p.z)) < kParkHalfSize + 6.0f) {
+                continue; // the park's corners reach further out than its sides
+            }
+            ++placed;
             const float size = woods.range(1.1f, 1.9f);
             if (woods.uniform() < 0.55f) {
                 b.coniferTree(p, size, woods.range(0.0f, 360.0f));

@@ -112,8 +112,8 @@ constexpr float kAxes[32][2] = {
     {-0.7071f, 0.7071f}, {-0.7730f, 0.6344f}, {-0.8315f, 0.5556f}, {-0.8819f, 0.4714f},
     {-0.9239f, 0.3827f}, {-0.9569f, 0.2903f}, {-0.9808f, 0.1951f}, {-0.9952f, 0.0980f}};
 
-/// One cell of a periodic grid of jittered, randomly turned ellipses ("blobs": leaves,
-/// pebbles), seen from a point.
+/// What a point sees of a periodic grid of jittered, randomly turned, elongated shapes
+/// ("blobs": leaves, grass blades, pebbles), one per cell.
 struct Blob {
     bool hit = false; ///< some blob covers the point
     float lx = 0.0f;  ///< the point in the blob's frame, major axis along x, rim at 1
@@ -223,8 +223,8 @@ Image makeGrass(int size, std::uint32_t seed) {
     static constexpr Rgb kLight{0.42f, 0.58f, 0.18f};
     static constexpr Rgb kDry{0.62f, 0.60f, 0.28f};
     return fill(size, [&](float u, float v) {
-        const float tone = fbmUv(u, v, 4, 4, sTone);
-        const float dry = smoothstep(0.05f, 0.4f, fbmUv(u, v, 4, 2, sDry));
+        const float tone = fbmUv(u, v, 3, 4, sTone);
+        const float dry = smoothstep(0.05f, 0.4f, fbmUv(u, v, 3, 2, sDry));
         const float fine = perlin(u * 128.0f, v * 128.0f, 0.0f, 128, sFine);
         // Ground between the blades: dark, mottled.
         Rgb c = mix(kSoil, kDark, saturate(0.6f + 0.8f * fine + 1.5f * tone));
@@ -232,7 +232,7 @@ Image makeGrass(int size, std::uint32_t seed) {
         // Layers of thin pointed blades, finer ones below; the upper layers are brighter.
         constexpr int kLayers = 3;
         for (int layer = 0; layer < kLayers; ++layer) {
-            const int period = layer == 0 ? 64 : 32;
+            const int period = layer == 0 ? 128 : 64;
             const auto scale = static_cast<float>(period);
             const auto offset = 0.37f * static_cast<float>(layer);
             const Blob b = blobAt(u * scale + offset, v * scale + offset, period,
@@ -283,10 +283,9 @@ Image makeBark(int size, std::uint32_t seed) {
         const float furrowWidth =
             0.008f + 0.008f * (0.7f * perlin(u * 8.0f, v * 8.0f, 0.0f, 8, sWarp ^ 0x99u) + 0.5f);
         const float furrow = 1.0f - smoothstep(furrowWidth * 0.5f, furrowWidth * 1.5f, dist);
-        const float a = smoothstep(0.0f, 0.04f, dist);
         // Plates are rounded (lighter away from the furrows), rough, and finely striated
         // along the trunk.
-        const float crown = a;
+        const float crown = smoothstep(0.0f, 0.04f, dist);
         const float streak = lineNoise(wu * 160.0f, 160, sRough ^ 0x77u);
         const float rough = fbmUv(u, v, 2, 64, sRough);
         const float tone = fbmUv(u, v, 3, 4, sTone);
@@ -362,6 +361,7 @@ Image makeWood(int size, std::uint32_t seed) {
     static constexpr Rgb kEarly{0.60f, 0.42f, 0.26f};
     static constexpr Rgb kLate{0.38f, 0.24f, 0.13f};
     static constexpr Rgb kSeam{0.09f, 0.06f, 0.03f};
+    static constexpr Rgb kWeathered{0.47f, 0.38f, 0.29f};
     return fill(size, [&](float u, float v) {
         // Half a board of offset puts the tile's top and bottom edge inside a board, where the
         // wrap is invisible, rather than on a seam.
@@ -389,10 +389,12 @@ Image makeWood(int size, std::uint32_t seed) {
                             (0.6f + 0.4f * perlin(u * 16.0f, v * 16.0f, 0.0f, 16, sFibre));
         const float tone = fbmUv(u, v, 3, 2, sTone);
         Rgb c = mix(kEarly, kLate, saturate(late * late * 0.75f + 0.15f * fibre + 0.05f));
+        // Boards differ a little: some darker, some weathered towards grey-brown.
         const float boardTone = hashToUnit(hash(boardHash ^ 0x1b873593u));
+        c = mix(c, kWeathered, 0.4f * hashToUnit(hash(boardHash ^ 0x2545f491u)));
         // Boards are a little darker towards their worn, rounded edges.
         const float edge = smoothstep(0.0f, 0.25f, std::fmin(acrossBoard, 1.0f - acrossBoard));
-        c = c * ((0.8f + 0.35f * boardTone + 0.2f * tone) * (0.85f + 0.15f * edge));
+        c = c * ((0.75f + 0.45f * boardTone + 0.2f * tone) * (0.85f + 0.15f * edge));
         return mix(c, kSeam, seam);
     });
 }
@@ -409,7 +411,7 @@ Image makeStone(int size, std::uint32_t seed) {
     static constexpr Rgb kWhite{0.76f, 0.75f, 0.73f};
     static constexpr Rgb kPink{0.66f, 0.57f, 0.54f};
     return fill(size, [&](float u, float v) {
-        const float tone = fbmUv(u, v, 5, 4, sTone);
+        const float tone = fbmUv(u, v, 4, 4, sTone);
         const noise::Cell grain = worley(u * 64.0f, v * 64.0f, 64, sGrain);
         const float pick = hashToUnit(grain.id);
         const float vary = hashToUnit(hash(grain.id));
@@ -427,7 +429,7 @@ Image makeStone(int size, std::uint32_t seed) {
         Rgb c = mix(kGround, crystal, 0.3f + 0.55f * edge);
         const float fine = perlin(u * 128.0f, v * 128.0f, 0.0f, 128, sFine);
         // Faint lighter veins and larger cloudy variations in the stone.
-        const float vein = 1.0f - std::fabs(fbmUv(u, v, 4, 2, sVein)) * 14.0f;
+        const float vein = 1.0f - std::fabs(fbmUv(u, v, 3, 2, sVein)) * 14.0f;
         c = c * (0.93f + 0.4f * tone + 0.06f * fine);
         return mix(c, kWhite, saturate(vein) * 0.2f);
     });
@@ -519,8 +521,8 @@ Image makeWater(int size, std::uint32_t seed) {
     static constexpr Rgb kShallow{0.18f, 0.40f, 0.42f};
     static constexpr Rgb kGlint{0.55f, 0.72f, 0.74f};
     return fill(size, [&](float u, float v) {
-        const float wu = fbmUv(u, v, 3, 4, sWarp);
-        const float wv = fbmUv(u, v, 3, 4, sWarp ^ 0x9e37u);
+        const float wu = fbmUv(u, v, 2, 4, sWarp);
+        const float wv = fbmUv(u, v, 2, 4, sWarp ^ 0x9e37u);
         // Ripples: ridges of warped noise (the warp is periodic, so the result tiles).
         const float ru = u + 0.08f * wu;
         const float rv = v + 0.08f * wv;

@@ -103,11 +103,9 @@ ValidatorResult runValidator(const std::string& validator, const std::string& st
     return result;
 }
 
-/// glslang writes "ERROR: 3:12: 'x' : ..."; translateLog knows the Mesa and NVIDIA forms, so
-/// glslang's lines are rewritten to the NVIDIA form "3(12) : ERROR: ..." first. The "stdin"
-/// banner and blank lines are dropped.
+/// glslang's "ERROR: 3:12: ..." lines as file:line (translateLog); the "stdin" banner and
+/// blank lines are dropped.
 std::string readableLog(const std::string& output, const std::vector<std::string>& files) {
-    static const std::regex kGlslang(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
     std::istringstream in(output);
     std::string line;
     std::string reshaped;
@@ -117,10 +115,6 @@ std::string readableLog(const std::string& output, const std::vector<std::string
         }
         if (line.empty() || line == "stdin") {
             continue;
-        }
-        std::smatch m;
-        if (std::regex_match(line, m, kGlslang)) {
-            line = m[2].str() + "(" + m[3].str() + ") : " + m[1].str() + ": " + m[4].str();
         }
         reshaped += line + "\n";
     }

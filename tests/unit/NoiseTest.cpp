@@ -68,7 +68,7 @@ double variance(const std::vector<float>& values) {
     return sumSq / n - mean * mean;
 }
 
-TEST(Hash, KnownValuesAreStable) {
+TEST(NoiseHash, KnownValuesAreStable) {
     // lowbias32 reference values (computed independently): the same on every platform, so
     // the same seed builds the same park everywhere.
     EXPECT_EQ(hash(0u), 0u);
@@ -79,7 +79,19 @@ TEST(Hash, KnownValuesAreStable) {
     EXPECT_EQ(hash(0xffffffffu), 0x6768824au);
 }
 
-TEST(Hash, AvalanchesAndIsUniform) {
+TEST(NoiseReference, ValuesAreStable) {
+    // Reference values of this implementation (the same with GCC and Clang, -O0 to -O3): a
+    // change here changes every texture of every park, so it must be deliberate.
+    EXPECT_NEAR(perlin(0.3f, 0.7f, 0.0f, 8, 1u), -0.324721634f, 1e-5f);
+    EXPECT_NEAR(perlin(5.25f, -2.5f, 1.75f, 16, 42u), 0.551460266f, 1e-5f);
+    EXPECT_NEAR(fbm(1.5f, 2.25f, 4, 4, 7u), 0.00599471945f, 1e-5f);
+    const pfx::noise::Cell c = worley(3.3f, 1.1f, 8, 5u);
+    EXPECT_NEAR(c.f1, 0.381088644f, 1e-5f);
+    EXPECT_NEAR(c.f2, 0.846140563f, 1e-5f);
+    EXPECT_EQ(c.id, 0x23fbc22fu);
+}
+
+TEST(NoiseHash, AvalanchesAndIsUniform) {
     // Flipping one input bit flips about half of the output bits.
     double flipped = 0.0;
     int trials = 0;
@@ -106,13 +118,13 @@ TEST(Hash, AvalanchesAndIsUniform) {
     EXPECT_EQ(distinct.size(), 20000u); // the hash is a bijection
 }
 
-TEST(HashToUnit, CoversTheUnitInterval) {
+TEST(NoiseHashToUnit, CoversTheUnitInterval) {
     EXPECT_EQ(hashToUnit(0u), 0.0f);
     EXPECT_LT(hashToUnit(0xffffffffu), 1.0f);
     EXPECT_GT(hashToUnit(0xffffffffu), 0.9999f);
 }
 
-TEST(Perlin, IsPeriodicInXAndY) {
+TEST(NoisePerlin, IsPeriodicInXAndY) {
     for (int period : {1, 2, 4, 8, 32, 256, 6}) {
         const auto p = static_cast<float>(period);
         for (const Point& q :
@@ -125,7 +137,7 @@ TEST(Perlin, IsPeriodicInXAndY) {
     }
 }
 
-TEST(Perlin, IsPeriodicForArbitraryPoints) {
+TEST(NoisePerlin, IsPeriodicForArbitraryPoints) {
     for (int period : {4, 16, 64}) {
         const auto p = static_cast<float>(period);
         for (const Point& q : randomPoints(2000, p, 3u)) {
@@ -136,7 +148,7 @@ TEST(Perlin, IsPeriodicForArbitraryPoints) {
     }
 }
 
-TEST(Perlin, IsNotPeriodicWithASmallerPeriod) {
+TEST(NoisePerlin, IsNotPeriodicWithASmallerPeriod) {
     // Period 8 must not secretly repeat every 4.
     int differing = 0;
     for (const Point& q : dyadicPoints(500, 8.0f, 5u)) {
@@ -148,7 +160,7 @@ TEST(Perlin, IsNotPeriodicWithASmallerPeriod) {
     EXPECT_GT(differing, 400);
 }
 
-TEST(Perlin, StaysInRange) {
+TEST(NoisePerlin, StaysInRange) {
     float lo = 0.0f;
     float hi = 0.0f;
     for (std::uint32_t seed : {0u, 1u, 77u, 0xdeadbeefu}) {
@@ -168,7 +180,7 @@ TEST(Perlin, StaysInRange) {
     EXPECT_GT(hi, 0.6f);
 }
 
-TEST(Perlin, IsDeterministicAndDependsOnTheSeed) {
+TEST(NoisePerlin, IsDeterministicAndDependsOnTheSeed) {
     int differing = 0;
     const auto points = randomPoints(2000, 30.0f, 11u);
     for (const Point& q : points) {
@@ -181,7 +193,7 @@ TEST(Perlin, IsDeterministicAndDependsOnTheSeed) {
     EXPECT_GT(differing, 1800);
 }
 
-TEST(Perlin, IsNotConstant) {
+TEST(NoisePerlin, IsNotConstant) {
     std::vector<float> values;
     std::vector<float> slice;
     for (const Point& q : randomPoints(20000, 30.0f, 21u)) {
@@ -192,7 +204,7 @@ TEST(Perlin, IsNotConstant) {
     EXPECT_GT(variance(slice), 0.02);
 }
 
-TEST(Perlin, IsContinuous) {
+TEST(NoisePerlin, IsContinuous) {
     // Neighbouring samples differ by little (no lattice jumps).
     for (const Point& q : randomPoints(5000, 20.0f, 31u)) {
         const float a = perlin(q.x, q.y, q.z, 8, 3u);
@@ -203,7 +215,7 @@ TEST(Perlin, IsContinuous) {
     }
 }
 
-TEST(Fbm, IsPeriodic) {
+TEST(NoiseFbm, IsPeriodic) {
     for (int period : {2, 4, 16}) {
         const auto p = static_cast<float>(period);
         for (const Point& q : dyadicPoints(500, 2.0f * p, 13u)) {
@@ -216,7 +228,7 @@ TEST(Fbm, IsPeriodic) {
     }
 }
 
-TEST(Fbm, RangeVarianceAndSeeds) {
+TEST(NoiseFbm, RangeVarianceAndSeeds) {
     std::vector<float> values;
     int differing = 0;
     for (const Point& q : randomPoints(20000, 16.0f, 17u)) {
@@ -233,7 +245,7 @@ TEST(Fbm, RangeVarianceAndSeeds) {
     EXPECT_GT(differing, 19000);
 }
 
-TEST(Fbm, NotZeroAtTheLatticePoints) {
+TEST(NoiseFbm, NotZeroAtTheLatticePoints) {
     // Gradient noise is 0 on its lattice; the per-octave shifts keep fbm from being 0 there.
     int nonZero = 0;
     for (int i = 0; i < 64; ++i) {
@@ -245,7 +257,7 @@ TEST(Fbm, NotZeroAtTheLatticePoints) {
     EXPECT_GT(nonZero, 56);
 }
 
-TEST(Worley, F1IsAtMostF2) {
+TEST(NoiseWorley, F1IsAtMostF2) {
     for (const Point& q : randomPoints(20000, 40.0f, 19u)) {
         const pfx::noise::Cell c = worley(q.x, q.y, 16, 8u);
         ASSERT_GE(c.f1, 0.0f);
@@ -255,7 +267,7 @@ TEST(Worley, F1IsAtMostF2) {
     }
 }
 
-TEST(Worley, IsPeriodic) {
+TEST(NoiseWorley, IsPeriodic) {
     for (int period : {2, 8, 64, 12}) {
         const auto p = static_cast<float>(period);
         for (const Point& q : dyadicPoints(500, 2.0f * p, 23u)) {
@@ -272,12 +284,12 @@ TEST(Worley, IsPeriodic) {
     }
 }
 
-TEST(Worley, CellsHaveDistinctIdsAndDependOnTheSeed) {
+TEST(NoiseWorley, CellsHaveDistinctIdsAndDependOnTheSeed) {
     std::set<std::uint32_t> ids;
     int differing = 0;
     for (int y = 0; y < 16; ++y) {
         for (int x = 0; x < 16; ++x) {
-            // Sample at the feature point's own cell centre region.
+            // One sample at the centre of each cell.
             const auto fx = static_cast<float>(x) + 0.5f;
             const auto fy = static_cast<float>(y) + 0.5f;
             const pfx::noise::Cell a = worley(fx, fy, 16, 1u);
@@ -294,7 +306,7 @@ TEST(Worley, CellsHaveDistinctIdsAndDependOnTheSeed) {
     EXPECT_GT(differing, 240);
 }
 
-TEST(Worley, MeanDistanceIsPlausible) {
+TEST(NoiseWorley, MeanDistanceIsPlausible) {
     double sum = 0.0;
     const auto points = randomPoints(20000, 32.0f, 29u);
     for (const Point& q : points) {

@@ -101,6 +101,7 @@ TEST_F(ParamsTest, UnknownKeysSuggestTheNearestName) {
     const std::string e = errorOf("demo.cont", "3");
     EXPECT_NE(e.find("unknown parameter 'demo.cont'"), std::string::npos) << e;
     EXPECT_NE(e.find("did you mean 'demo.count'"), std::string::npos) << e;
+    EXPECT_NE(errorOf("demo.cuont", "3").find("did you mean 'demo.count'"), std::string::npos);
     EXPECT_NE(errorOf("nothing.like.it", "1").find("parkfx list --params"), std::string::npos);
     EXPECT_THROW(set.assign("no-equals-sign"), UsageError);
     EXPECT_THROW(set.assign("=1"), UsageError);

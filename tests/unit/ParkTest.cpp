@@ -43,7 +43,7 @@ TEST(ParkTest, ReservedPlacesExist) {
     EXPECT_EQ(count(kTagGlass), 1);
     EXPECT_EQ(count(kTagPaintWall), 1);
     EXPECT_EQ(count(kTagRelief), 3);
-    EXPECT_EQ(count(kTagGround), 1);
+    EXPECT_EQ(count(kTagGround), 2); // the lawn and the meadow outside the hedge
     EXPECT_GE(count(kTagPath), 5);
     EXPECT_GT(L.glassRadius, 0.0f);
     EXPECT_GT(L.glassCenter.y, 1.0f);
@@ -73,11 +73,17 @@ TEST(ParkTest, RandomTreesAndBushesKeepOffThePaths) {
             }
             ++trunks;
             const glm::vec3 p(in.model[3]);
+            if (std::max(std::abs(p.x), std::abs(p.z)) > kParkHalfSize + 1.0f) {
+                // The woodland outside the hedge stands clear of it.
+                EXPECT_GT(std::max(std::abs(p.x), std::abs(p.z)), kParkHalfSize + 5.0f);
+                continue;
+            }
+            ++trunks;
             const bool onAvenue = std::abs(p.x) < 2.5f || std::abs(p.z) < 2.5f;
             const bool onRing = std::abs(glm::length(glm::vec2(p.x, p.z)) - 7.25f) < 2.5f;
             EXPECT_FALSE(onAvenue || onRing) << "tree on a path at " << p.x << "," << p.z;
-            EXPECT_LT(std::abs(p.x), kParkHalfSize);
-            EXPECT_LT(std::abs(p.z), kParkHalfSize);
+            EXPECT_LT(std::abs(p.x), kParkHalfSize - 3.0f) << "tree in the hedge";
+            EXPECT_LT(std::abs(p.z), kParkHalfSize - 3.0f) << "tree in the hedge";
         }
         EXPECT_GE(trunks, 30) << "seed " << seed;
     }

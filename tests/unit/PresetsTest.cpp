@@ -77,12 +77,13 @@ TEST(PresetsTest, UnknownPresetListsTheKnownOnes) {
 
 TEST(PresetsTest, UnknownParameterInAPresetIsAnError) {
     Settings settings;
-    const Preset p = parsePreset(R"({"name": "x", "params": {"dof.nothing": 1}})", "x");
+    const Preset p =
+        parsePreset(R"({"name": "x", "params": {"dof.nothing": 1}})", "preset file 'x.json'");
     try {
         settings.applyPreset(p);
         FAIL();
     } catch (const UsageError& e) {
-        EXPECT_NE(std::string(e.what()).find("preset 'x'"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("file 'x.json'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("dof.nothing"), std::string::npos);
     }
 }

@@ -73,6 +73,8 @@ TEST(ShaderSourceTest, TranslatesMesaAndNvidiaLogs) {
               "common/lighting.glsl:42:7: error: `x' undeclared");
     EXPECT_EQ(translateLog("0(12) : error C1008: undefined variable \"y\"", names),
               "scene/phong.frag:12: error C1008: undefined variable \"y\"");
+    EXPECT_EQ(translateLog("ERROR: 1:7: 'z' : undeclared identifier", names),
+              "common/lighting.glsl:7: error: 'z' : undeclared identifier");
     EXPECT_EQ(translateLog("plain line", names), "plain line");
 }
 

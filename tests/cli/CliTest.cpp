@@ -1,0 +1,457 @@
+// The command line as a user meets it: each test runs the real parkfx binary and checks the
+// exact exit code (0 ok, 2 bad usage or input, 1 runtime failure) and that the message names
+// the problem (the parameter, the file, the allowed range). Bad input must be caught with a
+// clear message, not a crash or a vague error; the successful commands must write the files
+// they promise (PNGs of the requested size, target dumps, bench JSON, the gallery).
+
+#include "core/Image.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+    int exitCode = -1;   ///< the exit status, or 128 + signal
+    bool signaled = false;
+    std::string output;  ///< stdout and stderr together
+    std::string command;
+};
+
+std::ostream& operator<<(std::ostream& os, const RunResult& r) {
+    os << "$ " << r.command << "\n" << r.output;
+    if (r.signaled) {
+        os << "[killed by signal " << r.exitCode - 128 << "]\n";
+    } else {
+        os << "[exit " << r.exitCode << "]\n";
+    }
+    return os;
+}
+
+/// Runs parkfx with `args`, stdout and stderr captured through one pipe.
+RunResult runParkfx(const std::vector<std::string>& args) {
+    RunResult r;
+    std::vector<std::string> all = {PARKFX_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    for (const std::string& a : all) {
+        r.command += (r.command.empty() ? "" : " ") + a;
+    }
+    std::vector<char*> argv;
+    for (std::string& a : all) {
+        argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+
+    int out[2];
+    if (pipe(out) != 0) {
+        r.output = std::string("pipe failed: ") + std::strerror(errno);
+        return r;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
+    posix_spawn_file_actions_adddup2(&actions, out[1], 2);
+    posix_spawn_file_actions_addclose(&actions, out[0]);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(out[1]);
+    if (spawned != 0) {
+        close(out[0]);
+        r.output = std::string("cannot run parkfx: ") + std::strerror(spawned);
+        return r;
+    }
+    char buf[4096];
+    for (ssize_t n; (n = read(out[0], buf, sizeof(buf))) != 0;) {
+        if (n < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            break;
+        }
+        r.output.append(buf, static_cast<std::size_t>(n));
+    }
+    close(out[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFSIGNALED(status)) {
+        r.signaled = true;
+        r.exitCode = 128 + WTERMSIG(status);
+    } else {
+        r.exitCode = WEXITSTATUS(status);
+    }
+    return r;
+}
+
+::testing::AssertionResult mentions(const RunResult& r, const std::string& text) {
+    if (r.output.find(text) != std::string::npos) {
+        return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "the output does not mention \"" << text << "\":\n"
+                                         << r;
+}
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+/// Each test gets its own empty directory under the system's temporary directory.
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::temp_directory_path() /
+              ("parkfx-cli-" + std::string(info->name()) + "-" + std::to_string(getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+
+    std::string path(const std::string& name) const { return (dir / name).string(); }
+
+    /// A render of the park at a small size with `extra` arguments added.
+    RunResult render(std::vector<std::string> extra, const std::string& size = "64x48") {
+        std::vector<std::string> args = {"render", "--size", size, "-o", path("out.png")};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runParkfx(args);
+    }
+
+    /// Renders with a preset file holding `json`; returns the result and the file's path.
+    RunResult renderPresetFile(const std::string& json, std::string& file) {
+        file = path("preset.json");
+        writeFile(file, json);
+        return render({"--preset", file});
+    }
+
+    fs::path dir;
+};
+
+// --- bad usage: exit 2 with a message naming the problem ---------------------------------
+
+TEST_F(Cli, UnknownSubcommandIsAUsageError) {
+    const RunResult r = runParkfx({"frobnicate"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "frobnicate"));
+}
+
+TEST_F(Cli, UnknownPresetListsTheKnownPresets) {
+    const RunResult r = render({"--preset", "nosuchpreset"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "unknown preset 'nosuchpreset'"));
+    EXPECT_TRUE(mentions(r, "park"));
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(Cli, UnknownParameterIsNamed) {
+    const RunResult r = render({"--set", "nosuch.param=1"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "unknown parameter 'nosuch.param'"));
+}
+
+TEST_F(Cli, TypoedParameterGetsADidYouMeanSuggestion) {
+    const RunResult r = render({"--set", "camera.fow=60"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "did you mean 'camera.fov'"));
+}
+
+TEST_F(Cli, ParameterOfTheWrongTypeIsNotANumber) {
+    const RunResult r = render({"--set", "camera.fov=abc"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "camera.fov"));
+    EXPECT_TRUE(mentions(r, "not a number"));
+}
+
+TEST_F(Cli, ParameterOutOfRangeNamesTheAllowedRange) {
+    // The allowed range as the program itself lists it, so the test follows the parameter.
+    const RunResult list = runParkfx({"list", "--params", "--json"});
+    ASSERT_EQ(list.exitCode, 0) << list;
+    const nlohmann::json params = nlohmann::json::parse(list.output)["params"];
+    std::string allowed;
+    for (const auto& p : params) {
+        if (p["key"] == "camera.fov") {
+            allowed = p["allowed"].get<std::string>();
+        }
+    }
+    ASSERT_NE(allowed.find('['), std::string::npos) << "camera.fov lists no range: " << allowed;
+
+    const RunResult r = render({"--set", "camera.fov=1000"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "camera.fov"));
+    EXPECT_TRUE(mentions(r, "out of range"));
+    EXPECT_TRUE(mentions(r, allowed));
+}
+
+TEST_F(Cli, NanParameterIsRejected) {
+    const RunResult r = render({"--set", "camera.fov=nan"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "camera.fov"));
+    EXPECT_TRUE(mentions(r, "'nan'"));
+}
+
+TEST_F(Cli, SetWithoutEqualsSignIsRejected) {
+    const RunResult r = render({"--set", "camera.fov"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "key=value"));
+    EXPECT_TRUE(mentions(r, "camera.fov"));
+}
+
+TEST_F(Cli, SizeZeroByZeroIsRejected) {
+    const RunResult r = render({}, "0x0");
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "--size '0x0'"));
+}
+
+TEST_F(Cli, SizeOneByOneRenders) {
+    const RunResult r = render({}, "1x1");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const pfx::Image image = pfx::loadImage(path("out.png"), 4, "render output");
+    EXPECT_EQ(image.width, 1);
+    EXPECT_EQ(image.height, 1);
+}
+
+TEST_F(Cli, HugeSizeIsRejected) {
+    const RunResult r = render({}, "100000x100000");
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "--size '100000x100000'"));
+    EXPECT_TRUE(mentions(r, "too large"));
+}
+
+TEST_F(Cli, SizeThatIsNotWxHIsRejected) {
+    const RunResult r = render({}, "abc");
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "--size 'abc'"));
+}
+
+// --- bad preset files: exit 2, naming the file --------------------------------------------
+
+TEST_F(Cli, MalformedJsonPresetNamesTheFile) {
+    std::string file;
+    const RunResult r = renderPresetFile("{name: \"x\"}\n", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, file));
+    EXPECT_TRUE(mentions(r, "JSON"));
+}
+
+TEST_F(Cli, TruncatedJsonPresetNamesTheFile) {
+    std::string file;
+    const RunResult r = renderPresetFile("{\"name\": \"x\", \"params\": {\"camera.fov\": 4", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, file));
+    EXPECT_TRUE(mentions(r, "JSON"));
+}
+
+TEST_F(Cli, EmptyPresetFileNamesTheFile) {
+    std::string file;
+    const RunResult r = renderPresetFile("", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, file));
+}
+
+TEST_F(Cli, JsonArrayPresetNamesTheFile) {
+    std::string file;
+    const RunResult r = renderPresetFile("[{\"name\": \"x\"}]\n", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, file));
+    EXPECT_TRUE(mentions(r, "object"));
+}
+
+TEST_F(Cli, PresetWithAnUnknownKeyNamesTheFileAndKey) {
+    std::string file;
+    const RunResult r = renderPresetFile("{\"name\": \"x\", \"bogus\": 1}\n", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, file));
+    EXPECT_TRUE(mentions(r, "'bogus'"));
+}
+
+TEST_F(Cli, PresetWithAnUnknownParameterNamesTheFileAndParameter) {
+    std::string file;
+    const RunResult r =
+        renderPresetFile("{\"name\": \"x\", \"params\": {\"nosuch.param\": 1}}\n", file);
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "'nosuch.param'"));
+    EXPECT_TRUE(mentions(r, file));
+}
+
+// --- shaders from a directory --------------------------------------------------------------
+
+TEST_F(Cli, MissingShaderDirectoryIsAUsageError) {
+    const std::string missing = path("no-such-shaders");
+    const RunResult r = render({"--shaders", missing});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, missing));
+}
+
+TEST_F(Cli, BrokenShaderIsARuntimeErrorNamingFileAndLine) {
+    const fs::path shaders = dir / "shaders";
+    fs::copy(PARKFX_SOURCE_SHADER_DIR, shaders, fs::copy_options::recursive);
+    const fs::path phong = shaders / "scene" / "phong.frag";
+    std::string text = readFile(phong);
+    ASSERT_FALSE(text.empty()) << phong;
+    if (text.back() != '\n') {
+        text += '\n';
+    }
+    const auto brokenLine = std::count(text.begin(), text.end(), '\n') + 1;
+    writeFile(phong, text + "float parkfxBroken = parkfxUndeclaredIdentifier;\n");
+
+    const RunResult r = render({"--shaders", shaders.string()});
+    EXPECT_EQ(r.exitCode, 1) << r;
+    EXPECT_TRUE(mentions(r, "scene/phong.frag:" + std::to_string(brokenLine) + ":"));
+    EXPECT_TRUE(mentions(r, "parkfxUndeclaredIdentifier"));
+}
+
+// --- output that cannot be written: exit 2 -------------------------------------------------
+
+TEST_F(Cli, OutputUnderProcCannotBeWritten) {
+    const RunResult r = runParkfx({"render", "--size", "64x48", "-o", "/proc/parkfx/x.png"});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "/proc/parkfx"));
+}
+
+TEST_F(Cli, OutputUnderARegularFileCannotBeWritten) {
+    writeFile(path("plain-file"), "not a directory\n");
+    const std::string out = path("plain-file") + "/x.png";
+    const RunResult r = runParkfx({"render", "--size", "64x48", "-o", out});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, path("plain-file")));
+}
+
+// --- successful commands -------------------------------------------------------------------
+
+TEST_F(Cli, RenderWritesAPngOfTheRequestedSize) {
+    const RunResult r = render({"--preset", "park"}, "80x56");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const pfx::Image image = pfx::loadImage(path("out.png"), 4, "render output");
+    EXPECT_EQ(image.width, 80);
+    EXPECT_EQ(image.height, 56);
+}
+
+TEST_F(Cli, RenderDumpsTargets) {
+    const std::string targets = path("targets");
+    const RunResult r = render({"--dump-targets", targets});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    ASSERT_TRUE(fs::exists(targets + "/index.json")) << r;
+    const nlohmann::json index = nlohmann::json::parse(readFile(targets + "/index.json"));
+    EXPECT_TRUE(index.is_array()) << index.dump(2);
+    EXPECT_TRUE(fs::exists(targets + "/scene.color.png")) << r;
+    const pfx::Image color = pfx::loadImage(targets + "/scene.color.png", 4, "dumped target");
+    EXPECT_EQ(color.width, 64);
+    EXPECT_EQ(color.height, 48);
+}
+
+TEST_F(Cli, ListListsThePresets) {
+    const RunResult r = runParkfx({"list"});
+    EXPECT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "park"));
+}
+
+TEST_F(Cli, ListParamsShowsFovWithItsAllowedRange) {
+    const RunResult r = runParkfx({"list", "--params"});
+    EXPECT_EQ(r.exitCode, 0) << r;
+    // "  camera.fov   = 60   ...\n                 allowed: a number in [10, 150]"
+    static const std::regex kFov(
+        R"(camera\.fov[^\n]*\n[^\n]*allowed: [^\n]*\[[-0-9.]+, [-0-9.]+\])");
+    EXPECT_TRUE(std::regex_search(r.output, kFov)) << "no 'camera.fov ... allowed: [a, b]':\n"
+                                                   << r;
+}
+
+TEST_F(Cli, ListParamsJsonIsValidJson) {
+    const RunResult r = runParkfx({"list", "--params", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(r.output)) << r;
+    ASSERT_TRUE(j.contains("params") && j["params"].is_array()) << r;
+    ASSERT_TRUE(j.contains("presets") && j["presets"].is_array()) << r;
+    bool fov = false;
+    for (const auto& p : j["params"]) {
+        fov = fov || p.value("key", "") == "camera.fov";
+    }
+    EXPECT_TRUE(fov) << r;
+}
+
+TEST_F(Cli, HelpExitsZero) {
+    const RunResult r = runParkfx({"--help"});
+    EXPECT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "render"));
+    EXPECT_TRUE(mentions(r, "--preset"));
+}
+
+RunResult bench(const std::string& json) {
+    return runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames", "2",
+                      "--warmup", "1", "--json", json});
+}
+
+TEST_F(Cli, BenchWritesJsonWithPassTimings) {
+    const RunResult r = bench(path("bench.json"));
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
+    ASSERT_TRUE(j.contains("presets") && j["presets"].is_array()) << j.dump(2);
+    ASSERT_EQ(j["presets"].size(), 1u) << j.dump(2);
+    const nlohmann::json& park = j["presets"][0];
+    EXPECT_EQ(park.value("name", ""), "park");
+    ASSERT_TRUE(park.contains("passes") && park["passes"].is_array()) << park.dump(2);
+    ASSERT_FALSE(park["passes"].empty()) << park.dump(2);
+    for (const auto& pass : park["passes"]) {
+        EXPECT_TRUE(pass.contains("name")) << pass.dump();
+        EXPECT_TRUE(pass["gpu_ms"]["median"].is_number()) << pass.dump();
+    }
+}
+
+TEST_F(Cli, BenchCompareOfAFileWithItselfIsRatioOne) {
+    const std::string file = path("bench.json");
+    const RunResult b = bench(file);
+    ASSERT_EQ(b.exitCode, 0) << b;
+    const RunResult r = runParkfx({"bench", "--compare", file, file});
+    EXPECT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "1.00"));
+}
+
+TEST_F(Cli, BenchCompareWithAMissingFileIsAUsageError) {
+    const std::string file = path("bench.json");
+    writeFile(file, "{\"presets\": []}\n");
+    const std::string missing = path("missing.json");
+    const RunResult r = runParkfx({"bench", "--compare", missing, file});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, missing));
+}
+
+TEST_F(Cli, GalleryWritesOnePngPerPreset) {
+    const std::string out = path("gallery");
+    const RunResult r = runParkfx({"gallery", "--size", "64x48", "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const pfx::Image park = pfx::loadImage(out + "/park.png", 4, "gallery image");
+    EXPECT_EQ(park.width, 64);
+    EXPECT_EQ(park.height, 48);
+}
+
+} // namespace
