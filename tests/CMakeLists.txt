@@ -11,6 +11,8 @@ gtest_discover_tests(parkfx_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS un
 file(GLOB PARKFX_GL_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp")
 add_executable(parkfx_gl_tests ${PARKFX_GL_TESTS})
 target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
+target_compile_definitions(parkfx_gl_tests PRIVATE
+    PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     PROPERTIES LABELS gl TIMEOUT 120)

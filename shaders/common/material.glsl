@@ -12,9 +12,15 @@ layout(std140) uniform Material {
 uniform sampler2DArray uSurfaces; // the park's surface textures, one layer each
 
 // Texture colour (linear; the layers are sRGB textures) at uv, white without a texture.
+// A second sample at another scale and angle is blended in, so large surfaces
+// (the lawn, the avenues) show no visible grid of repeated tiles.
 vec3 materialTexel(vec2 uv) {
     if (uMatTexture.x < 0.0) {
         return vec3(1.0);
     }
-    return texture(uSurfaces, vec3(uv * uMatTexture.y, uMatTexture.x)).rgb;
+    vec2 st = uv * uMatTexture.y;
+    vec2 st2 = mat2(0.8, -0.6, 0.6, 0.8) * st * 0.37 + vec2(0.31, 0.71);
+    vec3 a = texture(uSurfaces, vec3(st, uMatTexture.x)).rgb;
+    vec3 b = texture(uSurfaces, vec3(st2, uMatTexture.x)).rgb;
+    return mix(a, b, 0.4);
 }

@@ -431,8 +431,11 @@ std::vector<std::filesystem::path> Renderer::dumpTargets(const std::filesystem::
         const int layers = layerCount(*src);
         const gl::FormatInfo& fmt = src->info();
         for (int layer = 0; layer < layers; ++layer) {
-            const std::string stem =
-                desc.name + (layers > 1 ? "-" + std::to_string(layer) : std::string());
+            std::string stem = desc.name;
+            if (layers > 1) {
+                stem += '-';
+                stem += std::to_string(layer);
+            }
             const auto png = dir / (stem + ".png");
             savePng(png, viewTarget(desc, layer));
             written.push_back(png);

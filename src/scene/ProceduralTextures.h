@@ -24,9 +24,13 @@ enum class Surface {
 
 inline constexpr int kSurfaceCount = static_cast<int>(Surface::Count);
 
+/// Lowercase name of a surface ("grass", "bark", ...); throws RuntimeError for Count.
 std::string_view surfaceName(Surface s);
 
-/// A `size` x `size` tileable colour texture (size a power of two, 16..2048).
+/// A `size` x `size` tileable colour texture (size a power of two, 16..2048; any other size
+/// throws RuntimeError "internal error: ..."). Features are laid out in texture space, so a
+/// smaller size looks like a downscaled larger one; u runs right and v down the image (bark: u
+/// around the trunk, v along it; wood: boards along u).
 Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed);
 
 } // namespace pfx

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 namespace pfx::test {
@@ -91,6 +92,31 @@ std::string saveForInspection(const Image& img, const std::string& name) {
     const auto path = dir / (name + ".png");
     savePng(path, img);
     return path.string();
+}
+
+void expectMatchesGolden(const Image& img, const std::string& name, double maxMean,
+                         double maxFraction) {
+    const auto path = std::filesystem::path(PARKFX_GOLDEN_DIR) / (name + ".png");
+    const char* update = std::getenv("PARKFX_UPDATE_GOLDEN");
+    if (update != nullptr && std::string(update) == "1") {
+        savePng(path, img);
+        GTEST_SKIP() << "golden image written: " << path.string();
+    }
+    ASSERT_TRUE(std::filesystem::exists(path))
+        << "no golden image " << path.string() << " (run with PARKFX_UPDATE_GOLDEN=1)";
+    const Image golden = loadImage(path, 4, "golden image");
+    ASSERT_EQ(golden.width, img.width);
+    ASSERT_EQ(golden.height, img.height);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < img.pixels.size(); ++i) {
+        sum += std::abs(int(img.pixels[i]) - int(golden.pixels[i]));
+    }
+    const double mean = sum / static_cast<double>(img.pixels.size());
+    const double fraction = differingFraction(img, golden, 24);
+    EXPECT_LE(mean, maxMean) << "differs from " << path.string() << "; see "
+                             << saveForInspection(img, "golden-" + name);
+    EXPECT_LE(fraction, maxFraction) << "differs from " << path.string() << "; see "
+                                     << saveForInspection(img, "golden-" + name);
 }
 
 void GlTest::SetUp() {

@@ -39,6 +39,12 @@ double differingFraction(const Image& a, const Image& b, int threshold = 0);
 /// Standard deviation of luma over the image.
 double lumaStdDev(const Image& img);
 
+/// Compares `img` with tests/golden/<name>.png: fails when the mean absolute
+/// difference exceeds `maxMean` (0..255) or more than `maxFraction` of the pixels
+/// differ by more than 24 in a channel. PARKFX_UPDATE_GOLDEN=1 rewrites the file.
+void expectMatchesGolden(const Image& img, const std::string& name, double maxMean = 1.5,
+                         double maxFraction = 0.01);
+
 /// Writes `img` under the test output directory (for looking at failures); returns the path.
 std::string saveForInspection(const Image& img, const std::string& name);
 
