@@ -20,7 +20,7 @@ gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
 # --- CLI, lint and smoke tests ---
 # The shader lint: every program variant through glslangValidator (strict GLSL 3.30), no GL.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-add_executable(parkfx_shader_lint tools/ShaderLint.cpp)
+add_executable(parkfx_shader_lint tools/ShaderLint.cpp support/Process.cpp)
 target_link_libraries(parkfx_shader_lint PRIVATE parkfx_engine parkfx_warnings)
 add_test(NAME shader-lint COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}")
 add_test(NAME shader-lint-self-test COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}" --self-test)
@@ -39,7 +39,7 @@ add_test(NAME viewer-smoke
 set_tests_properties(viewer-smoke PROPERTIES LABELS smoke TIMEOUT 180)
 
 # The real parkfx binary run with good and bad command lines.
-add_executable(parkfx_cli_tests cli/CliTest.cpp)
+add_executable(parkfx_cli_tests cli/CliTest.cpp support/Process.cpp)
 target_link_libraries(parkfx_cli_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_cli_tests PRIVATE PARKFX_BINARY="$<TARGET_FILE:parkfx>")
 add_dependencies(parkfx_cli_tests parkfx)

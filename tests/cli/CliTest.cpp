@@ -4,14 +4,12 @@
 // clear message, not a crash or a vague error; the successful commands must write the files
 // they promise (PNGs of the requested size, target dumps, bench JSON, the gallery).
 
+#include "../support/Process.h"
 #include "core/Image.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -23,83 +21,17 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
-
 namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-    int exitCode = -1;   ///< the exit status, or 128 + signal
-    bool signaled = false;
-    std::string output;  ///< stdout and stderr together
-    std::string command;
-};
+using RunResult = pfx::test::ProcessResult;
 
-std::ostream& operator<<(std::ostream& os, const RunResult& r) {
-    os << "$ " << r.command << "\n" << r.output;
-    if (r.signaled) {
-        os << "[killed by signal " << r.exitCode - 128 << "]\n";
-    } else {
-        os << "[exit " << r.exitCode << "]\n";
-    }
-    return os;
-}
-
-/// Runs parkfx with `args`, stdout and stderr captured through one pipe.
+/// Runs parkfx with `args`, stdout and stderr captured together.
 RunResult runParkfx(const std::vector<std::string>& args) {
-    RunResult r;
     std::vector<std::string> all = {PARKFX_BINARY};
     all.insert(all.end(), args.begin(), args.end());
-    for (const std::string& a : all) {
-        r.command += (r.command.empty() ? "" : " ") + a;
-    }
-    std::vector<char*> argv;
-    for (std::string& a : all) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-
-    int out[2];
-    if (pipe(out) != 0) {
-        r.output = std::string("pipe failed: ") + std::strerror(errno);
-        return r;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-    posix_spawn_file_actions_adddup2(&actions, out[1], 2);
-    posix_spawn_file_actions_addclose(&actions, out[0]);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(out[1]);
-    if (spawned != 0) {
-        close(out[0]);
-        r.output = std::string("cannot run parkfx: ") + std::strerror(spawned);
-        return r;
-    }
-    char buf[4096];
-    for (ssize_t n; (n = read(out[0], buf, sizeof(buf))) != 0;) {
-        if (n < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            break;
-        }
-        r.output.append(buf, static_cast<std::size_t>(n));
-    }
-    close(out[0]);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (WIFSIGNALED(status)) {
-        r.signaled = true;
-        r.exitCode = 128 + WTERMSIG(status);
-    } else {
-        r.exitCode = WEXITSTATUS(status);
-    }
-    return r;
+    return pfx::test::runProcess(all);
 }
 
 ::testing::AssertionResult mentions(const RunResult& r, const std::string& text) {

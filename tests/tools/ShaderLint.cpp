@@ -4,15 +4,13 @@
 // --self-test lints deliberately broken copies of the shaders and succeeds only if the
 // breakage is reported as failing, with the right file:line (so the lint itself can fail).
 
+#include "../support/Process.h"
 #include "gl/ShaderSource.h"
 #include "render/Effect.h"
 #include "render/Embedded.h"
 #include "render/Renderer.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,79 +26,12 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
-
 namespace {
 
-struct ValidatorResult {
-    int exitCode = -1;
-    std::string output;
-};
-
-/// Runs `validator --stdin -S stage` with `text` on stdin. The text goes through a temporary
-/// file that is unlinked as soon as it is open, so nothing is left behind even on a crash.
-ValidatorResult runValidator(const std::string& validator, const std::string& stage,
-                             const std::string& text) {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "parkfx-lint-XXXXXX").string();
-    const int input = mkstemp(tmpl.data());
-    if (input < 0) {
-        return {-1, std::string("cannot create a temporary file: ") + std::strerror(errno)};
-    }
-    unlink(tmpl.c_str());
-    for (std::size_t done = 0; done < text.size();) {
-        const ssize_t n = write(input, text.data() + done, text.size() - done);
-        if (n <= 0) {
-            close(input);
-            return {-1, std::string("cannot write a temporary file: ") + std::strerror(errno)};
-        }
-        done += static_cast<std::size_t>(n);
-    }
-    lseek(input, 0, SEEK_SET);
-
-    int out[2];
-    if (pipe(out) != 0) {
-        close(input);
-        return {-1, std::string("pipe failed: ") + std::strerror(errno)};
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, input, 0);
-    posix_spawn_file_actions_adddup2(&actions, out[1], 1);
-    posix_spawn_file_actions_adddup2(&actions, out[1], 2);
-    posix_spawn_file_actions_addclose(&actions, out[0]);
-    std::vector<std::string> args = {validator, "--stdin", "-S", stage};
-    std::vector<char*> argv;
-    for (std::string& a : args) {
-        argv.push_back(a.data());
-    }
-    argv.push_back(nullptr);
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, validator.c_str(), &actions, nullptr, argv.data(),
-                                    environ);
-    posix_spawn_file_actions_destroy(&actions);
-    close(out[1]);
-    close(input);
-    if (spawned != 0) {
-        close(out[0]);
-        return {-1, "cannot run '" + validator + "': " + std::strerror(spawned)};
-    }
-    ValidatorResult result;
-    char buf[4096];
-    for (ssize_t n; (n = read(out[0], buf, sizeof(buf))) != 0;) {
-        if (n < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            break;
-        }
-        result.output.append(buf, static_cast<std::size_t>(n));
-    }
-    close(out[0]);
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    return result;
+/// Runs `validator --stdin -S stage` with `text` on stdin.
+pfx::test::ProcessResult runValidator(const std::string& validator, const std::string& stage,
+                                      const std::string& text) {
+    return pfx::test::runProcess({validator, "--stdin", "-S", stage}, text);
 }
 
 /// glslang's "ERROR: 3:12: ..." lines as file:line (translateLog); the "stdin" banner and
@@ -143,7 +74,7 @@ std::vector<StageReport> lintProgram(const std::string& validator,
         try {
             const pfx::gl::ExpandedShader shader = pfx::gl::expandShader(files, path,
                                                                          desc.defines);
-            const ValidatorResult v = runValidator(validator, stage, shader.text);
+            const pfx::test::ProcessResult v = runValidator(validator, stage, shader.text);
             r.ok = v.exitCode == 0;
             if (!r.ok) {
                 r.log = readableLog(v.output, shader.files);
