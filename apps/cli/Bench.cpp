@@ -111,14 +111,8 @@ int runBench(const Options& o) {
     } else {
         presets.push_back(findPreset(o.preset));
     }
-    {
-        Settings check;
-        for (const Preset& p : presets) {
-            check.applyPreset(p);
-            for (const std::string& s : o.sets) {
-                check.params().assign(s);
-            }
-        }
+    for (const Preset& p : presets) {
+        validateSettings(p, o.sets);
     }
     const Size2 size = o.size.value_or(Size2{1920, 1080});
     const int frames = o.frames.value_or(120);
@@ -151,7 +145,7 @@ int runBench(const Options& o) {
         for (const std::string& s : o.sets) {
             r.params().assign(s);
         }
-        in.camera = p.camera.value_or(CameraPose{{26.0f, 14.0f, 34.0f}, -38.0f, -20.0f});
+        in.camera = presetCamera(p);
         const auto tf = Clock::now();
         for (int i = 0; i < std::max(o.warmup, 1); ++i) {
             in.time = static_cast<double>(i) * in.dt;

@@ -22,16 +22,6 @@ namespace {
 
 constexpr Size2 kDefaultSize{800, 600};
 
-/// Checks the preset and every --set against a GL-free copy of the settings,
-/// so bad input is reported before a context is opened.
-void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
-    Settings settings;
-    settings.applyPreset(preset);
-    for (const std::string& s : sets) {
-        settings.params().assign(s);
-    }
-}
-
 void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
     r.applyPreset(preset);
     for (const std::string& s : sets) {
@@ -40,10 +30,7 @@ void configure(Renderer& r, const Preset& preset, const std::vector<std::string>
 }
 
 CameraPose cameraFor(const Options& o, const Preset& preset) {
-    if (o.camera) {
-        return *o.camera;
-    }
-    return preset.camera.value_or(CameraPose{{26.0f, 14.0f, 34.0f}, -38.0f, -20.0f});
+    return o.camera ? *o.camera : presetCamera(preset);
 }
 
 /// Renders `frames` frames at a fixed time step.
@@ -70,6 +57,14 @@ void reportGlErrors(gl::Context& ctx) {
 }
 
 } // namespace
+
+void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
+    Settings settings;
+    settings.applyPreset(preset);
+    for (const std::string& s : sets) {
+        settings.params().assign(s);
+    }
+}
 
 std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {
     if (dir.empty()) {

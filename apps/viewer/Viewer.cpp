@@ -125,13 +125,7 @@ std::string screenshotPath() {
 
 int run(const cli::Options& o) {
     const Preset first = findPreset(o.preset);
-    {
-        Settings check; // report bad --set values before opening a window
-        check.applyPreset(first);
-        for (const std::string& s : o.sets) {
-            check.params().assign(s);
-        }
-    }
+    cli::validateSettings(first, o.sets); // bad --set values before a window opens
     const Size2 size = o.size.value_or(Size2{1280, 800});
     auto window = WindowContext::create({size.width, size.height}, "parkfx");
     ImGuiScope imgui(window->window());
@@ -153,9 +147,7 @@ int run(const cli::Options& o) {
         for (const std::string& s : o.sets) {
             renderer.params().assign(s);
         }
-        if (p.camera) {
-            camera.setPose(*p.camera);
-        }
+        camera.setPose(presetCamera(p));
         preset = p;
         ui.presetName = p.name;
         ui.time = 0.0;
@@ -271,8 +263,8 @@ int run(const cli::Options& o) {
             }
             ui.requestPreset = -1;
         }
-        if (ui.requestBookmark && preset.camera) {
-            camera.setPose(*preset.camera);
+        if (ui.requestBookmark) {
+            camera.setPose(presetCamera(preset));
         }
         ui.requestBookmark = false;
         if (ui.requestScreenshot) {

@@ -27,6 +27,10 @@ float number(const nlohmann::json& j, const char* key, const std::string& where)
 
 } // namespace
 
+CameraPose presetCamera(const Preset& preset) {
+    return preset.camera.value_or(CameraPose{{26.0f, 14.0f, 34.0f}, -38.0f, -20.0f});
+}
+
 Preset parsePreset(const std::string& text, const std::string& where) {
     if (text.size() > kMaxPresetBytes) {
         throw UsageError(where + ": preset is larger than 1 MiB");

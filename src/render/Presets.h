@@ -27,6 +27,9 @@ struct Preset {
     std::string source; ///< where it was read from, for messages ("preset file 'x.json'")
 };
 
+/// The preset's camera bookmark, or the park overview for preset files without one.
+CameraPose presetCamera(const Preset& preset);
+
 /// Parses a preset; throws UsageError naming `where` and the problem.
 Preset parsePreset(const std::string& text, const std::string& where);
 Preset loadPresetFile(const std::filesystem::path& path);

@@ -480,7 +480,6 @@ Scene buildPark(const ParkOptions& options) {
         ++placedBushes;
     }
 
-    L.overview = {{26.0f, 14.0f, 34.0f}, -38.0f, -20.0f};
     s.computeBounds();
     return s;
 }

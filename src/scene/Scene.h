@@ -61,7 +61,6 @@ struct ParkLayout {
     std::vector<glm::vec3> lampLights; ///< point lights at lamp-post heads
     glm::vec3 fountainCenter{0.0f};
     std::array<glm::vec3, 3> sculptures{}; ///< near, middle, far from the DoF viewpoint
-    CameraPose overview;     ///< the park preset's view
     CameraPose dofViewpoint; ///< objects near, middle and far in one view
 };
 
