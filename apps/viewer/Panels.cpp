@@ -251,7 +251,7 @@ void shaderPanel(UiState& ui) {
     ImGui::Checkbox("reload on change", &ui.autoReload);
     ImGui::EndDisabled();
     if (!ui.reloadStatus.empty()) {
-        ImGui::TextUnformatted(ui.reloadStatus.c_str());
+        ImGui::TextWrapped("%s", ui.reloadStatus.c_str());
     }
     for (const std::string& e : ui.reloadErrors) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));

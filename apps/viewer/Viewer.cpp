@@ -17,10 +17,12 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <vector>
 
 namespace pfx::viewer {
 namespace {
@@ -62,12 +64,20 @@ struct Input {
     double lastY = 0.0;
     bool dragging = false;
     float scroll = 0.0f;
+    std::vector<int> pressedKeys; ///< since the last frame: a slow frame must not miss a tap
 };
 
 void scrollCallback(GLFWwindow* window, double dx, double dy) {
     ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
     if (!ImGui::GetIO().WantCaptureMouse) {
         static_cast<Input*>(glfwGetWindowUserPointer(window))->scroll += static_cast<float>(dy);
+    }
+}
+
+void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+    if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureKeyboard) {
+        static_cast<Input*>(glfwGetWindowUserPointer(window))->pressedKeys.push_back(key);
     }
 }
 
@@ -132,6 +142,7 @@ int run(const cli::Options& o) {
     Input input;
     glfwSetWindowUserPointer(window->window(), &input);
     glfwSetScrollCallback(window->window(), scrollCallback);
+    glfwSetKeyCallback(window->window(), keyCallback);
 
     UiState ui;
     const std::string reloadDir = reloadDirectory(o);
@@ -158,12 +169,9 @@ int run(const cli::Options& o) {
     auto lastStampCheck = std::chrono::steady_clock::now();
     auto last = std::chrono::steady_clock::now();
     int frame = 0;
-    bool keyLatch[GLFW_KEY_LAST + 1] = {};
     const auto pressed = [&](int key) {
-        const bool down = keyDown(window->window(), key);
-        const bool edge = down && !keyLatch[key];
-        keyLatch[key] = down;
-        return edge && !ImGui::GetIO().WantCaptureKeyboard;
+        return std::find(input.pressedKeys.begin(), input.pressedKeys.end(), key) !=
+               input.pressedKeys.end();
     };
 
     while (!glfwWindowShouldClose(window->window())) {
@@ -207,6 +215,7 @@ int run(const cli::Options& o) {
                 }
             }
         }
+        input.pressedKeys.clear();
         moveCamera(window->window(), camera, input, dt);
 
         // Auto reload: poll the directory twice a second.

@@ -8,6 +8,7 @@
 
 #include <epoxy/egl.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,22 @@ namespace pfx::gl {
 namespace {
 
 bool clientHas(const char* ext) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, ext); }
+
+std::string eglErrorName(EGLint e) {
+    switch (e) {
+    case EGL_BAD_MATCH: return "EGL_BAD_MATCH: no OpenGL 3.3 core profile here";
+    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
+    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC: out of memory";
+    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
+    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
+    default: {
+        char buf[32];
+        std::snprintf(buf, sizeof(buf), "EGL error 0x%04x", static_cast<unsigned>(e));
+        return buf;
+    }
+    }
+}
 
 struct Attempt {
     EGLDisplay display = EGL_NO_DISPLAY;
@@ -56,8 +73,7 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
         ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
     }
     if (ctx == EGL_NO_CONTEXT) {
-        why = "eglCreateContext for OpenGL 3.3 core failed (EGL error 0x" +
-              std::to_string(eglGetError()) + ")";
+        why = "eglCreateContext for OpenGL 3.3 core failed (" + eglErrorName(eglGetError()) + ")";
         return EGL_NO_CONTEXT;
     }
     if (eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx) != EGL_TRUE) {
