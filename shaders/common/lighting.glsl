@@ -22,7 +22,7 @@ layout(std140) uniform Lights {
     vec4 uSkyHorizon;    // rgb
     vec4 uSkyGround;     // rgb
     vec4 uSkySun;        // rgb of the sun's disc in the sky
-    vec4 uEmission;      // x = scale of emissive materials
+    vec4 uEmission;      // x = scale of lamp-glow materials' emission
 };
 
 struct PhongMaterial {

@@ -6,10 +6,16 @@ layout(std140) uniform Material {
     vec4 uMatDiffuse;  // rgb, w = opacity
     vec4 uMatSpecular; // rgb, w = shininess
     vec4 uMatEmissive; // rgb
-    vec4 uMatTexture;  // x = surface layer (-1 none), y = UV scale
+    vec4 uMatTexture;  // x = surface layer (-1 none), y = UV scale, z = 1: lamp glow
 };
 
 uniform sampler2DArray uSurfaces; // the park's surface textures, one layer each
+
+// Emitted light; lamp globes glow fully only while the lamp lights are on
+// (uEmission comes from the Lights block: include lighting.glsl first).
+vec3 materialEmission() {
+    return uMatEmissive.rgb * (uMatTexture.z > 0.5 ? uEmission.x : 1.0);
+}
 
 // Texture colour (linear; the layers are sRGB textures) at uv, white without a texture.
 // A second sample at another scale and angle is blended in, so large surfaces

@@ -22,6 +22,6 @@ void main() {
     m.diffuse = uMatDiffuse.rgb * texel;
     m.specular = uMatSpecular.rgb;
     m.shininess = uMatSpecular.w;
-    vec3 color = shadeLights(vWorldPos, N, V, m, 1.0, 1.0) + uMatEmissive.rgb * uEmission.x;
+    vec3 color = shadeLights(vWorldPos, N, V, m, 1.0, 1.0) + materialEmission();
     fragColor = vec4(color, uMatDiffuse.w);
 }

@@ -48,6 +48,8 @@ void LightSettings::describe(ParamBuilder& b) {
 
 void RenderSettings::describe(ParamBuilder& b) {
     b.number("exposure", exposure, 0.05f, 8.0f, "scale of the linear colour before sRGB encoding");
+    b.flag("wireframe", wireframe,
+           "draw the scene's triangles as lines (shows the tessellation the vertex fisheye needs)");
 }
 
 } // namespace pfx

@@ -51,6 +51,7 @@ struct LightSettings {
 
 struct RenderSettings {
     float exposure = 1.0f;
+    bool wireframe = false;
 
     void describe(ParamBuilder& b);
 };

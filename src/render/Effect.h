@@ -13,6 +13,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -23,6 +24,8 @@ namespace pfx {
 
 class Renderer;
 struct FrameContext;
+struct FrameBlock;
+struct SceneView;
 
 namespace gl {
 class ShaderLibrary;
@@ -84,9 +87,23 @@ public:
     virtual std::string_view name() const = 0;
     virtual void describe(ParamBuilder& b) = 0;
     virtual void init(EffectSetup& setup) = 0;
+    /// Whether the technique is on (its `<name>.enabled` parameter, usually).
+    virtual bool enabled() const = 0;
     /// Called before the first frame and whenever the frame size changes.
     virtual void resize(glm::ivec2 /*size*/) {}
     virtual std::vector<EffectAction> actions() { return {}; }
+
+    // Hooks into the lit scene, called only while enabled():
+
+    /// Scene tags whose instances this effect draws itself (the park's batches skip them).
+    virtual std::uint32_t ownedTags() const { return 0; }
+    /// Draws this effect's objects into a lit scene view (the camera, a cube face),
+    /// after the park's opaque batches and before the sky.
+    virtual void drawInScene(FrameContext& /*ctx*/, const SceneView& /*view*/) {}
+    /// Adjusts the camera's Frame block (the fisheye lens sets its projection here).
+    virtual void adjustCamera(FrameBlock& /*frame*/, glm::ivec2 /*size*/) const {}
+    /// True when this effect makes the camera image itself (so the main pass is skipped).
+    virtual bool replacesMainPass() const { return false; }
 };
 
 /// A registry entry: how to make the effect and every program variant it may

@@ -89,7 +89,8 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
         b.diffuse = glm::vec4(mat.diffuse, mat.opacity);
         b.specular = glm::vec4(mat.specular, mat.shininess);
         b.emissive = glm::vec4(mat.emissive, 0.0f);
-        b.texture = glm::vec4(static_cast<float>(mat.surface), mat.uvScale, 0.0f, 0.0f);
+        b.texture = glm::vec4(static_cast<float>(mat.surface), mat.uvScale,
+                              mat.lampGlow ? 1.0f : 0.0f, 0.0f);
         std::memcpy(blocks.data() + i * m_materialStride, &b, sizeof(b));
     }
     m_materials = gl::Buffer(GL_UNIFORM_BUFFER, blocks.size(), blocks.data());

@@ -65,7 +65,11 @@ int layerCount(const gl::Texture& t) {
 
 } // namespace
 
+constexpr int kViewSlots = 32; // Frame blocks of non-camera views per frame (cube faces)
+
 void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.draw(filter); }
+
+void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
 
 void FrameContext::drawSky() {
     const gl::Program& sky = shaders.get(skyProgram());
@@ -91,11 +95,20 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
       m_settings(std::make_unique<Settings>()), m_frameBlock(gl::kFrameBlock),
       m_lightsBlock(gl::kLightsBlock) {
 
+    const auto align =
+        static_cast<std::size_t>(std::max(m_context.info().uniformBufferOffsetAlignment, 16));
+    m_viewStride = (sizeof(FrameBlock) + align - 1) / align * align;
+    m_viewBlocks = gl::Buffer(GL_UNIFORM_BUFFER, m_viewStride * kViewSlots, nullptr, GL_STREAM_DRAW);
     m_skyDome = GpuMesh(meshgen::sphere(1.0f, 48, 24));
     m_emptyVao = gl::VertexArray::create();
     m_viewFbo = gl::Framebuffer::create("target view");
 
-    addPass({"main", Stage::Main, [] { return true; }, [this](FrameContext& c) { mainPass(c); }});
+    addPass({"main", Stage::Main,
+             [this] {
+                 return std::none_of(m_enabled.begin(), m_enabled.end(),
+                                     [](const Effect* e) { return e->replacesMainPass(); });
+             },
+             [this](FrameContext& c) { mainPass(c); }});
     addPass({"present", Stage::Present, [] { return true; },
              [this](FrameContext& c) { presentPass(c); }});
     m_targetDescs.push_back({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
@@ -199,20 +212,42 @@ glm::mat4 Renderer::projection(glm::ivec2 size) const {
                             m_settings->camera.nearPlane, m_settings->camera.farPlane);
 }
 
-void Renderer::updateUniforms(const FrameInput& input) {
+SceneView Renderer::cameraView(const FrameInput& input) const {
     const Camera camera(input.camera);
-    FrameBlock& f = m_frameData;
-    f.view = camera.view();
-    f.proj = projection(input.size);
-    f.viewProj = f.proj * f.view;
-    f.invView = glm::inverse(f.view);
-    f.invProj = glm::inverse(f.proj);
-    f.cameraPos = glm::vec4(camera.position(), static_cast<float>(input.time));
-    f.viewport = {input.size.x, input.size.y, 1.0f / static_cast<float>(input.size.x),
-                  1.0f / static_cast<float>(input.size.y)};
-    f.projection = {m_settings->camera.nearPlane, m_settings->camera.farPlane, 0.0f, 0.0f};
-    f.misc = {input.dt, static_cast<float>(m_frameStats.frameIndex), m_settings->render.exposure, 0};
-    m_frameBlock.upload(f);
+    SceneView v;
+    v.kind = SceneView::Kind::Camera;
+    v.view = camera.view();
+    v.proj = projection(input.size);
+    v.eye = camera.position();
+    v.size = input.size;
+    v.projection = {m_settings->camera.nearPlane, m_settings->camera.farPlane, 0.0f, 0.0f};
+    return v;
+}
+
+FrameBlock Renderer::frameBlockFor(const SceneView& v) const {
+    FrameBlock f;
+    f.view = v.view;
+    f.proj = v.proj;
+    f.viewProj = v.proj * v.view;
+    f.invView = glm::inverse(v.view);
+    f.invProj = glm::inverse(v.proj);
+    f.cameraPos = glm::vec4(v.eye, m_frameData.cameraPos.w);
+    f.viewport = {v.size.x, v.size.y, 1.0f / static_cast<float>(std::max(v.size.x, 1)),
+                  1.0f / static_cast<float>(std::max(v.size.y, 1))};
+    f.projection = v.projection;
+    f.misc = m_frameData.misc;
+    return f;
+}
+
+void Renderer::updateUniforms(const FrameInput& input, const SceneView& camera) {
+    m_frameData.cameraPos.w = static_cast<float>(input.time);
+    m_frameData.misc = {input.dt, static_cast<float>(m_frameStats.frameIndex),
+                        m_settings->render.exposure, 0.0f};
+    m_frameData = frameBlockFor(camera);
+    for (const Effect* e : m_enabled) {
+        e->adjustCamera(m_frameData, input.size);
+    }
+    m_frameBlock.upload(m_frameData);
 
     const LightSettings& ls = m_settings->light;
     const ParkLayout& layout = m_scene->layout;
@@ -271,12 +306,25 @@ void Renderer::render(const FrameInput& input) {
     if (input.size != m_targets.size) {
         resizeTargets(input.size);
     }
-    updateUniforms(input);
+    m_enabled.clear();
+    m_ownedTags = 0;
+    for (auto& e : m_settings->effects) {
+        if (e->enabled()) {
+            m_enabled.push_back(e.get());
+            m_ownedTags |= e->ownedTags();
+        }
+    }
+    SceneView camera = cameraView(input);
+    updateUniforms(input, camera);
+    camera.proj = m_frameData.proj; // as the effects adjusted it
+    camera.projection = m_frameData.projection;
+    m_viewSlot = 0;
     m_frameBlock.bind();
     m_lightsBlock.bind();
     m_surfaces.bind(kUnitSurfaces);
 
-    FrameContext ctx{*this, input, m_frameData, *m_scene, *m_gpuScene, m_targets, m_shaders, 0};
+    FrameContext ctx{*this,     input,     m_frameData, camera, *m_scene,
+                     *m_gpuScene, m_targets, m_shaders,   0};
     for (std::size_t i = 0; i < m_passes.size(); ++i) {
         Pass& pass = m_passes[i];
         PassStats& stats = m_passStats[i];
@@ -298,13 +346,41 @@ void Renderer::render(const FrameInput& input) {
     ++m_frameStats.frameIndex;
 }
 
+void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
+    const bool camera = view.kind == SceneView::Kind::Camera;
+    if (!camera) {
+        if (m_viewSlot >= kViewSlots) {
+            throw RuntimeError("internal error: more than 32 scene views in one frame");
+        }
+        const FrameBlock block = frameBlockFor(view);
+        const std::size_t offset = static_cast<std::size_t>(m_viewSlot++) * m_viewStride;
+        m_viewBlocks.update(offset, sizeof(FrameBlock), &block);
+        m_viewBlocks.bindRange(gl::kFrameBlock, offset, sizeof(FrameBlock));
+    }
+    if (m_settings->render.wireframe) {
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    }
+    glEnable(GL_CLIP_DISTANCE0); // the fisheye's cut behind the camera (projection.glsl)
+    m_shaders.get(sceneProgram()).use();
+    DrawFilter filter;
+    filter.exclude = m_ownedTags | view.exclude;
+    ctx.drawScene(filter);
+    for (Effect* e : m_enabled) {
+        e->drawInScene(ctx, view);
+    }
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    ctx.drawSky();
+    glDisable(GL_CLIP_DISTANCE0);
+    if (!camera) {
+        m_frameBlock.bind();
+    }
+}
+
 void Renderer::mainPass(FrameContext& ctx) {
     ctx.targets.sceneFbo.bindWithViewport(ctx.targets.size);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    m_shaders.get(sceneProgram()).use();
-    ctx.drawScene({});
-    ctx.drawSky();
+    drawLitScene(ctx, ctx.camera);
 }
 
 void Renderer::presentPass(FrameContext& ctx) {

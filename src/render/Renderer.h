@@ -42,6 +42,18 @@ struct FrameInput {
     std::optional<glm::ivec2> cursor; ///< pixel under the mouse, origin bottom-left
 };
 
+/// A view the lit scene is drawn for: the camera, or one face of a cube map.
+struct SceneView {
+    enum class Kind { Camera, CubeFace };
+    Kind kind = Kind::Camera;
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+    glm::vec3 eye{0.0f};
+    glm::ivec2 size{0};
+    glm::vec4 projection{0.0f};      ///< near, far, fisheye a, mode: as FrameBlock::projection
+    std::uint32_t exclude = kTagNone; ///< tags left out (the glass object in its own cube map)
+};
+
 /// The shared targets every pass can use.
 struct SharedTargets {
     glm::ivec2 size{0};
@@ -56,7 +68,8 @@ struct SharedTargets {
 struct FrameContext {
     Renderer& renderer;
     const FrameInput& input;
-    const FrameBlock& frame;
+    const FrameBlock& frame;  ///< the camera's
+    const SceneView& camera;
     const Scene& scene;
     const GpuScene& gpuScene;
     SharedTargets& targets;
@@ -65,6 +78,8 @@ struct FrameContext {
 
     /// Draws the scene's batches accepted by `filter` with the program in use.
     void drawScene(const DrawFilter& filter);
+    /// The lit scene (park, effects' objects, sky) for `view` into the bound framebuffer.
+    void drawLitScene(const SceneView& view);
     /// The sky dome with the sky program (into whatever framebuffer is bound).
     void drawSky();
     void drawFullscreen();
@@ -140,6 +155,16 @@ public:
     /// Projection of the current camera settings at `size`.
     glm::mat4 projection(glm::ivec2 size) const;
 
+    /// Draws the lit scene for `view` into the bound framebuffer (which the caller cleared):
+    /// the park's batches (less the tags enabled effects own and view.exclude), each
+    /// enabled effect's drawInScene(), the sky. Views other than the camera get their
+    /// own Frame block for the call.
+    void drawLitScene(FrameContext& ctx, const SceneView& view);
+    /// The Frame block of `view` at the current frame's time.
+    FrameBlock frameBlockFor(const SceneView& view) const;
+    /// Effects enabled this frame.
+    const std::vector<Effect*>& enabledEffects() const { return m_enabled; }
+
     /// Every program variant of the base renderer (for the shader lint).
     static std::vector<gl::ProgramDesc> programVariants();
 
@@ -151,7 +176,8 @@ private:
 
     void rebuildSceneIfNeeded();
     void resizeTargets(glm::ivec2 size);
-    void updateUniforms(const FrameInput& input);
+    SceneView cameraView(const FrameInput& input) const;
+    void updateUniforms(const FrameInput& input, const SceneView& camera);
     void mainPass(FrameContext& ctx);
     void presentPass(FrameContext& ctx);
     void addPass(PassDesc desc);
@@ -175,6 +201,11 @@ private:
     LightsBlock m_lightsData;
     gl::UniformBlock<FrameBlock> m_frameBlock;
     gl::UniformBlock<LightsBlock> m_lightsBlock;
+    gl::Buffer m_viewBlocks;       ///< Frame blocks of the non-camera views, one slot each
+    std::size_t m_viewStride = 0;
+    int m_viewSlot = 0;            ///< next free slot this frame
+    std::vector<Effect*> m_enabled;
+    std::uint32_t m_ownedTags = 0;
 
     std::vector<Pass> m_passes;
     std::vector<PassStats> m_passStats;

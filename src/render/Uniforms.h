@@ -41,7 +41,7 @@ struct LightsBlock {
     glm::vec4 skyHorizon{0.0f}; ///< rgb at the horizon
     glm::vec4 skyGround{0.0f};  ///< rgb below the horizon
     glm::vec4 skySun{0.0f};     ///< rgb of the sun's disc and glow in the sky
-    glm::vec4 emission{1.0f};   ///< x = scale of emissive materials (the lamp globes glow when lit)
+    glm::vec4 emission{1.0f};   ///< x = scale of lamp-glow materials' emission (the globes glow when lit)
 };
 static_assert(sizeof(LightsBlock) == 7 * 16 + 2 * kMaxPointLights * 16 + 16 + 5 * 16);
 
@@ -51,7 +51,7 @@ struct MaterialBlock {
     glm::vec4 diffuse{0.0f};  ///< rgb, w = opacity
     glm::vec4 specular{0.0f}; ///< rgb, w = shininess (Phong exponent)
     glm::vec4 emissive{0.0f}; ///< rgb, w unused
-    glm::vec4 texture{0.0f};  ///< x = surface layer (-1 = none), y = UV scale, zw unused
+    glm::vec4 texture{0.0f};  ///< x = surface layer (-1 = none), y = UV scale, z = 1: lamp glow
 };
 static_assert(sizeof(MaterialBlock) == 5 * 16);
 

@@ -119,6 +119,7 @@ Materials addMaterials(Scene& s) {
     m.water = mat("water", Surface::Water, 0.3f, {0.8f, 0.9f, 1.0f}, glm::vec3(0.9f), 128.0f);
     m.lampGlass = plain("lamp-glass", {1.0f, 0.92f, 0.75f}, glm::vec3(0.3f), 32.0f);
     s.materials[static_cast<std::size_t>(m.lampGlass)].emissive = {1.6f, 1.3f, 0.8f};
+    s.materials[static_cast<std::size_t>(m.lampGlass)].lampGlow = true;
     m.orange = plain("sculpture-orange", {0.95f, 0.32f, 0.04f}, glm::vec3(0.5f), 64.0f);
     m.red = plain("sculpture-red", {0.75f, 0.05f, 0.04f}, glm::vec3(0.5f), 64.0f);
     m.teal = plain("sculpture-teal", {0.03f, 0.45f, 0.45f}, glm::vec3(0.5f), 64.0f);

@@ -24,6 +24,7 @@ struct Material {
     float opacity = 1.0f;
     int surface = -1;    ///< Surface texture layer, -1 for none
     float uvScale = 1.0f; ///< texture repeats per UV unit (mesh UVs are in metres mostly)
+    bool lampGlow = false; ///< emissive only at full strength while the lamp lights are on
 };
 
 /// What an instance is, for passes that draw some objects differently or not at all.
