@@ -65,7 +65,14 @@ double parseFinite(const Param& p, const std::string& text, std::string_view ori
 }
 
 void checkRange(const Param& p, double v, std::string_view original) {
-    if (v < p.min || v > p.max) {
+    // Limits were declared as floats (0.05f is not 0.05): compare at float precision
+    // for float parameters, so a value typed exactly at a limit is accepted.
+    const bool floats = p.type == ParamType::Float || p.type == ParamType::Vec3 ||
+                        p.type == ParamType::Color;
+    const double value = floats ? static_cast<double>(static_cast<float>(v)) : v;
+    const double lo = floats ? static_cast<double>(static_cast<float>(p.min)) : p.min;
+    const double hi = floats ? static_cast<double>(static_cast<float>(p.max)) : p.max;
+    if (value < lo || value > hi) {
         reject(p, original, "is out of range");
     }
 }

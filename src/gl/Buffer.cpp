@@ -9,24 +9,31 @@ GLuint createBuffer() {
 }
 } // namespace
 
+// Uploads go through GL_COPY_WRITE_BUFFER, which no vertex array records:
+// binding an index buffer to GL_ELEMENT_ARRAY_BUFFER would attach it to
+// whichever vertex array happens to be bound.
+
 Buffer::Buffer(GLenum target, std::size_t bytes, const void* data, GLenum usage)
     : Object(createBuffer()), m_target(target), m_usage(usage), m_size(bytes) {
-    glBindBuffer(m_target, id());
-    glBufferData(m_target, static_cast<GLsizeiptr>(bytes), data, usage);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, id());
+    glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(bytes), data, usage);
 }
 
 void Buffer::update(std::size_t offset, std::size_t bytes, const void* data) {
-    glBindBuffer(m_target, id());
-    glBufferSubData(m_target, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, id());
+    glBufferSubData(GL_COPY_WRITE_BUFFER, static_cast<GLintptr>(offset),
+                    static_cast<GLsizeiptr>(bytes), data);
 }
 
 void Buffer::respecify(std::size_t bytes, const void* data) {
-    glBindBuffer(m_target, id());
-    glBufferData(m_target, static_cast<GLsizeiptr>(bytes), data, m_usage);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, id());
+    glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(bytes), data, m_usage);
     m_size = bytes;
 }
 
 void Buffer::bind() const { glBindBuffer(m_target, id()); }
+
+void Buffer::bindAs(GLenum target) const { glBindBuffer(target, id()); }
 
 void Buffer::bindBase(GLuint index) const { glBindBufferBase(m_target, index, id()); }
 

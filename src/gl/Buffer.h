@@ -26,6 +26,8 @@ public:
     void respecify(std::size_t bytes, const void* data);
 
     void bind() const;
+    /// Binds to another target than its own (e.g. GL_ARRAY_BUFFER for instance data).
+    void bindAs(GLenum target) const;
     /// Binds the whole buffer (or a range) to an indexed target (uniform blocks).
     void bindBase(GLuint index) const;
     void bindRange(GLuint index, std::size_t offset, std::size_t bytes) const;

@@ -34,6 +34,12 @@ void Framebuffer::attachColor(int index, const Texture2D& texture, int level) {
                            GL_TEXTURE_2D, texture.id(), level);
 }
 
+void Framebuffer::detachColor(int index) {
+    bind();
+    glFramebufferTexture2D(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index),
+                           GL_TEXTURE_2D, 0, 0);
+}
+
 void Framebuffer::attachColorLayer(int index, const Texture& texture, int layer, int level) {
     bind();
     glFramebufferTextureLayer(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index),

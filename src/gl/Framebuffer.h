@@ -33,6 +33,7 @@ public:
     static Framebuffer create(std::string name);
 
     void attachColor(int index, const Texture2D& texture, int level = 0);
+    void detachColor(int index);
     void attachColorLayer(int index, const Texture& texture, int layer, int level = 0);
     void attachCubeFace(int index, const TextureCube& texture, int face, int level = 0);
     void attachDepth(const Texture2D& texture, int level = 0);

@@ -50,27 +50,79 @@ Shader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
     return shader;
 }
 
+/// Every sampler type of GLSL 3.30.
 bool isSamplerType(GLenum type) {
     switch (type) {
+    case GL_SAMPLER_1D:
     case GL_SAMPLER_2D:
     case GL_SAMPLER_3D:
     case GL_SAMPLER_CUBE:
+    case GL_SAMPLER_1D_SHADOW:
     case GL_SAMPLER_2D_SHADOW:
+    case GL_SAMPLER_1D_ARRAY:
     case GL_SAMPLER_2D_ARRAY:
+    case GL_SAMPLER_1D_ARRAY_SHADOW:
     case GL_SAMPLER_2D_ARRAY_SHADOW:
+    case GL_SAMPLER_2D_MULTISAMPLE:
+    case GL_SAMPLER_2D_MULTISAMPLE_ARRAY:
     case GL_SAMPLER_CUBE_SHADOW:
+    case GL_SAMPLER_BUFFER:
+    case GL_SAMPLER_2D_RECT:
+    case GL_SAMPLER_2D_RECT_SHADOW:
+    case GL_INT_SAMPLER_1D:
     case GL_INT_SAMPLER_2D:
-    case GL_UNSIGNED_INT_SAMPLER_2D: return true;
+    case GL_INT_SAMPLER_3D:
+    case GL_INT_SAMPLER_CUBE:
+    case GL_INT_SAMPLER_1D_ARRAY:
+    case GL_INT_SAMPLER_2D_ARRAY:
+    case GL_INT_SAMPLER_2D_MULTISAMPLE:
+    case GL_INT_SAMPLER_2D_MULTISAMPLE_ARRAY:
+    case GL_INT_SAMPLER_BUFFER:
+    case GL_INT_SAMPLER_2D_RECT:
+    case GL_UNSIGNED_INT_SAMPLER_1D:
+    case GL_UNSIGNED_INT_SAMPLER_2D:
+    case GL_UNSIGNED_INT_SAMPLER_3D:
+    case GL_UNSIGNED_INT_SAMPLER_CUBE:
+    case GL_UNSIGNED_INT_SAMPLER_1D_ARRAY:
+    case GL_UNSIGNED_INT_SAMPLER_2D_ARRAY:
+    case GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE:
+    case GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE_ARRAY:
+    case GL_UNSIGNED_INT_SAMPLER_BUFFER:
+    case GL_UNSIGNED_INT_SAMPLER_2D_RECT: return true;
     default: return false;
     }
 }
+
+/// Restores the program in use when it goes out of scope (building one must not
+/// change what later set() calls write to).
+class CurrentProgramGuard {
+public:
+    CurrentProgramGuard() { glGetIntegerv(GL_CURRENT_PROGRAM, &m_previous); }
+    ~CurrentProgramGuard() {
+        // The previous program may have been deleted meanwhile (it was only kept
+        // alive by being current): then nothing is restored.
+        const auto previous = static_cast<GLuint>(m_previous);
+        glUseProgram(previous != 0 && glIsProgram(previous) == GL_TRUE ? previous : 0);
+    }
+    CurrentProgramGuard(const CurrentProgramGuard&) = delete;
+    CurrentProgramGuard& operator=(const CurrentProgramGuard&) = delete;
+
+private:
+    GLint m_previous = 0;
+};
 
 } // namespace
 
 std::string ProgramDesc::key() const {
     std::string k = name + "|" + vertex + "|" + fragment;
     for (const std::string& d : defines) {
-        k += "|" + d;
+        k += "|d:" + d;
+    }
+    for (const auto& [sampler, unit] : samplers) {
+        k += "|s:" + sampler + "=" + std::to_string(unit);
+    }
+    for (const std::string& u : uniforms) {
+        k += "|u:" + u;
     }
     return k;
 }
@@ -118,6 +170,7 @@ Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
     }
 
     // Samplers: each active one must have a unit in the desc; set once.
+    const CurrentProgramGuard keepCurrent;
     glUseProgram(id);
     GLint uniformCount = 0;
     glGetProgramiv(id, GL_ACTIVE_UNIFORMS, &uniformCount);

@@ -36,6 +36,16 @@ GLuint createTexture() {
     return id;
 }
 
+/// Tightly packed rows from client memory, whatever an earlier upload left set.
+void prepareUnpack() {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+}
+
+/// Texture edits (parameters, uploads, mipmaps) bind on a unit no pass samples
+/// from, so creating or changing a texture mid-pass leaves the pass's bindings alone.
+constexpr GLenum kEditUnit = GL_TEXTURE0 + 31;
+
 } // namespace
 
 const FormatInfo& formatInfo(GLenum internalFormat) {
@@ -57,6 +67,7 @@ Texture::Texture(GLenum target, glm::ivec2 size, int layers, GLenum internalForm
     : Object(createTexture()), m_target(target), m_format(internalFormat), m_size(size),
       m_layers(layers), m_levels(levels == kFullMipChain ? fullMipLevels(size) : levels) {
     formatInfo(internalFormat); // validates the format early
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     glTexParameteri(m_target, GL_TEXTURE_BASE_LEVEL, 0);
     glTexParameteri(m_target, GL_TEXTURE_MAX_LEVEL, m_levels - 1);
@@ -73,6 +84,8 @@ glm::ivec2 Texture::levelSize(int level) const {
 
 void Texture::specifyLevels(const void* const* data) {
     const FormatInfo& f = info();
+    prepareUnpack();
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     for (int level = 0; level < m_levels; ++level) {
         const glm::ivec2 s = levelSize(level);
@@ -104,12 +117,14 @@ void Texture::bind(GLuint unit) const {
 }
 
 void Texture::setFilter(GLenum minFilter, GLenum magFilter) {
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     glTexParameteri(m_target, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
     glTexParameteri(m_target, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(magFilter));
 }
 
 void Texture::setWrap(GLenum wrap) {
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     const auto w = static_cast<GLint>(wrap);
     glTexParameteri(m_target, GL_TEXTURE_WRAP_S, w);
@@ -118,18 +133,27 @@ void Texture::setWrap(GLenum wrap) {
 }
 
 void Texture::setBorderColor(glm::vec4 color) {
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     glTexParameterfv(m_target, GL_TEXTURE_BORDER_COLOR, &color.x);
 }
 
 void Texture::setDepthCompare(bool enabled) {
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     glTexParameteri(m_target, GL_TEXTURE_COMPARE_MODE,
                     enabled ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
     glTexParameteri(m_target, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
 }
 
+void Texture::setMaxAnisotropy(float amount) {
+    glActiveTexture(kEditUnit);
+    glBindTexture(m_target, id());
+    glTexParameterf(m_target, GL_TEXTURE_MAX_ANISOTROPY_EXT, amount);
+}
+
 void Texture::generateMipmaps() {
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     glGenerateMipmap(m_target);
 }
@@ -146,6 +170,9 @@ std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type) cons
     case GL_RGB: components = 3; break;
     default: components = 4; break;
     }
+    if (typ == GL_UNSIGNED_INT_24_8) {
+        components = 1; // one packed 32-bit value per pixel
+    }
     const int bytesPerComponent = (typ == GL_UNSIGNED_BYTE) ? 1 : 4;
     const glm::ivec2 s = levelSize(level);
     const int faces = m_target == GL_TEXTURE_CUBE_MAP ? 6 : 1;
@@ -154,6 +181,7 @@ std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type) cons
     std::vector<std::byte> out(layerBytes * static_cast<std::size_t>(m_layers * faces));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     if (m_target == GL_TEXTURE_CUBE_MAP) {
         for (int face = 0; face < 6; ++face) {
@@ -175,8 +203,8 @@ Texture2D::Texture2D(glm::ivec2 size, GLenum internalFormat, int levels, const v
 void Texture2D::upload(const void* pixels, int level, GLenum format, GLenum type) {
     const FormatInfo& f = info();
     const glm::ivec2 s = levelSize(level);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    prepareUnpack();
+    glActiveTexture(kEditUnit);
     glBindTexture(GL_TEXTURE_2D, id());
     glTexSubImage2D(GL_TEXTURE_2D, level, 0, 0, s.x, s.y, format != 0 ? format : f.format,
                     type != 0 ? type : f.type, pixels);
@@ -185,14 +213,16 @@ void Texture2D::upload(const void* pixels, int level, GLenum format, GLenum type
 TextureCube::TextureCube(int size, GLenum internalFormat, int levels)
     : Texture(GL_TEXTURE_CUBE_MAP, glm::ivec2(size), 1, internalFormat, levels) {
     specifyLevels(nullptr);
+    glActiveTexture(kEditUnit);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, id());
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
 }
 
 void TextureCube::uploadFace(int face, const void* pixels, int level) {
     const FormatInfo& f = info();
     const glm::ivec2 s = levelSize(level);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    prepareUnpack();
+    glActiveTexture(kEditUnit);
     glBindTexture(GL_TEXTURE_CUBE_MAP, id());
     glTexSubImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), level, 0, 0, s.x,
                     s.y, f.format, f.type, pixels);
@@ -207,8 +237,8 @@ void Texture2DArray::uploadLayer(int layer, const void* pixels, int level, GLenu
                                  GLenum type) {
     const FormatInfo& f = info();
     const glm::ivec2 s = levelSize(level);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    prepareUnpack();
+    glActiveTexture(kEditUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, id());
     glTexSubImage3D(GL_TEXTURE_2D_ARRAY, level, 0, 0, layer, s.x, s.y, 1,
                     format != 0 ? format : f.format, type != 0 ? type : f.type, pixels);

@@ -52,10 +52,13 @@ public:
     void setBorderColor(glm::vec4 color);
     /// Depth textures: enables GL_COMPARE_REF_TO_TEXTURE (sampler2DShadow) or disables it.
     void setDepthCompare(bool enabled);
+    /// Anisotropic filtering (where the driver has it; `info.hasAnisotropy`).
+    void setMaxAnisotropy(float amount);
     void generateMipmaps();
 
-    /// Reads one level (one layer or cube face for arrays / cubes; -1 = all
-    /// layers) as tightly packed pixels of `format` / `type` (0 = the format's own).
+    /// Reads one level, every layer (arrays) or face (cube maps, +X first), as
+    /// tightly packed pixels of `format` / `type` (0 = the format's own). A
+    /// read-back: for tests and dumps, never in the frame loop.
     std::vector<std::byte> read(int level = 0, GLenum format = 0, GLenum type = 0) const;
 
 protected:
@@ -104,6 +107,8 @@ public:
     static Sampler create(GLenum minFilter, GLenum magFilter, GLenum wrap);
 
     void setDepthCompare(bool enabled);
+    /// Anisotropic filtering (where the driver has it; `info.hasAnisotropy`).
+    void setMaxAnisotropy(float amount);
     void setBorderColor(glm::vec4 color);
     void bind(GLuint unit) const;
     static void unbind(GLuint unit);

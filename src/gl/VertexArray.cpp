@@ -30,4 +30,9 @@ void VertexArray::indices(const Buffer& buffer) {
 
 void VertexArray::bind() const { glBindVertexArray(id()); }
 
+void VertexArray::repoint(const Attribute& a) {
+    glVertexAttribPointer(a.location, a.components, a.type, a.normalized ? GL_TRUE : GL_FALSE,
+                          a.stride, reinterpret_cast<const void*>(a.offset));
+}
+
 } // namespace pfx::gl

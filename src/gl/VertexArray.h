@@ -27,6 +27,9 @@ public:
     /// Sets the element (index) buffer; it must stay alive as long as this VAO.
     void indices(const Buffer& buffer);
     void bind() const;
+    /// Re-points an enabled attribute of the bound vertex array at a new offset of
+    /// the buffer bound to GL_ARRAY_BUFFER (per-batch instance data); nothing else.
+    static void repoint(const Attribute& a);
 
 private:
     explicit VertexArray(GLuint id) : Object(id) {}

@@ -37,8 +37,7 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
     tex.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
     tex.setWrap(GL_REPEAT);
     if (info.hasAnisotropy) {
-        tex.bind(0);
-        glTexParameterf(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_ANISOTROPY_EXT, 8.0f);
+        tex.setMaxAnisotropy(8.0f);
     }
     return tex;
 }
@@ -98,18 +97,31 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
     m_vao = gl::VertexArray::create();
     setVertexLayout(m_vao, m_vertices);
     m_vao.indices(m_indices);
-    pointInstances(0);
+    setInstanceAttributes();
+}
+
+void GpuScene::setInstanceAttributes() const {
+    constexpr auto stride = static_cast<GLsizei>(sizeof(InstanceData));
+    for (GLuint c = 0; c < 4; ++c) {
+        m_vao.attribute(m_instances, {4 + c, 4, GL_FLOAT, stride, c * sizeof(glm::vec4), 1});
+    }
+    for (GLuint c = 0; c < 3; ++c) {
+        m_vao.attribute(m_instances,
+                        {8 + c, 3, GL_FLOAT, stride, sizeof(glm::mat4) + c * sizeof(glm::vec4), 1});
+    }
 }
 
 void GpuScene::pointInstances(int firstInstance) const {
+    // Only the offsets change from batch to batch (OpenGL 3.3 has no base instance):
+    // the vertex array and the instance buffer are bound by draw().
     constexpr auto stride = static_cast<GLsizei>(sizeof(InstanceData));
     const std::size_t base = static_cast<std::size_t>(firstInstance) * sizeof(InstanceData);
     for (GLuint c = 0; c < 4; ++c) {
-        m_vao.attribute(m_instances, {4 + c, 4, GL_FLOAT, stride, base + c * sizeof(glm::vec4), 1});
+        gl::VertexArray::repoint({4 + c, 4, GL_FLOAT, stride, base + c * sizeof(glm::vec4), 1});
     }
     for (GLuint c = 0; c < 3; ++c) {
-        m_vao.attribute(m_instances, {8 + c, 3, GL_FLOAT, stride,
-                                      base + sizeof(glm::mat4) + c * sizeof(glm::vec4), 1});
+        gl::VertexArray::repoint(
+            {8 + c, 3, GL_FLOAT, stride, base + sizeof(glm::mat4) + c * sizeof(glm::vec4), 1});
     }
 }
 
@@ -122,6 +134,7 @@ int GpuScene::draw(const DrawFilter& filter) const {
     int calls = 0;
     int boundMaterial = -1;
     m_vao.bind();
+    m_instances.bindAs(GL_ARRAY_BUFFER);
     for (const Batch& b : m_batches) {
         if (!filter.accepts(b.tags, b.castsShadow)) {
             continue;

@@ -61,6 +61,7 @@ private:
         int baseVertex = 0;
     };
 
+    void setInstanceAttributes() const;
     void pointInstances(int firstInstance) const;
 
     const Scene& m_scene;

@@ -22,17 +22,19 @@
 namespace pfx {
 namespace {
 
-gl::ProgramDesc sceneProgram() {
+gl::ProgramDesc sceneProgramDesc() {
     return {"phong", "scene/scene.vert", "scene/phong.frag", {}, {{"uSurfaces", kUnitSurfaces}}, {}};
 }
-gl::ProgramDesc skyProgram() { return {"sky", "scene/sky.vert", "scene/sky.frag", {}, {}, {}}; }
-gl::ProgramDesc presentProgram() {
+gl::ProgramDesc skyProgramDesc() {
+    return {"sky", "scene/sky.vert", "scene/sky.frag", {}, {}, {}};
+}
+gl::ProgramDesc presentProgramDesc() {
     return {"present", "common/fullscreen.vert", "post/present.frag", {}, {{"uScene", kUnitSource}},
             {}};
 }
 
 enum ViewSlot { kViewKind, kViewLayer, kViewChannels, kViewRange, kViewSrgb };
-gl::ProgramDesc targetViewProgram() {
+gl::ProgramDesc targetViewProgramDesc() {
     return {"target-view",
             "common/fullscreen.vert",
             "post/targetview.frag",
@@ -43,6 +45,8 @@ gl::ProgramDesc targetViewProgram() {
             {"uKind", "uLayer", "uChannels", "uRange", "uSrgb"}};
 }
 
+constexpr GLuint kSamplerUnitsReset = 16; // units a pass may have bound a Sampler object to
+
 /// Baseline GL state every pass starts from.
 void resetState(glm::ivec2 size) {
     glEnable(GL_DEPTH_TEST);
@@ -50,9 +54,17 @@ void resetState(glm::ivec2 size) {
     glDepthMask(GL_TRUE);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
     glDisable(GL_BLEND);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CLIP_DISTANCE0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    for (GLuint unit = 0; unit < kSamplerUnitsReset; ++unit) {
+        gl::Sampler::unbind(unit);
+    }
     glViewport(0, 0, size.x, size.y);
 }
 
@@ -72,8 +84,7 @@ void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.d
 void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
 
 void FrameContext::drawSky() {
-    const gl::Program& sky = shaders.get(skyProgram());
-    sky.use();
+    renderer.skyProgram().use();
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE); // seen from inside
@@ -99,7 +110,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
         static_cast<std::size_t>(std::max(m_context.info().uniformBufferOffsetAlignment, 16));
     m_viewStride = (sizeof(FrameBlock) + align - 1) / align * align;
     m_viewBlocks = gl::Buffer(GL_UNIFORM_BUFFER, m_viewStride * kViewSlots, nullptr, GL_STREAM_DRAW);
-    m_skyDome = GpuMesh(meshgen::sphere(1.0f, 48, 24));
+    // Fine enough that the per-vertex fisheye bends the horizon smoothly.
+    m_skyDome = GpuMesh(meshgen::sphere(1.0f, 96, 48));
     m_emptyVao = gl::VertexArray::create();
     m_viewFbo = gl::Framebuffer::create("target view");
 
@@ -125,15 +137,18 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
         e->init(setup);
     }
     // Build the base programs now so a broken shader is reported at start-up.
-    for (const gl::ProgramDesc& d : programVariants()) {
-        m_shaders.get(d);
-    }
+    m_sceneProgram = &m_shaders.get(sceneProgramDesc());
+    m_skyProgram = &m_shaders.get(skyProgramDesc());
+    m_presentProgram = &m_shaders.get(presentProgramDesc());
+    m_viewProgram = &m_shaders.get(targetViewProgramDesc());
+    m_viewSampler = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+    m_viewSampler.setDepthCompare(false);
 }
 
 Renderer::~Renderer() = default;
 
 std::vector<gl::ProgramDesc> Renderer::programVariants() {
-    return {sceneProgram(), skyProgram(), presentProgram(), targetViewProgram()};
+    return {sceneProgramDesc(), skyProgramDesc(), presentProgramDesc(), targetViewProgramDesc()};
 }
 
 void Renderer::addPass(PassDesc desc) {
@@ -188,7 +203,7 @@ const GpuScene& Renderer::gpuScene() {
 
 void Renderer::resizeTargets(glm::ivec2 size) {
     SharedTargets& t = m_targets;
-    t.size = size;
+    t.size = glm::ivec2(0); // until every target is complete
     t.color = gl::Texture2D(size, GL_RGBA16F);
     t.depth = gl::Texture2D(size, GL_DEPTH_COMPONENT24);
     t.sceneFbo = gl::Framebuffer::create("scene");
@@ -201,6 +216,7 @@ void Renderer::resizeTargets(glm::ivec2 size) {
     t.outputFbo.attachColor(0, t.output);
     t.outputFbo.setDrawBuffers(1);
     t.outputFbo.check();
+    t.size = size;
     for (auto& e : m_settings->effects) {
         e->resize(size);
     }
@@ -319,6 +335,8 @@ void Renderer::render(const FrameInput& input) {
     camera.proj = m_frameData.proj; // as the effects adjusted it
     camera.projection = m_frameData.projection;
     m_viewSlot = 0;
+    // A fresh store for this frame's view blocks: the last frame's may still be read.
+    m_viewBlocks.respecify(m_viewBlocks.size(), nullptr);
     m_frameBlock.bind();
     m_lightsBlock.bind();
     m_surfaces.bind(kUnitSurfaces);
@@ -361,7 +379,7 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
     glEnable(GL_CLIP_DISTANCE0); // the fisheye's cut behind the camera (projection.glsl)
-    m_shaders.get(sceneProgram()).use();
+    m_sceneProgram->use();
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
     ctx.drawScene(filter);
@@ -386,7 +404,7 @@ void Renderer::mainPass(FrameContext& ctx) {
 void Renderer::presentPass(FrameContext& ctx) {
     ctx.targets.outputFbo.bindWithViewport(ctx.targets.size);
     glDisable(GL_DEPTH_TEST);
-    m_shaders.get(presentProgram()).use();
+    m_presentProgram->use();
     ctx.targets.color.bind(kUnitSource);
     ctx.drawFullscreen();
 }
@@ -446,7 +464,7 @@ void Renderer::viewTargetInto(const TargetDesc& desc, int layer, gl::Texture2D& 
     if (src == nullptr || src->id() == 0) {
         return;
     }
-    const gl::Program& view = m_shaders.get(targetViewProgram());
+    const gl::Program& view = *m_viewProgram;
     m_viewFbo.attachColor(0, dst);
     m_viewFbo.setDrawBuffers(1);
     m_viewFbo.bindWithViewport(dst.size());
@@ -455,14 +473,18 @@ void Renderer::viewTargetInto(const TargetDesc& desc, int layer, gl::Texture2D& 
     glDisable(GL_CULL_FACE);
     view.use();
     int kind = 0;
+    GLuint unit = kUnitSource;
     if (src->target() == GL_TEXTURE_2D_ARRAY) {
         kind = 1;
-        src->bind(kUnitViewArray);
+        unit = kUnitViewArray;
     } else if (src->target() == GL_TEXTURE_CUBE_MAP) {
         kind = 2;
-        src->bind(kUnitViewCube);
-    } else {
-        src->bind(kUnitSource);
+        unit = kUnitViewCube;
+    }
+    src->bind(unit);
+    const bool depth = src->info().depth;
+    if (depth) {
+        m_viewSampler.bind(unit); // values, not comparisons, for a shadow map
     }
     view.set(kViewKind, kind);
     view.set(kViewLayer, std::clamp(layer, 0, layerCount(*src) - 1));
@@ -471,6 +493,9 @@ void Renderer::viewTargetInto(const TargetDesc& desc, int layer, gl::Texture2D& 
     view.set(kViewSrgb, desc.linearColor ? 1 : 0);
     m_emptyVao.bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (depth) {
+        gl::Sampler::unbind(unit);
+    }
     gl::Framebuffer::bindDefault();
 }
 
@@ -486,6 +511,7 @@ Image Renderer::viewTarget(const TargetDesc& desc, int layer) {
     Image img(dst.size().x, dst.size().y, 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+    m_viewFbo.detachColor(0); // dst dies here
     gl::Framebuffer::bindDefault();
     flipRows(img);
     return img;

@@ -151,6 +151,7 @@ public:
     const LightsBlock& lights() const { return m_lightsData; }
     const FrameBlock& frame() const { return m_frameData; }
     const GpuMesh& skyDome() const { return m_skyDome; }
+    const gl::Program& skyProgram() const { return *m_skyProgram; }
     const gl::VertexArray& emptyVao() const { return m_emptyVao; }
     /// Projection of the current camera settings at `size`.
     glm::mat4 projection(glm::ivec2 size) const;
@@ -212,6 +213,13 @@ private:
     FrameStats m_frameStats;
 
     gl::Framebuffer m_viewFbo;
+    gl::Sampler m_viewSampler; ///< reads depth targets as values, whatever their compare mode
+
+    // The base programs, resolved once (references stay valid across reloads).
+    const gl::Program* m_sceneProgram = nullptr;
+    const gl::Program* m_skyProgram = nullptr;
+    const gl::Program* m_presentProgram = nullptr;
+    const gl::Program* m_viewProgram = nullptr;
 };
 
 } // namespace pfx

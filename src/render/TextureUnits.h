@@ -9,6 +9,7 @@ enum TextureUnit : int {
     kUnitSource = 1,     ///< the input image of a full-screen pass
     kUnitViewArray = 2,  ///< target view: array layer
     kUnitViewCube = 3,   ///< target view: cube face
+    kUnitEnvironment = 4, ///< a cube map (the glass's environment, the fisheye's panorama)
 };
 
 } // namespace pfx

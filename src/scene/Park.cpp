@@ -336,8 +336,11 @@ Scene buildPark(const ParkOptions& options) {
               at(p + glm::vec3(0, 0.2f, 0)));
         L.glassRadius = 0.75f;
         L.glassCenter = p + glm::vec3(0, 1.3f + L.glassRadius + 0.05f, 0);
+        // Standing up, so it shows its loops to the avenues.
         s.add(s.addMesh("glass-knot", torusKnot(2, 3, 0.55f, 0.17f, 256, 24)), m.glass,
-              at(L.glassCenter), kTagGlass);
+              at(L.glassCenter) *
+                  glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0)),
+              kTagGlass);
         b.clear.discs.emplace_back(p.x, p.z, 4.5f, 0.0f);
         b.bench(p + glm::vec3(0.0f, 0.0f, -3.6f), 0.0f);
     }

@@ -8,6 +8,7 @@
 #include "render/Presets.h"
 #include "render/Uniforms.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -133,8 +134,15 @@ TEST_F(RendererTest, DumpTargetsWritesEveryTargetWithRawFloats) {
     std::filesystem::remove_all(dir);
     const auto files = r->dumpTargets(dir);
     for (const TargetDesc& t : r->targets()) {
-        EXPECT_TRUE(std::filesystem::exists(dir / (t.name + ".png"))) << t.name;
+        const gl::Texture* tex = t.texture();
+        if (tex == nullptr || tex->id() == 0) {
+            continue; // an effect that is off has not made its target
+        }
+        const bool layered = tex->target() != GL_TEXTURE_2D;
+        EXPECT_TRUE(std::filesystem::exists(dir / (t.name + (layered ? "-0" : "") + ".png")))
+            << t.name;
     }
+    EXPECT_TRUE(std::filesystem::exists(dir / "scene.color.png"));
     // The HDR colour is float: its raw copy is a PFM of the frame's size.
     std::ifstream pfm(dir / "scene.color.pfm", std::ios::binary);
     ASSERT_TRUE(pfm.good());
@@ -162,7 +170,16 @@ TEST_F(RendererTest, TimersReportEveryPass) {
     auto r = makeRenderer();
     renderImage(*r, kSmall, *findPreset("park").camera, 3);
     r->finishTimers();
-    for (auto& [name, samples] : r->takeTimerSamples()) {
+    const auto all = r->takeTimerSamples();
+    for (const auto& [name, samples] : all) {
+        const auto& stats = r->passStats();
+        const auto it = std::find_if(stats.begin(), stats.end(),
+                                     [&](const PassStats& p) { return p.name == name; });
+        ASSERT_NE(it, stats.end());
+        if (!it->ranLastFrame) {
+            EXPECT_TRUE(samples.empty()) << name << " did not run but was timed";
+            continue;
+        }
         ASSERT_FALSE(samples.empty()) << name;
         for (double ms : samples) {
             EXPECT_GE(ms, 0.0) << name;

@@ -97,6 +97,16 @@ TEST_F(ParamsTest, RejectsBadValuesNamingWhatIsAllowed) {
     EXPECT_EQ(demo.count, 4);
 }
 
+TEST_F(ParamsTest, DecimalLimitsAreInclusive) {
+    float v = 0.5f;
+    ParamSet local;
+    local.add("t", [&](ParamBuilder& b) { b.number("x", v, 0.05f, 0.3f, "a value"); });
+    EXPECT_NO_THROW(local.set("t.x", "0.05"));
+    EXPECT_NO_THROW(local.set("t.x", "0.3"));
+    EXPECT_THROW(local.set("t.x", "0.30001"), UsageError);
+    EXPECT_THROW(local.set("t.x", "0.0499"), UsageError);
+}
+
 TEST_F(ParamsTest, UnknownKeysSuggestTheNearestName) {
     const std::string e = errorOf("demo.cont", "3");
     EXPECT_NE(e.find("unknown parameter 'demo.cont'"), std::string::npos) << e;

@@ -1,0 +1,151 @@
+// Glass object (brief, task 2). Each frame a camera at the object's centre
+// renders the scene without the object onto the six faces of a cube map (90
+// degree faces oriented by OpenGL's cube-map table, CubeMapRenderer). In the
+// vertex shader, with unit n (normal) and v (to the eye) in world space and
+// d = <n, v>: reflected ray 2n<n,v> - v; refracted rays
+// (r d - sqrt(1 - r^2 (1 - d^2))) n - r v for r = 1.15, 1.14, 1.13 (red,
+// green, blue), the reflected ray where the root's argument is negative
+// (total internal reflection). The fragment shader takes R, G and B of the
+// refraction from the three rays' samples and mixes in the reflection by
+// (1 - d)^2. Improved mode: rays per pixel, Schlick's Fresnel with F0 from
+// the IOR, physical indices 1/IOR with a dispersion spread.
+
+#include "effects/glass/Glass.h"
+
+#include "core/Error.h"
+#include "gl/ShaderLibrary.h"
+#include "render/TextureUnits.h"
+#include "scene/MeshGen.h"
+#include "scene/ObjLoader.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <array>
+
+namespace pfx {
+namespace {
+
+enum GlassSlot { kEta, kIor, kCenter };
+
+gl::ProgramDesc glassProgram(bool perPixel) {
+    gl::ProgramDesc d{perPixel ? "glass-improved" : "glass-brief",
+                      "glass/glass.vert",
+                      "glass/glass.frag",
+                      {},
+                      {{"uEnvironment", kUnitEnvironment}},
+                      {"uEta", "uIor", "uCenter"}};
+    if (perPixel) {
+        d.defines.push_back("GLASS_PER_PIXEL");
+    }
+    return d;
+}
+
+gl::ProgramDesc checkCubeProgram() {
+    return {"glass-check-cube", "glass/glass.vert", "glass/checkcube.frag", {},
+            {{"uEnvironment", kUnitEnvironment}}, {"uEta", "uIor", "uCenter"}};
+}
+
+} // namespace
+
+void Glass::Params::describe(ParamBuilder& b) {
+    b.flag("enabled", enabled, "draw the glass object with its dynamic environment map");
+    b.choice("mode", mode, {"brief", "improved"},
+             "brief: per-vertex rays, (1-d)^2 Fresnel; improved: per-pixel rays, Schlick, "
+             "physical IOR with dispersion");
+    b.vec3("eta", eta, 0.5f, 2.0f,
+           "brief mode: refraction coefficients r for red, green, blue (the brief: 1.15, 1.14, "
+           "1.13)");
+    b.number("ior", ior, 1.0f, 3.0f, "improved mode: index of refraction (green)");
+    b.number("dispersion", dispersion, 0.0f, 0.3f,
+             "improved mode: IOR of blue minus IOR of red (chromatic dispersion)");
+    b.choice("cube_size", cubeSize, {"64", "128", "256", "512", "1024"},
+             "face size of the environment cube map");
+    b.flag("mipmaps", mipmaps, "build the environment map's mip chain after each update");
+    b.text("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)");
+    b.flag("check_cube", checkCube,
+           "the brief's check: a cube textured with the environment map (looked up from its "
+           "centre) instead of the glass; seamless when the faces are right");
+}
+
+int Glass::Params::cubeSide() const {
+    constexpr std::array<int, 5> kSides = {64, 128, 256, 512, 1024};
+    return kSides[static_cast<std::size_t>(cubeSize)];
+}
+
+std::vector<gl::ProgramDesc> Glass::programVariants() {
+    return {glassProgram(false), glassProgram(true), checkCubeProgram()};
+}
+
+void Glass::init(EffectSetup& setup) {
+    m_brief = &setup.shaders.get(glassProgram(false));
+    m_improved = &setup.shaders.get(glassProgram(true));
+    m_checkProgram = &setup.shaders.get(checkCubeProgram());
+    m_checkCube = GpuMesh(meshgen::box(glm::vec3(1.0f), 0.05f));
+    setup.addPass({"glass.cubemap", Stage::Environment, [this] { return m_params.enabled; },
+                   [this](FrameContext& ctx) { renderEnvironment(ctx); }});
+    setup.addTarget({"glass.cubemap", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
+                     TargetChannels::Rgb, true,
+                     "the glass's environment: the scene from its centre, one face per layer"});
+}
+
+void Glass::loadModelIfChanged(const ParkLayout& layout) {
+    if (m_params.model == m_loadedModel) {
+        return;
+    }
+    if (m_params.model.empty()) {
+        m_model.reset();
+        m_loadedModel.clear();
+        return;
+    }
+    try {
+        MeshData mesh = loadObj(m_params.model);
+        normalizeToSize(mesh, 2.0f * layout.glassRadius);
+        m_model = std::make_unique<GpuMesh>(mesh);
+        m_loadedModel = m_params.model;
+    } catch (const UsageError&) {
+        m_params.model = m_loadedModel; // keep the last good model
+        throw;
+    }
+}
+
+void Glass::renderEnvironment(FrameContext& ctx) {
+    loadModelIfChanged(ctx.scene.layout);
+    m_cube.ensure(m_params.cubeSide(), m_params.mipmaps, "glass environment");
+    m_cube.render(ctx, ctx.scene.layout.glassCenter, 0.05f, ctx.camera.projection.y, kTagGlass);
+}
+
+void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {
+    if ((view.exclude & kTagGlass) != 0) {
+        return; // the glass's own cube map
+    }
+    const ParkLayout& layout = ctx.scene.layout;
+    const gl::Program& p = m_params.checkCube             ? *m_checkProgram
+                           : m_params.mode == kImproved ? *m_improved
+                                                        : *m_brief;
+    p.use();
+    if (m_params.mode == kImproved) {
+        const float d = m_params.dispersion * 0.5f;
+        p.set(kEta, glm::vec3(1.0f / (m_params.ior - d), 1.0f / m_params.ior,
+                              1.0f / (m_params.ior + d)));
+    } else {
+        p.set(kEta, m_params.eta);
+    }
+    p.set(kIor, m_params.ior);
+    p.set(kCenter, layout.glassCenter);
+    m_cube.texture().bind(kUnitEnvironment);
+    const glm::mat4 at = glm::translate(glm::mat4(1.0f), layout.glassCenter);
+    if (m_params.checkCube) {
+        m_checkCube.draw(glm::scale(at, glm::vec3(1.4f * layout.glassRadius)));
+        ++ctx.drawCalls;
+    } else if (m_model) {
+        m_model->draw(at);
+        ++ctx.drawCalls;
+    } else {
+        DrawFilter only;
+        only.only = kTagGlass;
+        only.materials = false;
+        ctx.drawScene(only);
+    }
+}
+
+} // namespace pfx

@@ -1,0 +1,60 @@
+#pragma once
+/// Task 2, the glass object: a dynamic environment cube map rendered from the
+/// object's centre every frame (the scene without the object), reflected and
+/// chromatically refracted rays looked up in it, mixed by a Fresnel weight.
+
+#include "render/CubeMapRenderer.h"
+#include "render/Effect.h"
+#include "render/GpuMesh.h"
+
+#include <memory>
+#include <string>
+
+namespace pfx {
+
+class Glass : public Effect {
+public:
+    enum Mode { kBrief, kImproved };
+
+    struct Params {
+        bool enabled = false;
+        int mode = kBrief;
+        glm::vec3 eta{1.15f, 1.14f, 1.13f}; ///< the brief's coefficients: red, green, blue
+        float ior = 1.5f;                   ///< improved mode: index of refraction (green)
+        float dispersion = 0.03f;           ///< improved mode: IOR spread from red to blue
+        int cubeSize = 2;                   ///< index into {64, 128, 256, 512, 1024}
+        bool mipmaps = true;
+        std::string model;                  ///< an OBJ file replacing the torus knot
+        bool checkCube = false;             ///< the brief's check: an environment-textured cube
+
+        void describe(ParamBuilder& b);
+        int cubeSide() const;
+    };
+
+    std::string_view name() const override { return "glass"; }
+    void describe(ParamBuilder& b) override { m_params.describe(b); }
+    void init(EffectSetup& setup) override;
+    bool enabled() const override { return m_params.enabled; }
+    std::uint32_t ownedTags() const override { return kTagGlass; }
+    void drawInScene(FrameContext& ctx, const SceneView& view) override;
+
+    const Params& params() const { return m_params; }
+    const CubeMapRenderer& cubeMap() const { return m_cube; }
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    void renderEnvironment(FrameContext& ctx);
+    /// Loads glass.model when it changed; a file that fails keeps the last good model.
+    void loadModelIfChanged(const ParkLayout& layout);
+
+    Params m_params;
+    CubeMapRenderer m_cube;
+    const gl::Program* m_brief = nullptr;
+    const gl::Program* m_improved = nullptr;
+    const gl::Program* m_checkProgram = nullptr;
+    std::unique_ptr<GpuMesh> m_model;
+    std::string m_loadedModel;
+    GpuMesh m_checkCube;
+};
+
+} // namespace pfx
