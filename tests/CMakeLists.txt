@@ -31,12 +31,14 @@ add_executable(parkfx_image_check tools/ImageCheck.cpp)
 target_link_libraries(parkfx_image_check PRIVATE parkfx_engine parkfx_warnings)
 
 # The viewer in a real window under Xvfb, its screenshot checked.
-find_program(XVFB_RUN xvfb-run REQUIRED)
-add_test(NAME viewer-smoke
-    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke/viewer-smoke.sh" "$<TARGET_FILE:parkfx>"
-            "$<TARGET_FILE:parkfx_image_check>" "${CMAKE_CURRENT_BINARY_DIR}/viewer-smoke.png"
-            "${XVFB_RUN}")
-set_tests_properties(viewer-smoke PROPERTIES LABELS smoke TIMEOUT 180)
+if(PARKFX_BUILD_VIEWER)
+    find_program(XVFB_RUN xvfb-run REQUIRED)
+    add_test(NAME viewer-smoke
+        COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke/viewer-smoke.sh" "$<TARGET_FILE:parkfx>"
+                "$<TARGET_FILE:parkfx_image_check>" "${CMAKE_CURRENT_BINARY_DIR}/viewer-smoke.png"
+                "${XVFB_RUN}")
+    set_tests_properties(viewer-smoke PROPERTIES LABELS smoke TIMEOUT 180)
+endif()
 
 # The real parkfx binary run with good and bad command lines.
 add_executable(parkfx_cli_tests cli/CliTest.cpp support/Process.cpp)

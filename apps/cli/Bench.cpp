@@ -123,7 +123,10 @@ int runBench(const Options& o) {
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     const auto t1 = Clock::now();
     Renderer r(*ctx, shaderFiles(o.shaderDir));
-    const double rendererMs = msSince(t1);
+    const double shadersMs = msSince(t1);
+    const auto t2 = Clock::now();
+    r.prepare(); // the park and its textures
+    const double parkMs = msSince(t2);
 
     nlohmann::json out = {{"renderer", ctx->info().summary()},
                           {"context", ctx->kind()},
@@ -131,7 +134,8 @@ int runBench(const Options& o) {
                           {"size", {size.width, size.height}},
                           {"frames", frames},
                           {"warmup", o.warmup},
-                          {"startup_ms", {{"context", contextMs}, {"renderer", rendererMs}}},
+                          {"startup_ms",
+                           {{"context", contextMs}, {"shaders", shadersMs}, {"park", parkMs}}},
                           {"presets", nlohmann::json::array()}};
     std::printf("parkfx bench: %s, %dx%d, %d warm-up + %d frames per preset\n",
                 ctx->info().summary().c_str(), size.width, size.height, o.warmup, frames);
@@ -190,10 +194,10 @@ int runBench(const Options& o) {
                                   {"draw_calls", r.frameStats().drawCalls}});
     }
     const auto& startup = out["startup_ms"];
-    std::printf("\nstart-up: context %.1f ms, renderer (park, textures, shaders) %.1f ms, "
-                "first frame %.1f ms\n",
-                startup["context"].get<double>(), startup["renderer"].get<double>(),
-                startup.value("first_frame", 0.0));
+    std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "
+                "%.1f ms, first frame %.1f ms\n",
+                startup["context"].get<double>(), startup["shaders"].get<double>(),
+                startup["park"].get<double>(), startup.value("first_frame", 0.0));
     if (!o.benchJson.empty()) {
         ensureParentDirectory(o.benchJson);
         std::ofstream f(o.benchJson);

@@ -43,6 +43,8 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         a->add_option("--frames", o.viewFrames, "quit after N frames (for tests)")
             ->check(CLI::Range(1, 1000000));
         a->add_option("--screenshot", o.screenshot, "write the last frame to this PNG on exit");
+        a->add_flag("!--no-gl-debug", o.glDebug,
+                    "no GL debug context (a debug context slows some drivers' timings)");
     }
 
     render->add_option("--preset", o.preset, "preset name or .json file");

@@ -77,7 +77,7 @@ bool paramWidget(const Param& p) {
     return changed;
 }
 
-void presetPanel(Renderer& renderer, Camera& camera, UiState& ui) {
+void presetPanel(Camera& camera, UiState& ui) {
     const auto& presets = builtinPresets();
     const char* current = ui.presetName.c_str();
     if (ImGui::BeginCombo("preset", current)) {
@@ -114,13 +114,11 @@ void presetPanel(Renderer& renderer, Camera& camera, UiState& ui) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(120);
     ImGui::SliderFloat("time scale", &ui.timeScale, 0.0f, 4.0f, "%.2f");
-    for (auto& effect : renderer.settings().effects) {
-        for (const EffectAction& a : effect->actions()) {
-            const std::string label =
-                a.label + (a.key != 0 ? std::string(" (") + a.key + ")" : std::string());
-            if (ImGui::Button(label.c_str())) {
-                a.run();
-            }
+    for (const EffectAction& a : ui.actions) {
+        const std::string label =
+            a.label + (a.key != 0 ? std::string(" (") + a.key + ")" : std::string());
+        if (ImGui::Button(label.c_str())) {
+            a.run();
         }
     }
 }
@@ -269,7 +267,7 @@ void drawPanels(Renderer& renderer, Camera& camera, UiState& ui) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(380, 640), ImGuiCond_FirstUseEver);
     ImGui::Begin("parkfx (Tab hides)");
-    presetPanel(renderer, camera, ui);
+    presetPanel(camera, ui);
     if (!ui.lastError.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
         ImGui::TextWrapped("%s", ui.lastError.c_str());

@@ -30,6 +30,7 @@ struct UiState {
     int targetLayer = 0;
     gl::Texture2D targetView; ///< what the buffers panel shows
     float targetScale = 1.0f;
+    std::vector<EffectAction> actions; ///< every effect's buttons and keys, gathered once
 
     // Requests from the panels, handled by the viewer loop.
     int requestPreset = -1;

@@ -137,7 +137,7 @@ int run(const cli::Options& o) {
     const Preset first = findPreset(o.preset);
     cli::validateSettings(first, o.sets); // bad --set values before a window opens
     const Size2 size = o.size.value_or(Size2{1280, 800});
-    auto window = WindowContext::create({size.width, size.height}, "parkfx");
+    auto window = WindowContext::create({size.width, size.height}, "parkfx", o.glDebug);
     ImGuiScope imgui(window->window());
     Input input;
     glfwSetWindowUserPointer(window->window(), &input);
@@ -145,11 +145,23 @@ int run(const cli::Options& o) {
     glfwSetKeyCallback(window->window(), keyCallback);
 
     UiState ui;
+    // Start from the built-in shaders (or --shaders); reloads read the directory.
     const std::string reloadDir = reloadDirectory(o);
-    std::shared_ptr<const gl::ShaderFiles> files = cli::shaderFiles(reloadDir);
-    ui.reloadAvailable = !reloadDir.empty();
-    ui.shaderSource = files->describe();
-    Renderer renderer(*window, files);
+    std::shared_ptr<const gl::ShaderFiles> reloadFiles;
+    if (!reloadDir.empty()) {
+        reloadFiles = std::make_shared<gl::DirectoryShaderFiles>(reloadDir);
+    }
+    ui.reloadAvailable = reloadFiles != nullptr;
+    ui.shaderSource = "running: " + (o.shaderDir.empty() ? std::string("the built-in shaders")
+                                                        : reloadFiles->describe()) +
+                      (reloadFiles ? "; reload reads " + reloadFiles->describe()
+                                   : "; no shader directory to reload from");
+    Renderer renderer(*window, cli::shaderFiles(o.shaderDir));
+    for (auto& effect : renderer.settings().effects) {
+        for (EffectAction& a : effect->actions()) {
+            ui.actions.push_back(std::move(a));
+        }
+    }
 
     Camera camera;
     Preset preset = first;
@@ -165,7 +177,7 @@ int run(const cli::Options& o) {
     };
     applyPreset(first);
 
-    long long shaderStamp = files->stamp();
+    long long shaderStamp = reloadFiles ? reloadFiles->stamp() : 0;
     auto lastStampCheck = std::chrono::steady_clock::now();
     auto last = std::chrono::steady_clock::now();
     int frame = 0;
@@ -208,27 +220,26 @@ int run(const cli::Options& o) {
         if (pressed(GLFW_KEY_F12)) {
             ui.requestScreenshot = true;
         }
-        for (auto& effect : renderer.settings().effects) {
-            for (const EffectAction& a : effect->actions()) {
-                if (a.key != 0 && pressed(a.key)) {
-                    a.run();
-                }
+        for (const EffectAction& a : ui.actions) {
+            if (a.key != 0 && pressed(a.key)) {
+                a.run();
             }
         }
         input.pressedKeys.clear();
         moveCamera(window->window(), camera, input, dt);
 
         // Auto reload: poll the directory twice a second.
-        if (ui.autoReload && now - lastStampCheck > std::chrono::milliseconds(500)) {
+        if (ui.autoReload && reloadFiles &&
+            now - lastStampCheck > std::chrono::milliseconds(500)) {
             lastStampCheck = now;
-            const long long stamp = files->stamp();
+            const long long stamp = reloadFiles->stamp();
             if (stamp != shaderStamp) {
                 shaderStamp = stamp;
                 ui.requestReload = true;
             }
         }
         if (ui.requestReload && ui.reloadAvailable) {
-            const auto result = renderer.shaders().reload();
+            const auto result = renderer.shaders().reload(reloadFiles);
             ui.reloadErrors = result.errors;
             ui.reloadStatus = std::to_string(result.rebuilt) + " programs rebuilt, " +
                               std::to_string(result.errors.size()) +
@@ -278,9 +289,13 @@ int run(const cli::Options& o) {
         ui.requestBookmark = false;
         if (ui.requestScreenshot) {
             const std::string path = screenshotPath();
-            savePng(path, renderer.readOutput());
-            ui.lastScreenshot = path;
-            std::cout << "screenshot: " << path << "\n";
+            try {
+                savePng(path, renderer.readOutput());
+                ui.lastScreenshot = path;
+                std::cout << "screenshot: " << path << "\n";
+            } catch (const UsageError& e) {
+                ui.lastError = std::string("screenshot failed: ") + e.what();
+            }
         }
         ui.requestScreenshot = false;
 

@@ -17,7 +17,8 @@ std::string glfwError() {
 
 } // namespace
 
-std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std::string& title) {
+std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std::string& title,
+                                                     bool debug) {
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
@@ -33,7 +34,7 @@ std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std:
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debug ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
     GLFWwindow* window = glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
     if (window == nullptr) {
@@ -47,7 +48,7 @@ std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std:
     glfwSwapInterval(1);
     std::unique_ptr<WindowContext> ctx(new WindowContext());
     ctx->m_window = window;
-    ctx->initialiseGl("GLFW window", gl::ContextOptions{true});
+    ctx->initialiseGl("GLFW window", gl::ContextOptions{debug});
     return ctx;
 }
 

@@ -16,7 +16,8 @@ namespace pfx::viewer {
 class WindowContext : public gl::Context {
 public:
     /// Throws RuntimeError with a one-line reason (no display, no OpenGL 3.3).
-    static std::unique_ptr<WindowContext> create(glm::ivec2 size, const std::string& title);
+    static std::unique_ptr<WindowContext> create(glm::ivec2 size, const std::string& title,
+                                                 bool debug);
     ~WindowContext() override;
 
     GLFWwindow* window() const { return m_window; }
