@@ -43,6 +43,35 @@ std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
     return s;
 }
 
+Material emissive(glm::vec3 color, const std::string& name) {
+    Material m;
+    m.name = name;
+    m.ambient = glm::vec3(0.0f);
+    m.diffuse = glm::vec3(0.0f);
+    m.specular = glm::vec3(0.0f);
+    m.emissive = color;
+    return m;
+}
+
+Blob findColor(const Image& img, glm::ivec3 color, int tolerance) {
+    Blob b;
+    glm::dvec2 sum{0.0};
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            if (std::abs(p[0] - color.r) <= tolerance && std::abs(p[1] - color.g) <= tolerance &&
+                std::abs(p[2] - color.b) <= tolerance) {
+                sum += glm::dvec2(x + 0.5, y + 0.5);
+                ++b.pixels;
+            }
+        }
+    }
+    if (b.pixels > 0) {
+        b.center = glm::vec2(sum / static_cast<double>(b.pixels));
+    }
+    return b;
+}
+
 CameraPose lookAt(glm::vec3 eye, glm::vec3 target) {
     Camera c;
     c.lookAt(eye, target);

@@ -29,6 +29,17 @@ Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int fr
 std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
                                        const glm::mat4& model = glm::mat4(1.0f));
 
+/// A material that only emits `color` (unlit: the same from every side).
+Material emissive(glm::vec3 color, const std::string& name = "emissive");
+
+/// Centroid (x right, y down, image rows top first) of the pixels within
+/// `tolerance` of `color` in every channel, and how many there were.
+struct Blob {
+    glm::vec2 center{0.0f};
+    int pixels = 0;
+};
+Blob findColor(const Image& img, glm::ivec3 color, int tolerance = 40);
+
 /// Camera pose at `eye` looking at `target`.
 CameraPose lookAt(glm::vec3 eye, glm::vec3 target);
 

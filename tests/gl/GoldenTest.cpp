@@ -21,7 +21,8 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
     expectMatchesGolden(img, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest, ::testing::Values("park", "dusk"));
+INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
+                         ::testing::Values("park", "dusk", "fisheye", "glass"));
 
 } // namespace
 } // namespace pfx::test
