@@ -354,7 +354,15 @@ void Renderer::render(const FrameInput& input) {
         }
         resetState(input.size);
         pass.timer->begin();
-        pass.desc.run(ctx);
+        try {
+            pass.desc.run(ctx);
+        } catch (...) {
+            // A pass that refuses bad input (a missing model file) must leave
+            // the renderer usable: close its timer, drop its framebuffer.
+            pass.timer->end();
+            gl::Framebuffer::bindDefault();
+            throw;
+        }
         pass.timer->end();
     }
     gl::Framebuffer::bindDefault();

@@ -11,7 +11,9 @@
 
 #include "GlTestSupport.h"
 
+#include "core/Error.h"
 #include "effects/glass/Glass.h"
+#include "render/Presets.h"
 #include "effects/glass/GlassMath.h"
 #include "scene/MeshGen.h"
 
@@ -19,6 +21,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 namespace pfx::test {
 namespace {
@@ -301,6 +305,48 @@ TEST_F(GlassTest, BriefGlassMatchesTheTwinOfItsRays) {
     ASSERT_GT(grazing, 50);
     EXPECT_GT(static_cast<double>(grazingRight) / grazing, 0.95)
         << "at grazing angles the reflection does not dominate";
+}
+
+} // namespace
+} // namespace pfx::test
+
+namespace pfx::test {
+namespace {
+
+TEST_F(GlassTest, UserModelLoadsAndABadFileKeepsTheLastGoodOne) {
+    const auto dir = std::filesystem::temp_directory_path() / "parkfx-glass-model-test";
+    std::filesystem::create_directories(dir);
+    const auto good = (dir / "tetra.obj").string();
+    const auto bad = (dir / "garbage.obj").string();
+    {
+        std::ofstream f(good);
+        f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+        std::ofstream g(bad);
+        g << "this is not an OBJ file\nf 9 9 9\n";
+    }
+    auto r = makeRenderer();
+    r->applyPreset(findPreset("glass"));
+    r->params().set("scene.texture_size", "128");
+    const CameraPose pose = *findPreset("glass").camera;
+    const Image knot = renderImage(*r, {128, 96}, pose);
+
+    r->params().set("glass.model", good);
+    const Image tetra = renderImage(*r, {128, 96}, pose);
+    EXPECT_GT(differingFraction(knot, tetra, 16), 0.01) << "the model did not replace the knot";
+
+    for (const std::string& path : {bad, (dir / "missing.obj").string()}) {
+        r->params().set("glass.model", path);
+        try {
+            renderImage(*r, {128, 96}, pose);
+            FAIL() << path << " was accepted";
+        } catch (const UsageError& e) {
+            EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(r->params().require("glass.model").toString(), good)
+            << "a bad file did not leave the last good model";
+        EXPECT_EQ(differingFraction(renderImage(*r, {128, 96}, pose), tetra), 0.0);
+    }
+    std::filesystem::remove_all(dir);
 }
 
 } // namespace
