@@ -102,9 +102,9 @@ void Glass::loadModelIfChanged(const ParkLayout& layout) {
         normalizeToSize(mesh, 2.0f * layout.glassRadius);
         m_model = std::make_unique<GpuMesh>(mesh);
         m_loadedModel = m_params.model;
-    } catch (const UsageError&) {
+    } catch (const UsageError& e) {
         m_params.model = m_loadedModel; // keep the last good model
-        throw;
+        throw UsageError(std::string("glass.model: ") + e.what());
     }
 }
 
