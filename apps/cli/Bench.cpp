@@ -99,6 +99,54 @@ int compare(const Options& o) {
     return kExitOk;
 }
 
+/// One measured configuration: a preset, extra --set values, a label.
+struct BenchRun {
+    const Preset* preset = nullptr;
+    std::vector<std::string> sets;
+    std::string label;
+};
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t pos = s.find(sep, start);
+        out.push_back(s.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
+        if (pos == std::string::npos) {
+            return out;
+        }
+        start = pos + 1;
+    }
+}
+
+std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const Options& o) {
+    std::vector<BenchRun> runs;
+    std::vector<std::string> keys;
+    std::vector<std::string> values;
+    if (!o.sweep.empty()) {
+        const std::size_t eq = o.sweep.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 >= o.sweep.size()) {
+            throw UsageError("--sweep expects KEY[+KEY]=V1,V2,..., got '" + o.sweep + "'");
+        }
+        keys = splitOn(o.sweep.substr(0, eq), '+');
+        values = splitOn(o.sweep.substr(eq + 1), ',');
+    }
+    for (const Preset& p : presets) {
+        if (values.empty()) {
+            runs.push_back({&p, o.sets, p.name});
+            continue;
+        }
+        for (const std::string& v : values) {
+            BenchRun run{&p, o.sets, p.name + "[" + o.sweep.substr(0, o.sweep.find('=')) + "=" + v + "]"};
+            for (const std::string& k : keys) {
+                run.sets.push_back(k + "=" + v);
+            }
+            runs.push_back(std::move(run));
+        }
+    }
+    return runs;
+}
+
 } // namespace
 
 int runBench(const Options& o) {
@@ -111,8 +159,9 @@ int runBench(const Options& o) {
     } else {
         presets.push_back(findPreset(o.preset));
     }
-    for (const Preset& p : presets) {
-        validateSettings(p, o.sets);
+    const std::vector<BenchRun> runs = benchRuns(presets, o);
+    for (const BenchRun& run : runs) {
+        validateSettings(*run.preset, run.sets);
     }
     const Size2 size = o.size.value_or(Size2{1920, 1080});
     const int frames = o.frames.value_or(120);
@@ -144,9 +193,10 @@ int runBench(const Options& o) {
     in.size = {size.width, size.height};
     in.dt = 1.0f / 60.0f;
     bool first = true;
-    for (const Preset& p : presets) {
+    for (const BenchRun& run : runs) {
+        const Preset& p = *run.preset;
         r.applyPreset(p);
-        for (const std::string& s : o.sets) {
+        for (const std::string& s : run.sets) {
             r.params().assign(s);
         }
         in.camera = presetCamera(p);
@@ -172,7 +222,8 @@ int runBench(const Options& o) {
         r.finishTimers();
         nlohmann::json passes = nlohmann::json::array();
         double gpuFrame = 0.0;
-        std::printf("\n%s\n  %-24s %10s %10s\n", p.name.c_str(), "pass", "median ms", "p95 ms");
+        std::printf("\n%s\n  %-24s %10s %10s\n", run.label.c_str(), "pass", "median ms",
+                    "p95 ms");
         for (auto& [name, samples] : r.takeTimerSamples()) {
             if (samples.empty()) {
                 continue;
@@ -187,7 +238,7 @@ int runBench(const Options& o) {
         std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n", "(gpu frame, sum)", gpuFrame,
                     "(cpu frame)", cpuSummary["median"].get<double>(), "(draw calls)",
                     r.frameStats().drawCalls);
-        out["presets"].push_back({{"name", p.name},
+        out["presets"].push_back({{"name", run.label},
                                   {"passes", passes},
                                   {"gpu_frame_ms", {{"median", gpuFrame}}},
                                   {"cpu_ms", cpuSummary},

@@ -72,6 +72,9 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         ->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", o.warmup, "frames before measuring")->check(CLI::Range(0, 10000));
     bench->add_option("--json", o.benchJson, "write the results as JSON");
+    bench->add_option("--sweep", o.sweep,
+                      "one run per value: KEY[+KEY]=V1,V2,... e.g. "
+                      "ssao.block_x+ssao.block_y=1,2,4,8");
     bench->add_option("--compare", o.compare, "compare two bench JSON files: OLD NEW")
         ->expected(2);
 

@@ -42,6 +42,7 @@ struct Options {
     int warmup = 10;
     std::string benchJson;
     std::vector<std::string> compare;
+    std::string sweep; ///< "key[+key]=v1,v2,...": one run per value (scalar parameters)
     // view (testing aids)
     int viewFrames = 0;        ///< quit after this many frames (0 = run until closed)
     std::string screenshot;    ///< write the last frame here on exit

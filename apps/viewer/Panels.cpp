@@ -54,6 +54,14 @@ bool paramWidget(const Param& p) {
         }
         break;
     }
+    case ParamType::Vec2: {
+        glm::vec2& v = p.as<glm::vec2>();
+        const float speed = static_cast<float>(p.max - p.min) * 0.002f;
+        changed = ImGui::DragFloat2(label, &v.x, speed, static_cast<float>(p.min),
+                                    static_cast<float>(p.max), "%.4g");
+        v = glm::clamp(v, glm::vec2(static_cast<float>(p.min)), glm::vec2(static_cast<float>(p.max)));
+        break;
+    }
     case ParamType::Vec3: {
         glm::vec3& v = p.as<glm::vec3>();
         const float speed = static_cast<float>(p.max - p.min) * 0.002f;

@@ -1,9 +1,15 @@
 // Base shading of the park: Phong from the scene's lights with the mesh's
-// material, its surface texture modulating ambient and diffuse.
+// material, its surface texture modulating ambient and diffuse. Variants
+// (defines set by enabled effects for the camera view):
+//   SSAO_LIGHTING: the screen-space AO darkens the ambient and diffuse light.
 
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "common/material.glsl"
+
+#ifdef SSAO_LIGHTING
+uniform sampler2D uAmbientOcclusion; // r: strength * AO at this pixel
+#endif
 
 in vec3 vWorldPos;
 in vec3 vViewPos;
@@ -22,6 +28,11 @@ void main() {
     m.diffuse = uMatDiffuse.rgb * texel;
     m.specular = uMatSpecular.rgb;
     m.shininess = uMatSpecular.w;
+#ifdef SSAO_LIGHTING
+    float ao = clamp(texelFetch(uAmbientOcclusion, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0);
+    m.ambient *= 1.0 - ao;
+    m.diffuse *= 1.0 - 0.5 * ao;
+#endif
     vec3 color = shadeLights(vWorldPos, N, V, m, 1.0, 1.0) + materialEmission();
     fragColor = vec4(color, uMatDiffuse.w);
 }

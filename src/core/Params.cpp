@@ -67,8 +67,8 @@ double parseFinite(const Param& p, const std::string& text, std::string_view ori
 void checkRange(const Param& p, double v, std::string_view original) {
     // Limits were declared as floats (0.05f is not 0.05): compare at float precision
     // for float parameters, so a value typed exactly at a limit is accepted.
-    const bool floats = p.type == ParamType::Float || p.type == ParamType::Vec3 ||
-                        p.type == ParamType::Color;
+    const bool floats = p.type == ParamType::Float || p.type == ParamType::Vec2 ||
+                        p.type == ParamType::Vec3 || p.type == ParamType::Color;
     const double value = floats ? static_cast<double>(static_cast<float>(v)) : v;
     const double lo = floats ? static_cast<double>(static_cast<float>(p.min)) : p.min;
     const double hi = floats ? static_cast<double>(static_cast<float>(p.max)) : p.max;
@@ -100,6 +100,22 @@ int editDistance(std::string_view a, std::string_view b) {
     return d[n][m];
 }
 
+/// n comma-separated components, each range-checked.
+std::vector<float> parseComponents(const Param& p, std::string_view text, std::size_t n) {
+    const std::vector<std::string> parts = split(trim(text), ',');
+    if (parts.size() != n) {
+        reject(p, text, n == 2 ? "does not have two comma-separated components"
+                               : "does not have three comma-separated components");
+    }
+    std::vector<float> v;
+    for (const std::string& part : parts) {
+        const double c = parseFinite(p, part, text);
+        checkRange(p, c, text);
+        v.push_back(static_cast<float>(c));
+    }
+    return v;
+}
+
 glm::vec3 parseVec3(const Param& p, std::string_view text) {
     const std::string t = trim(text);
     if (p.type == ParamType::Color && t.size() == 7 && t[0] == '#') {
@@ -110,17 +126,8 @@ glm::vec3 parseVec3(const Param& p, std::string_view text) {
         }
         return glm::vec3((rgb >> 16) & 0xff, (rgb >> 8) & 0xff, rgb & 0xff) / 255.0f;
     }
-    const std::vector<std::string> parts = split(t, ',');
-    if (parts.size() != 3) {
-        reject(p, text, "does not have three comma-separated components");
-    }
-    glm::vec3 v;
-    for (int i = 0; i < 3; ++i) {
-        const double c = parseFinite(p, parts[static_cast<std::size_t>(i)], text);
-        checkRange(p, c, text);
-        v[i] = static_cast<float>(c);
-    }
-    return v;
+    const std::vector<float> c = parseComponents(p, t, 3);
+    return {c[0], c[1], c[2]};
 }
 
 } // namespace
@@ -134,6 +141,10 @@ std::string Param::toString() const {
         const int i = as<int>();
         return (i >= 0 && i < static_cast<int>(choices.size())) ? choices[static_cast<std::size_t>(i)]
                                                                  : std::to_string(i);
+    }
+    case ParamType::Vec2: {
+        const glm::vec2& v = as<glm::vec2>();
+        return formatNumber(v.x) + "," + formatNumber(v.y);
     }
     case ParamType::Vec3:
     case ParamType::Color: {
@@ -160,6 +171,8 @@ std::string Param::allowed() const {
         }
         return s;
     }
+    case ParamType::Vec2:
+        return "x,y with each component in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
     case ParamType::Vec3:
         return "x,y,z with each component in [" + formatNumber(min) + ", " + formatNumber(max) +
                "]";
@@ -208,6 +221,11 @@ void Param::set(std::string_view text) const {
         as<int>() = static_cast<int>(it - choices.begin());
         return;
     }
+    case ParamType::Vec2: {
+        const std::vector<float> c = parseComponents(*this, text, 2);
+        as<glm::vec2>() = {c[0], c[1]};
+        return;
+    }
     case ParamType::Vec3:
     case ParamType::Color: as<glm::vec3>() = parseVec3(*this, text); return;
     case ParamType::Text: as<std::string>() = t; return;
@@ -220,6 +238,10 @@ nlohmann::json Param::toJson() const {
     case ParamType::Int: return as<int>();
     case ParamType::Float: return as<float>();
     case ParamType::Choice: return toString();
+    case ParamType::Vec2: {
+        const glm::vec2& v = as<glm::vec2>();
+        return nlohmann::json::array({v.x, v.y});
+    }
     case ParamType::Vec3:
     case ParamType::Color: {
         const glm::vec3& v = as<glm::vec3>();
@@ -254,14 +276,20 @@ void Param::fromJson(const nlohmann::json& value) const {
         }
         set(value.dump());
     } else if (value.is_array()) {
-        if (type != ParamType::Vec3 && type != ParamType::Color) {
+        if (type != ParamType::Vec2 && type != ParamType::Vec3 && type != ParamType::Color) {
             reject(*this, value.dump(), "is an array");
         }
-        if (value.size() != 3 || !std::all_of(value.begin(), value.end(),
+        const std::size_t n = type == ParamType::Vec2 ? 2 : 3;
+        if (value.size() != n || !std::all_of(value.begin(), value.end(),
                                               [](const auto& c) { return c.is_number(); })) {
-            reject(*this, value.dump(), "is not an array of three numbers");
+            reject(*this, value.dump(),
+                   n == 2 ? "is not an array of two numbers" : "is not an array of three numbers");
         }
-        set(value[0].dump() + "," + value[1].dump() + "," + value[2].dump());
+        std::string text;
+        for (const auto& c : value) {
+            text += (text.empty() ? "" : ",") + c.dump();
+        }
+        set(text);
     } else {
         reject(*this, value.dump(), "has the wrong JSON type");
     }
@@ -311,6 +339,15 @@ void ParamBuilder::choice(std::string_view name, int& value, std::vector<std::st
     p.choices = std::move(choices);
     p.min = 0;
     p.max = static_cast<double>(p.choices.size()) - 1;
+    p.defaultText = p.toString();
+}
+
+void ParamBuilder::vec2(std::string_view name, glm::vec2& value, float min, float max,
+                        std::string_view help, std::string_view unit) {
+    Param& p = add(name, ParamType::Vec2, &value, help);
+    p.min = min;
+    p.max = max;
+    p.unit = std::string(unit);
     p.defaultText = p.toString();
 }
 

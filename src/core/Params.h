@@ -9,6 +9,7 @@
 /// unknown names, wrong types, NaN and out-of-range values with a UsageError
 /// that says what is allowed.
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json_fwd.hpp>
 
@@ -20,7 +21,7 @@
 
 namespace pfx {
 
-enum class ParamType { Bool, Int, Float, Choice, Vec3, Color, Text };
+enum class ParamType { Bool, Int, Float, Choice, Vec2, Vec3, Color, Text };
 
 struct Param {
     std::string key;   ///< "group.name", e.g. "dof.s"
@@ -62,6 +63,8 @@ public:
                 std::string_view unit = "");
     void choice(std::string_view name, int& value, std::vector<std::string> choices,
                 std::string_view help);
+    void vec2(std::string_view name, glm::vec2& value, float min, float max,
+              std::string_view help, std::string_view unit = "");
     void vec3(std::string_view name, glm::vec3& value, float min, float max,
               std::string_view help, std::string_view unit = "");
     void color(std::string_view name, glm::vec3& value, std::string_view help);

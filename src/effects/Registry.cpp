@@ -1,8 +1,10 @@
 // The registry of techniques: one line per technique, in pass-list order.
 // The viewer, the command line, the presets and the shader lint read it.
 
+#include "effects/dof/DepthOfField.h"
 #include "effects/fisheye/Fisheye.h"
 #include "effects/glass/Glass.h"
+#include "effects/ssao/Ssao.h"
 #include "render/Effect.h"
 
 namespace pfx {
@@ -11,6 +13,8 @@ const std::vector<EffectInfo>& effectRegistry() {
     static const std::vector<EffectInfo> registry = {
         {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
         {"glass", [] { return std::make_unique<Glass>(); }, &Glass::programVariants},
+        {"ssao", [] { return std::make_unique<Ssao>(); }, &Ssao::programVariants},
+        {"dof", [] { return std::make_unique<DepthOfField>(); }, &DepthOfField::programVariants},
     };
     return registry;
 }

@@ -27,6 +27,15 @@ int GlInfo::maxTargetSize() const {
 
 std::string GlInfo::summary() const { return renderer + " | " + version; }
 
+bool GlInfo::softwareRenderer() const {
+    for (const char* name : {"llvmpipe", "softpipe", "SwiftShader", "Software Rasterizer"}) {
+        if (renderer.find(name) != std::string::npos) {
+            return true;
+        }
+    }
+    return false;
+}
+
 GlInfo queryGlInfo() {
     GlInfo info;
     info.vendor = glString(GL_VENDOR);

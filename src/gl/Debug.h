@@ -30,6 +30,8 @@ struct GlInfo {
 
     /// Largest width/height a render target may have here.
     int maxTargetSize() const;
+    /// llvmpipe, softpipe, SwiftShader and the like.
+    bool softwareRenderer() const;
     /// "renderer | version", as the bench reports it.
     std::string summary() const;
 };

@@ -208,6 +208,13 @@ void Program::set(int slot, glm::vec4 v) const { glUniform4fv(location(slot), 1,
 void Program::set(int slot, const glm::mat3& v) const {
     glUniformMatrix3fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
 }
+void Program::set(int slot, glm::ivec2 v) const { glUniform2iv(location(slot), 1, &v.x); }
+void Program::setArray(int slot, const glm::vec2* values, int count) const {
+    glUniform2fv(location(slot), count, &values->x);
+}
+void Program::setArray(int slot, const glm::vec3* values, int count) const {
+    glUniform3fv(location(slot), count, &values->x);
+}
 void Program::set(int slot, const glm::mat4& v) const {
     glUniformMatrix4fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
 }

@@ -62,6 +62,10 @@ public:
     void set(int slot, glm::vec4 v) const;
     void set(int slot, const glm::mat3& v) const;
     void set(int slot, const glm::mat4& v) const;
+    void set(int slot, glm::ivec2 v) const;
+    /// Uniform arrays (the slot names the array, e.g. "uKernel").
+    void setArray(int slot, const glm::vec2* values, int count) const;
+    void setArray(int slot, const glm::vec3* values, int count) const;
     /// -1 when the uniform is unused (optimised out) in this variant.
     GLint location(int slot) const { return m_locations.at(static_cast<std::size_t>(slot)); }
 

@@ -10,6 +10,17 @@ void SceneSettings::describe(ParamBuilder& b) {
     b.integer("bushes", bushes, 0, 150, "randomly placed bushes");
     b.choice("texture_size", textureSize, {"128", "256", "512", "1024"},
              "side of the procedural surface textures, in texels");
+    b.choice("anisotropy", anisotropy, {"auto", "1", "2", "4", "8", "16"},
+             "anisotropic filtering of the surface textures; auto: 8 on a GPU, 1 (off) on a "
+             "software rasteriser such as llvmpipe, where it costs five times the frame");
+}
+
+float SceneSettings::maxAnisotropy(bool softwareRenderer) const {
+    constexpr std::array<float, 6> kLevels = {0.0f, 1.0f, 2.0f, 4.0f, 8.0f, 16.0f};
+    if (anisotropy == 0) {
+        return softwareRenderer ? 1.0f : 8.0f;
+    }
+    return kLevels[static_cast<std::size_t>(anisotropy)];
 }
 
 int SceneSettings::textureSide() const {

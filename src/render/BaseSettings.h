@@ -13,9 +13,12 @@ struct SceneSettings {
     int trees = 44;
     int bushes = 30;
     int textureSize = 2; ///< index into {128, 256, 512, 1024}
+    int anisotropy = 0;  ///< index into {auto, 1, 2, 4, 8, 16}
 
     void describe(ParamBuilder& b);
     int textureSide() const;
+    /// The anisotropy to use; auto: 8 on a GPU, 1 on a software rasteriser.
+    float maxAnisotropy(bool softwareRenderer) const;
 };
 
 struct CameraSettings {

@@ -13,6 +13,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -42,6 +43,23 @@ enum class Stage {
     Main = 60,
     Post = 70,
     Present = 80,
+};
+
+/// What enabled effects add to the lit scene's shading program for one view:
+/// variant #defines (string literals) that switch on their parts of
+/// shaders/scene/phong.frag (shadows, ambient occlusion).
+class SceneShading {
+public:
+    static constexpr int kMaxDefines = 8;
+    void define(std::string_view literal);
+    std::size_t count() const { return m_count; }
+    std::string_view at(std::size_t i) const { return m_defines[i]; }
+    /// Identifies the combination (hash of the defines in order).
+    std::size_t key() const;
+
+private:
+    std::array<std::string_view, kMaxDefines> m_defines{};
+    std::size_t m_count = 0;
 };
 
 /// One pass of the frame: run when enabled(), timed by its own GPU timer.
@@ -104,6 +122,12 @@ public:
     virtual void adjustCamera(FrameBlock& /*frame*/, glm::ivec2 /*size*/) const {}
     /// True when this effect makes the camera image itself (so the main pass is skipped).
     virtual bool replacesMainPass() const { return false; }
+    /// True when this effect reads the G-buffer (the renderer then fills it each frame).
+    virtual bool needsGBuffer() const { return false; }
+    /// Adds shading variant defines for `view` (e.g. ambient occlusion only for the camera).
+    virtual void shadeScene(SceneShading& /*shading*/, const SceneView& /*view*/) const {}
+    /// Binds what those defines read (textures, uniform blocks) before the lit scene is drawn.
+    virtual void bindShading(const SceneView& /*view*/) const {}
 };
 
 /// A registry entry: how to make the effect and every program variant it may

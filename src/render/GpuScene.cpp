@@ -36,9 +36,7 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
     tex.generateMipmaps();
     tex.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
     tex.setWrap(GL_REPEAT);
-    if (info.hasAnisotropy) {
-        tex.setMaxAnisotropy(8.0f);
-    }
+    (void)info;
     return tex;
 }
 

@@ -22,8 +22,9 @@
 namespace pfx {
 namespace {
 
-gl::ProgramDesc sceneProgramDesc() {
-    return {"phong", "scene/scene.vert", "scene/phong.frag", {}, {{"uSurfaces", kUnitSurfaces}}, {}};
+gl::ProgramDesc gbufferProgramDesc() {
+    return {"gbuffer", "scene/scene.vert", "scene/gbuffer.frag", {},
+            {{"uSurfaces", kUnitSurfaces}}, {}};
 }
 gl::ProgramDesc skyProgramDesc() {
     return {"sky", "scene/sky.vert", "scene/sky.frag", {}, {}, {}};
@@ -79,6 +80,15 @@ int layerCount(const gl::Texture& t) {
 
 constexpr int kViewSlots = 32; // Frame blocks of non-camera views per frame (cube faces)
 
+gl::ProgramDesc Renderer::sceneProgramDesc(const std::vector<std::string>& defines) {
+    return {"phong",
+            "scene/scene.vert",
+            "scene/phong.frag",
+            defines,
+            {{"uSurfaces", kUnitSurfaces}, {"uAmbientOcclusion", kUnitAmbientOcclusion}},
+            {}};
+}
+
 void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.draw(filter); }
 
 void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
@@ -121,6 +131,12 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
                                      [](const Effect* e) { return e->replacesMainPass(); });
              },
              [this](FrameContext& c) { mainPass(c); }});
+    addPass({"gbuffer", Stage::GBuffer,
+             [this] {
+                 return std::any_of(m_enabled.begin(), m_enabled.end(),
+                                    [](const Effect* e) { return e->needsGBuffer(); });
+             },
+             [this](FrameContext& c) { gbufferPass(c); }});
     addPass({"present", Stage::Present, [] { return true; },
              [this](FrameContext& c) { presentPass(c); }});
     m_targetDescs.push_back({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
@@ -130,6 +146,16 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
                              "window-space depth of the main pass, 0.9..1 shown"});
     m_targetDescs.push_back({"output", [this] { return &m_targets.output; }, {0.0f, 1.0f},
                              TargetChannels::Rgb, false, "final image (sRGB, RGBA8)"});
+    const GBuffer& g = m_targets.gbuffer;
+    m_targetDescs.push_back({"gbuffer.distance", [&g] { return &g.depth; }, {0.0f, 100.0f},
+                             TargetChannels::R, false,
+                             "distance from the camera, 0..100 m shown (RG32F: r distance, g -z)"});
+    m_targetDescs.push_back({"gbuffer.diffuse", [&g] { return &g.diffuse; }, {0.0f, 1.0f},
+                             TargetChannels::Rgb, false, "diffuse colour"});
+    m_targetDescs.push_back({"gbuffer.normal", [&g] { return &g.normal; }, {-1.0f, 1.0f},
+                             TargetChannels::Rgb, false, "view-space normal, -1..1 shown"});
+    m_targetDescs.push_back({"gbuffer.tangent", [&g] { return &g.tangent; }, {-1.0f, 1.0f},
+                             TargetChannels::Rgb, false, "view-space tangent, -1..1 shown"});
 
     EffectSetup setup{m_shaders, m_context.info(), [this](PassDesc d) { addPass(std::move(d)); },
                       [this](TargetDesc d) { m_targetDescs.push_back(std::move(d)); }};
@@ -138,6 +164,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     }
     // Build the base programs now so a broken shader is reported at start-up.
     m_sceneProgram = &m_shaders.get(sceneProgramDesc());
+    m_sceneVariants[SceneShading{}.key()] = m_sceneProgram;
+    m_gbufferProgram = &m_shaders.get(gbufferProgramDesc());
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
     m_viewProgram = &m_shaders.get(targetViewProgramDesc());
@@ -148,7 +176,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
 Renderer::~Renderer() = default;
 
 std::vector<gl::ProgramDesc> Renderer::programVariants() {
-    return {sceneProgramDesc(), skyProgramDesc(), presentProgramDesc(), targetViewProgramDesc()};
+    return {sceneProgramDesc(), gbufferProgramDesc(), skyProgramDesc(), presentProgramDesc(),
+            targetViewProgramDesc()};
 }
 
 void Renderer::addPass(PassDesc desc) {
@@ -166,6 +195,12 @@ void Renderer::rebuildSceneIfNeeded() {
     if (s.textureSide() != m_surfaceSide) {
         m_surfaces = makeSurfaceTextures(s.textureSide(), m_context.info());
         m_surfaceSide = s.textureSide();
+        m_surfaceAnisotropy = 0.0f;
+    }
+    const float anisotropy = s.maxAnisotropy(m_context.info().softwareRenderer());
+    if (m_context.info().hasAnisotropy && anisotropy != m_surfaceAnisotropy) {
+        m_surfaces.setMaxAnisotropy(anisotropy);
+        m_surfaceAnisotropy = anisotropy;
     }
     if (m_customScene || (m_scene && s.seed == m_builtScene.seed &&
                           s.trees == m_builtScene.trees && s.bushes == m_builtScene.bushes)) {
@@ -216,6 +251,9 @@ void Renderer::resizeTargets(glm::ivec2 size) {
     t.outputFbo.attachColor(0, t.output);
     t.outputFbo.setDrawBuffers(1);
     t.outputFbo.check();
+    if (t.gbuffer.depth.id() != 0) {
+        allocateGBuffer(size); // re-made at the new size once it is in use
+    }
     t.size = size;
     for (auto& e : m_settings->effects) {
         e->resize(size);
@@ -334,6 +372,7 @@ void Renderer::render(const FrameInput& input) {
     updateUniforms(input, camera);
     camera.proj = m_frameData.proj; // as the effects adjusted it
     camera.projection = m_frameData.projection;
+    m_targets.presentSource = &m_targets.color;
     m_viewSlot = 0;
     // A fresh store for this frame's view blocks: the last frame's may still be read.
     m_viewBlocks.respecify(m_viewBlocks.size(), nullptr);
@@ -387,7 +426,14 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     }
     glEnable(GL_CLIP_DISTANCE0); // the fisheye's cut behind the camera (projection.glsl)
-    m_sceneProgram->use();
+    SceneShading shading;
+    for (const Effect* e : m_enabled) {
+        e->shadeScene(shading, view);
+    }
+    sceneProgramFor(shading).use();
+    for (const Effect* e : m_enabled) {
+        e->bindShading(view);
+    }
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
     ctx.drawScene(filter);
@@ -402,6 +448,60 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     }
 }
 
+void Renderer::allocateGBuffer(glm::ivec2 size) {
+    GBuffer& g = m_targets.gbuffer;
+    g.depth = gl::Texture2D(size, GL_RG32F); // linear: SSAO reads heights between pixels
+    g.diffuse = gl::Texture2D(size, GL_SRGB8_ALPHA8);
+    g.normal = gl::Texture2D(size, GL_RGBA16F);
+    g.normal.setFilter(GL_NEAREST, GL_NEAREST);
+    g.tangent = gl::Texture2D(size, GL_RGBA16F);
+    g.tangent.setFilter(GL_NEAREST, GL_NEAREST);
+    g.zbuffer = gl::Texture2D(size, GL_DEPTH_COMPONENT24);
+    g.fbo = gl::Framebuffer::create("G-buffer");
+    g.fbo.attachColor(0, g.depth);
+    g.fbo.attachColor(1, g.diffuse);
+    g.fbo.attachColor(2, g.normal);
+    g.fbo.attachColor(3, g.tangent);
+    g.fbo.attachDepth(g.zbuffer);
+    g.fbo.setDrawBuffers(4);
+    g.fbo.check();
+}
+
+void Renderer::gbufferPass(FrameContext& ctx) {
+    GBuffer& g = ctx.targets.gbuffer;
+    if (g.depth.size() != ctx.targets.size || g.depth.id() == 0) {
+        allocateGBuffer(ctx.targets.size);
+    }
+    g.fbo.bindWithViewport(ctx.targets.size);
+    const float far = ctx.camera.projection.y;
+    const float farDepth[4] = {far, far, 0.0f, 0.0f}; // the sky: as far as the far plane
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, farDepth);
+    glClearBufferfv(GL_COLOR, 1, zero);
+    glClearBufferfv(GL_COLOR, 2, zero);
+    glClearBufferfv(GL_COLOR, 3, zero);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_CLIP_DISTANCE0);
+    m_gbufferProgram->use();
+    ctx.drawScene({});
+    glDisable(GL_CLIP_DISTANCE0);
+}
+
+const gl::Program& Renderer::sceneProgramFor(const SceneShading& shading) {
+    const std::size_t key = shading.key();
+    const auto it = m_sceneVariants.find(key);
+    if (it != m_sceneVariants.end()) {
+        return *it->second;
+    }
+    std::vector<std::string> defines;
+    for (std::size_t i = 0; i < shading.count(); ++i) {
+        defines.emplace_back(shading.at(i));
+    }
+    const gl::Program* p = &m_shaders.get(sceneProgramDesc(defines));
+    m_sceneVariants.emplace(key, p);
+    return *p;
+}
+
 void Renderer::mainPass(FrameContext& ctx) {
     ctx.targets.sceneFbo.bindWithViewport(ctx.targets.size);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
@@ -413,7 +513,7 @@ void Renderer::presentPass(FrameContext& ctx) {
     ctx.targets.outputFbo.bindWithViewport(ctx.targets.size);
     glDisable(GL_DEPTH_TEST);
     m_presentProgram->use();
-    ctx.targets.color.bind(kUnitSource);
+    ctx.targets.presentSource->bind(kUnitSource);
     ctx.drawFullscreen();
 }
 

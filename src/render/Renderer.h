@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,16 @@ struct SceneView {
     std::uint32_t exclude = kTagNone; ///< tags left out (the glass object in its own cube map)
 };
 
+/// The G-buffer of the camera view, filled when an enabled effect needs it.
+struct GBuffer {
+    gl::Texture2D depth;   ///< RG32F: r = distance |v| from the camera (m), g = planar depth -z (m)
+    gl::Texture2D diffuse; ///< SRGB8_ALPHA8: diffuse colour (material times texture)
+    gl::Texture2D normal;  ///< RGBA16F: view-space unit normal
+    gl::Texture2D tangent; ///< RGBA16F: view-space unit tangent, w = handedness
+    gl::Texture2D zbuffer; ///< DEPTH24 of the pass
+    gl::Framebuffer fbo;
+};
+
 /// The shared targets every pass can use.
 struct SharedTargets {
     glm::ivec2 size{0};
@@ -62,6 +73,10 @@ struct SharedTargets {
     gl::Framebuffer sceneFbo;
     gl::Texture2D output; ///< the final image, RGBA8 sRGB-encoded
     gl::Framebuffer outputFbo;
+    GBuffer gbuffer;
+    /// What the present pass encodes: the scene colour, or a post pass's result
+    /// (reset to &color every frame; post passes point it at their output).
+    const gl::Texture2D* presentSource = nullptr;
 };
 
 /// What a pass sees while it runs.
@@ -168,6 +183,8 @@ public:
 
     /// Every program variant of the base renderer (for the shader lint).
     static std::vector<gl::ProgramDesc> programVariants();
+    /// The lit scene's program with shading variant `defines` (effects list theirs).
+    static gl::ProgramDesc sceneProgramDesc(const std::vector<std::string>& defines = {});
 
 private:
     struct Pass {
@@ -180,6 +197,9 @@ private:
     SceneView cameraView(const FrameInput& input) const;
     void updateUniforms(const FrameInput& input, const SceneView& camera);
     void mainPass(FrameContext& ctx);
+    void gbufferPass(FrameContext& ctx);
+    void allocateGBuffer(glm::ivec2 size);
+    const gl::Program& sceneProgramFor(const SceneShading& shading);
     void presentPass(FrameContext& ctx);
     void addPass(PassDesc desc);
 
@@ -193,6 +213,7 @@ private:
     SceneSettings m_builtScene{-1, -1, -1, -1};
     gl::Texture2DArray m_surfaces;
     int m_surfaceSide = 0;
+    float m_surfaceAnisotropy = 0.0f;
     GpuMesh m_skyDome;
     gl::VertexArray m_emptyVao;
 
@@ -217,6 +238,8 @@ private:
 
     // The base programs, resolved once (references stay valid across reloads).
     const gl::Program* m_sceneProgram = nullptr;
+    const gl::Program* m_gbufferProgram = nullptr;
+    std::unordered_map<std::size_t, const gl::Program*> m_sceneVariants;
     const gl::Program* m_skyProgram = nullptr;
     const gl::Program* m_presentProgram = nullptr;
     const gl::Program* m_viewProgram = nullptr;

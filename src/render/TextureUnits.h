@@ -10,6 +10,14 @@ enum TextureUnit : int {
     kUnitViewArray = 2,  ///< target view: array layer
     kUnitViewCube = 3,   ///< target view: cube face
     kUnitEnvironment = 4, ///< a cube map (the glass's environment, the fisheye's panorama)
+    kUnitAmbientOcclusion = 5, ///< the camera view's AO (lit scene with ssao.view = lit)
+    kUnitGDepth = 6,      ///< G-buffer: distance / planar depth
+    kUnitGDiffuse = 7,    ///< G-buffer: diffuse colour
+    kUnitGNormal = 8,     ///< G-buffer: view-space normal
+    kUnitGTangent = 9,    ///< G-buffer: view-space tangent
+    kUnitEffect0 = 10,    ///< first unit an effect's full-screen passes use freely
+    kUnitEffect1 = 11,
+    kUnitEffect2 = 12,
 };
 
 } // namespace pfx

@@ -484,6 +484,8 @@ Scene buildPark(const ParkOptions& options) {
         ++placedBushes;
     }
 
+    L.bounds.add(glm::vec3(-kParkHalfSize, -0.1f, -kParkHalfSize));
+    L.bounds.add(glm::vec3(kParkHalfSize, 8.0f, kParkHalfSize));
     s.computeBounds();
     return s;
 }

@@ -63,6 +63,9 @@ struct ParkLayout {
     glm::vec3 fountainCenter{0.0f};
     std::array<glm::vec3, 3> sculptures{}; ///< near, middle, far from the DoF viewpoint
     CameraPose dofViewpoint; ///< objects near, middle and far in one view
+    /// The park proper (without the meadow and woods beyond the hedge): the box
+    /// depth of field takes its dmin / dmax from. Empty: use Scene::bounds.
+    Bounds bounds;
 };
 
 struct Scene {

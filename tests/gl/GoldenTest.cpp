@@ -22,7 +22,7 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
-                         ::testing::Values("park", "dusk", "fisheye", "glass"));
+                         ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao"));
 
 } // namespace
 } // namespace pfx::test

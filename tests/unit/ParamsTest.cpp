@@ -20,6 +20,7 @@ struct Demo {
     float scale = 0.01f;
     int mode = 0;
     glm::vec3 pos{1.0f, 2.0f, 3.0f};
+    glm::vec2 px{10.0f, 20.0f};
     glm::vec3 tint{0.5f, 0.5f, 0.5f};
     std::string file = "a.png";
 
@@ -29,6 +30,7 @@ struct Demo {
         b.number("s", scale, 0.0f, 0.1f, "blur scale", "1/m");
         b.choice("mode", mode, {"brief", "float"}, "encoding");
         b.vec3("pos", pos, -10.0f, 10.0f, "where", "m");
+        b.vec2("px", px, 0.0f, 100.0f, "a pixel", "px");
         b.color("tint", tint, "colour");
         b.text("file", file, "image");
     }
@@ -52,7 +54,8 @@ protected:
 };
 
 TEST_F(ParamsTest, DeclarationsBecomeKeysWithDefaults) {
-    ASSERT_EQ(set.all().size(), 7u);
+    ASSERT_EQ(set.all().size(), 8u);
+    EXPECT_EQ(set.require("demo.px").toString(), "10,20");
     const Param& s = set.require("demo.s");
     EXPECT_EQ(s.type, ParamType::Float);
     EXPECT_EQ(s.defaultText, "0.01");
@@ -68,6 +71,7 @@ TEST_F(ParamsTest, SetParsesEveryType) {
     set.set("demo.mode", "float");
     set.set("demo.pos", "-1, 0.5 ,9");
     set.set("demo.tint", "#ff8000");
+    set.set("demo.px", "3.5, 99");
     set.assign("demo.file=b c.png");
     EXPECT_FALSE(demo.on);
     EXPECT_EQ(demo.count, 17);
@@ -76,6 +80,7 @@ TEST_F(ParamsTest, SetParsesEveryType) {
     EXPECT_EQ(demo.pos, glm::vec3(-1.0f, 0.5f, 9.0f));
     EXPECT_NEAR(demo.tint.g, 128.0f / 255.0f, 1e-6);
     EXPECT_EQ(demo.file, "b c.png");
+    EXPECT_EQ(demo.px, glm::vec2(3.5f, 99.0f));
 }
 
 TEST_F(ParamsTest, RejectsBadValuesNamingWhatIsAllowed) {
@@ -91,6 +96,8 @@ TEST_F(ParamsTest, RejectsBadValuesNamingWhatIsAllowed) {
     EXPECT_NE(errorOf("demo.mode", "other").find("brief|float"), std::string::npos);
     EXPECT_NE(errorOf("demo.pos", "1,2").find("three"), std::string::npos);
     EXPECT_NE(errorOf("demo.pos", "1,2,11").find("out of range"), std::string::npos);
+    EXPECT_NE(errorOf("demo.px", "1,2,3").find("two"), std::string::npos);
+    EXPECT_NE(errorOf("demo.px", "1,101").find("out of range"), std::string::npos);
     EXPECT_NE(errorOf("demo.tint", "#12345").find("demo.tint"), std::string::npos);
     // A rejected value leaves the old one.
     EXPECT_FLOAT_EQ(demo.scale, 0.01f);
@@ -133,6 +140,8 @@ TEST_F(ParamsTest, JsonRoundTripAndTypeChecks) {
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"({"demo.count": 2.5})"), "t"), UsageError);
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"({"demo.on": 1})"), "t"), UsageError);
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"({"demo.pos": [1, 2]})"), "t"), UsageError);
+    EXPECT_NO_THROW(set.apply(nlohmann::json::parse(R"({"demo.px": [1, 2]})"), "t"));
+    EXPECT_EQ(demo.px, glm::vec2(1.0f, 2.0f));
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"({"demo.pos": [1, "a", 2]})"), "t"), UsageError);
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"({"demo.zzz": 1})"), "t"), UsageError);
     EXPECT_THROW(set.apply(nlohmann::json::parse(R"([1, 2])"), "t"), UsageError);

@@ -1,0 +1,136 @@
+// Screen-space ambient occlusion (task 8), pass 2: one fragment per block of
+// dX x dY pixels (the target is the block grid, so the work really runs on
+// fewer pixels). The block's representative pixel (its centre) computes it.
+//
+// Brief method: the depth map is a height field over the screen: a point is
+// (x, y) in pixels and height h = -depth * s (s, the normalisation, in pixels
+// per metre). Around the G-buffer normal, in that space, a hemisphere of
+// radius R pixels whose base contains the G-buffer tangent; N rays in it
+// (the kernel, turned by a random angle per block), each marched in steps
+// over the screen; a ray hits when the height map rises above it.
+// AO = hits / rays. Improved methods: hits weighted by how soon the ray hits
+// (with a range check), and a normal-oriented hemisphere in view space (metres).
+
+#include "common/frame.glsl"
+#include "common/math.glsl"
+
+uniform sampler2D uGDepth;   // r: distance, g: planar depth -z (m)
+uniform sampler2D uGNormal;  // view-space normal
+uniform sampler2D uGTangent; // view-space tangent
+uniform ivec2 uBlock;        // dX, dY
+uniform int uRays;
+uniform int uSteps;
+uniform float uRadius;       // R, pixels (height-field methods)
+uniform float uWorldRadius;  // metres (view-space method)
+uniform float uDepthScale;   // s: pixels per metre of depth
+uniform float uBias;         // pixels of height (metres for the view-space method)
+uniform int uMethod;         // 0 brief, 1 distance-weighted, 2 view-space hemisphere
+uniform vec3 uKernel[128];   // unit directions round +Z
+
+out vec2 fragAo; // r: AO (occluded fraction), g: planar depth of the representative pixel
+
+float planarDepth(ivec2 p) { return texelFetch(uGDepth, p, 0).g; }
+
+// The height map between pixel centres (bilinear): far from the camera, the
+// ground's depth changes by metres from one row to the next, and a ray point
+// compared with its nearest pixel would see false steps.
+float planarDepthAt(vec2 p, ivec2 size) { return texture(uGDepth, p / vec2(size)).g; }
+
+// A rotation angle per block (the rays' random directions differ block to block).
+float blockAngle(ivec2 b) {
+    uint h = uint(b.x) * 1973u + uint(b.y) * 9277u + 26699u;
+    h = (h ^ (h >> 16)) * 0x45d9f3bu;
+    h = (h ^ (h >> 16)) * 0x45d9f3bu;
+    h ^= h >> 16;
+    return float(h & 0xffffu) / 65536.0 * 2.0 * kPi;
+}
+
+// The kernel direction k in the frame (t, b, n), turned by angle a round n.
+vec3 orient(vec3 k, vec3 t, vec3 b, vec3 n, float a) {
+    float c = cos(a);
+    float s = sin(a);
+    vec2 xy = vec2(c * k.x - s * k.y, s * k.x + c * k.y);
+    return t * xy.x + b * xy.y + n * k.z;
+}
+
+// Height-field AO (brief and distance-weighted).
+float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angle) {
+    // Focal lengths in pixels, and the pixel's offset from the image centre.
+    vec2 f = vec2(uProj[0][0], uProj[1][1]) * vec2(size) * 0.5;
+    vec2 c = vec2(rep) + 0.5 - vec2(size) * 0.5;
+    // The view-space normal and tangent in height-field space (u, v in pixels,
+    // h = s Z): with J = d(u, v, h) / d(X, Y, Z) = [[f/z, 0, c.x/z], [0, f/z, c.y/z],
+    // [0, 0, s]] at planar depth z, vectors map by J and normals by J^-T.
+    vec3 n = normalize(vec3(nV.xy * z / f, (nV.z - dot(c / f, nV.xy)) / uDepthScale));
+    vec3 t = vec3((tV.xy * f + c * tV.z) / z, tV.z * uDepthScale);
+    t = t - n * dot(n, t);
+    t = dot(t, t) > 1e-12 ? normalize(t) : normalize(cross(n, abs(n.x) < 0.9 ? vec3(1, 0, 0)
+                                                                                 : vec3(0, 1, 0)));
+    vec3 b = cross(n, t);
+    vec3 p = vec3(vec2(rep) + 0.5, -z * uDepthScale);
+    float occlusion = 0.0;
+    for (int i = 0; i < uRays; ++i) {
+        vec3 w = orient(uKernel[i], t, b, n, angle);
+        for (int s = 1; s <= uSteps; ++s) {
+            float along = float(s) / float(uSteps);
+            vec3 q = p + w * uRadius * along;
+            ivec2 qp = ivec2(floor(q.xy));
+            if (any(lessThan(qp, ivec2(0))) || any(greaterThanEqual(qp, size))) {
+                break; // left the screen: nothing known, no hit
+            }
+            float h = -planarDepthAt(q.xy, size) * uDepthScale;
+            float above = h - q.z;
+            if (above > uBias) {
+                if (uMethod == 1) {
+                    // Distance-weighted: nearer hits occlude more; an occluder far
+                    // above the ray (another object in front) does not count.
+                    occlusion += above < 2.0 * uRadius ? 1.0 - along * along : 0.0;
+                } else {
+                    occlusion += 1.0;
+                }
+                break;
+            }
+        }
+    }
+    return occlusion / float(uRays);
+}
+
+// Normal-oriented hemisphere in view space (the improved comparison).
+float viewSpaceAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angle) {
+    vec2 ndc = (vec2(rep) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec3 p = vec3(ndc.x * z / uProj[0][0], ndc.y * z / uProj[1][1], -z);
+    vec3 t = normalize(tV - nV * dot(nV, tV));
+    vec3 b = cross(nV, t);
+    float occlusion = 0.0;
+    for (int i = 0; i < uRays; ++i) {
+        float scale = mix(0.15, 1.0, pow(float(i + 1) / float(uRays), 2.0));
+        vec3 s = p + orient(uKernel[i], t, b, nV, angle) * uWorldRadius * scale;
+        vec4 clip = uProj * vec4(s, 1.0);
+        vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+        ivec2 sp = ivec2(uv * vec2(size));
+        if (any(lessThan(sp, ivec2(0))) || any(greaterThanEqual(sp, size))) {
+            continue;
+        }
+        float sceneDepth = planarDepth(sp);
+        float range = smoothstep(0.0, 1.0, uWorldRadius / max(abs(z - sceneDepth), 1e-4));
+        occlusion += (sceneDepth < -s.z - uBias ? 1.0 : 0.0) * range;
+    }
+    return occlusion / float(uRays);
+}
+
+void main() {
+    ivec2 size = ivec2(uViewport.xy);
+    ivec2 block = ivec2(gl_FragCoord.xy);
+    ivec2 rep = min(block * uBlock + uBlock / 2, size - 1);
+    float z = planarDepth(rep);
+    if (z >= farPlane() * 0.999) {
+        fragAo = vec2(0.0, z); // the sky
+        return;
+    }
+    vec3 nV = texelFetch(uGNormal, rep, 0).xyz;
+    vec3 tV = texelFetch(uGTangent, rep, 0).xyz;
+    float angle = blockAngle(block);
+    float ao = uMethod == 2 ? viewSpaceAo(rep, z, nV, tV, size, angle)
+                            : heightFieldAo(rep, z, nV, tV, size, angle);
+    fragAo = vec2(ao, z);
+}

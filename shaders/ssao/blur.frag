@@ -1,0 +1,50 @@
+// SSAO pass 3: smoothing, one direction per pass (X, then Y), at full
+// resolution. The first pass reads the block grid (each pixel takes its
+// block's AO), so with the bilateral weights the blocks are upsampled
+// without smearing across depth edges.
+//   mode 0: no smoothing (just the blocks' values)
+//   mode 1: Gaussian
+//   mode 2: bilateral: Gaussian times depth similarity times normal similarity
+
+#include "common/frame.glsl"
+
+uniform sampler2D uAo;      // r: AO, g: planar depth of the value's pixel
+uniform sampler2D uGDepth;  // full-resolution depth (g: planar)
+uniform sampler2D uGNormal; // full-resolution view-space normal
+uniform ivec2 uInputBlock;  // the input's block size (dX, dY) or (1, 1)
+uniform ivec2 uDirection;   // (1, 0) or (0, 1)
+uniform int uRadius;        // pixels
+uniform int uMode;
+uniform float uSharpness;   // bilateral: larger = crisper edges
+uniform float uStrength;    // applied by the last pass: stored AO = strength * AO
+
+out vec2 fragAo;
+
+void main() {
+    ivec2 size = ivec2(uViewport.xy);
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    float z0 = texelFetch(uGDepth, p, 0).g;
+    vec3 n0 = texelFetch(uGNormal, p, 0).xyz;
+    if (uMode == 0 || uRadius == 0) {
+        fragAo = vec2(texelFetch(uAo, p / uInputBlock, 0).r * uStrength, z0);
+        return;
+    }
+    float sigma = max(float(uRadius) * 0.5, 0.5);
+    float sum = 0.0;
+    float weights = 0.0;
+    for (int i = -uRadius; i <= uRadius; ++i) {
+        ivec2 q = clamp(p + uDirection * i, ivec2(0), size - 1);
+        vec2 v = texelFetch(uAo, q / uInputBlock, 0).rg;
+        float w = exp(-0.5 * float(i * i) / (sigma * sigma));
+        if (uMode == 2) {
+            // The value's own depth (its block's representative in the first pass).
+            float dz = (v.g - z0) / max(z0 * 0.02 / uSharpness, 1e-4);
+            vec3 n = texelFetch(uGNormal, q, 0).xyz;
+            w *= exp(-dz * dz) * pow(max(dot(n, n0), 0.0), 4.0 * uSharpness);
+        }
+        sum += v.r * w;
+        weights += w;
+    }
+    float ao = weights > 1e-6 ? sum / weights : texelFetch(uAo, p / uInputBlock, 0).r;
+    fragAo = vec2(ao * uStrength, z0);
+}

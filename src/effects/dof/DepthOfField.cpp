@@ -1,0 +1,211 @@
+// Depth of field (brief, task 3). Pass 1 is the scene image (the main pass).
+// Pass 2 renders the distance d = |v| of each visible point: brief mode into
+// an RGBA8 texture's red channel as (d - dmin)/(dmax - dmin), dmin / dmax the
+// nearest and farthest points of the scene's box from the camera (computed on
+// the CPU each frame), cleared to white; improved mode as a 32-bit float.
+// Pass 3 finds d0, the decoded distance under the mouse cursor, on the GPU
+// (a 1x1 target: no read-back, no stall). Pass 4, full screen: coc(d) =
+// |d - d0| * s; the 32 offsets scaled by the centre's coc; the average of the
+// centre and the samples whose coc is at least half the centre's.
+
+#include "effects/dof/DepthOfField.h"
+
+#include "gl/ShaderLibrary.h"
+#include "render/Renderer.h"
+#include "render/TextureUnits.h"
+
+#include <cmath>
+
+namespace pfx {
+namespace {
+
+enum DistanceSlot { kDistanceRange };
+enum FocusSlot { kFocusRange, kFocusPixelSlot, kFocusMode, kFocusFixed, kFocusBlend, kFocusFirst };
+enum BlurSlot { kBlurRange, kBlurOffsets, kBlurScale, kBlurReject, kBlurAspect, kBlurMaxCoc,
+                kBlurFocusPlane };
+
+std::vector<std::string> precisionDefines(bool floating) {
+    return floating ? std::vector<std::string>{"DOF_FLOAT"} : std::vector<std::string>{};
+}
+
+gl::ProgramDesc distanceProgram(bool floating) {
+    return {floating ? "dof-distance-float" : "dof-distance",
+            "scene/scene.vert", "dof/distance.frag", precisionDefines(floating), {},
+            {"uRange"}};
+}
+
+gl::ProgramDesc focusProgram(bool floating) {
+    return {floating ? "dof-focus-float" : "dof-focus",
+            "common/fullscreen.vert",
+            "dof/focus.frag",
+            precisionDefines(floating),
+            {{"uDistance", kUnitEffect0}, {"uPrevious", kUnitEffect1}},
+            {"uRange", "uFocusPixel", "uMode", "uFixedDistance", "uBlend", "uFirst"}};
+}
+
+gl::ProgramDesc blurProgram(bool floating) {
+    return {floating ? "dof-blur-float" : "dof-blur",
+            "common/fullscreen.vert",
+            "dof/blur.frag",
+            precisionDefines(floating),
+            {{"uScene", kUnitSource}, {"uDistance", kUnitEffect0}, {"uFocus", kUnitEffect1}},
+            {"uRange", "uOffsets", "uScale", "uReject", "uAspect", "uMaxCoc", "uFocusPlaneView"}};
+}
+
+} // namespace
+
+void DepthOfField::Params::describe(ParamBuilder& b) {
+    b.flag("enabled", enabled, "depth of field");
+    b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the brief: 0.01)", "1/m");
+    b.choice("precision", precision, {"8bit", "float"},
+             "distance texture: 8bit = the brief's RGBA8 encoding; float = 32-bit distance");
+    b.choice("focus", focus, {"mouse", "pixel", "distance"},
+             "what sets d0: the pixel under the mouse (headless: dof.focus_px if set, else "
+             "dof.focus_distance), the pixel dof.focus_px, or dof.focus_distance");
+    b.vec2("focus_px", focusPixel, -1.0f, 16384.0f,
+           "focus pixel x,y from the bottom-left corner (-1: the centre)", "px");
+    b.number("focus_distance", focusDistance, 0.0f, 2000.0f, "d0 with focus = distance", "m");
+    b.flag("reject", reject,
+           "skip samples whose coc is under half the centre's (the brief's rule against bleeding)");
+    b.number("smoothing", smoothing, 0.0f, 5.0f,
+             "improved: time for the focus to ease to a new distance (0 = at once)", "s");
+    b.flag("aspect", aspect, "improved: round circles of confusion on non-square images");
+    b.number("max_coc", maxCoc, 0.0f, 0.5f, "improved: largest coc, in screen units (0 = none)");
+    b.flag("focus_plane", focusPlane,
+           "debug view: in focus green, nearer red, farther blue");
+}
+
+std::vector<gl::ProgramDesc> DepthOfField::programVariants() {
+    std::vector<gl::ProgramDesc> v;
+    for (bool f : {false, true}) {
+        v.push_back(distanceProgram(f));
+        v.push_back(focusProgram(f));
+        v.push_back(blurProgram(f));
+    }
+    return v;
+}
+
+void DepthOfField::init(EffectSetup& setup) {
+    for (int f = 0; f < 2; ++f) {
+        m_distanceProgram[f] = &setup.shaders.get(distanceProgram(f == 1));
+        m_focusProgram[f] = &setup.shaders.get(focusProgram(f == 1));
+        m_blurProgram[f] = &setup.shaders.get(blurProgram(f == 1));
+    }
+    for (int i = 0; i < 2; ++i) {
+        m_focus[i] = gl::Texture2D({1, 1}, GL_R32F);
+        m_focus[i].setFilter(GL_NEAREST, GL_NEAREST);
+        m_focusFbo[i] = gl::Framebuffer::create("DoF focus " + std::to_string(i));
+        m_focusFbo[i].attachColor(0, m_focus[i]);
+        m_focusFbo[i].setDrawBuffers(1);
+        m_focusFbo[i].check();
+    }
+    const auto on = [this] { return m_params.enabled; };
+    setup.addPass({"dof.distance", Stage::GBuffer, on,
+                   [this](FrameContext& ctx) { distancePass(ctx); }});
+    setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }});
+    setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); }});
+    setup.addTarget({"dof.distance", [this] { return &m_distance; }, {0.0f, 1.0f},
+                     TargetChannels::R, false,
+                     "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin) or float "
+                     "metres (shown 0..1)"});
+    setup.addTarget({"dof.output", [this] { return &m_output; }, {0.0f, 1.0f},
+                     TargetChannels::Rgb, true, "the blurred image"});
+}
+
+void DepthOfField::ensureTargets(glm::ivec2 size) {
+    if (size == m_size && m_distancePrecision == m_params.precision && m_distance.id() != 0) {
+        return;
+    }
+    m_size = size;
+    m_distancePrecision = m_params.precision;
+    m_distance = gl::Texture2D(size, m_params.precision == kFloat ? GL_R32F : GL_RGBA8);
+    m_distance.setFilter(GL_NEAREST, GL_NEAREST);
+    m_depth = gl::Renderbuffer(size, GL_DEPTH_COMPONENT24);
+    m_distanceFbo = gl::Framebuffer::create("DoF distance");
+    m_distanceFbo.attachColor(0, m_distance);
+    m_distanceFbo.attachDepth(m_depth);
+    m_distanceFbo.setDrawBuffers(1);
+    m_distanceFbo.check();
+    m_output = gl::Texture2D(size, GL_RGBA16F);
+    m_outputFbo = gl::Framebuffer::create("DoF output");
+    m_outputFbo.attachColor(0, m_output);
+    m_outputFbo.setDrawBuffers(1);
+    m_outputFbo.check();
+}
+
+void DepthOfField::distancePass(FrameContext& ctx) {
+    ensureTargets(ctx.targets.size);
+    const ParkLayout& layout = ctx.scene.layout;
+    m_range = dof::distanceRange(layout.bounds.empty() ? ctx.scene.bounds : layout.bounds,
+                                 ctx.camera.eye);
+    m_distanceFbo.bindWithViewport(m_size);
+    // Cleared to white (8-bit: the farthest distance) or to the far plane (float).
+    const float far = m_params.precision == kFloat ? ctx.camera.projection.y : 1.0f;
+    const float clear[4] = {far, far, far, 1.0f};
+    glClearBufferfv(GL_COLOR, 0, clear);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_CLIP_DISTANCE0);
+    const gl::Program& p = *m_distanceProgram[static_cast<std::size_t>(m_params.precision)];
+    p.use();
+    p.set(kDistanceRange, glm::vec2(m_range.dmin, m_range.dmax));
+    DrawFilter all;
+    all.materials = false;
+    ctx.drawScene(all);
+    glDisable(GL_CLIP_DISTANCE0);
+}
+
+void DepthOfField::focusPass(FrameContext& ctx) {
+    const int next = 1 - m_focusCurrent;
+    m_focusFbo[static_cast<std::size_t>(next)].bindWithViewport({1, 1});
+    glDisable(GL_DEPTH_TEST);
+    const gl::Program& p = *m_focusProgram[static_cast<std::size_t>(m_params.precision)];
+    p.use();
+    // mouse: the cursor; headless (no cursor) dof.focus_px, or without one
+    // dof.focus_distance. pixel: dof.focus_px (-1: the centre). distance: as given.
+    const bool hasPixel = m_params.focusPixel.x >= 0.0f && m_params.focusPixel.y >= 0.0f;
+    glm::ivec2 pixel = hasPixel ? glm::ivec2(m_params.focusPixel) : m_size / 2;
+    bool fixedDistance = m_params.focus == kFocusDistance;
+    if (m_params.focus == kFocusMouse) {
+        if (ctx.input.cursor) {
+            pixel = *ctx.input.cursor;
+        } else if (!hasPixel) {
+            fixedDistance = true;
+        }
+    }
+    pixel = glm::clamp(pixel, glm::ivec2(0), m_size - glm::ivec2(1));
+    p.set(kFocusRange, glm::vec2(m_range.dmin, m_range.dmax));
+    p.set(kFocusPixelSlot, pixel);
+    p.set(kFocusMode, fixedDistance ? 2 : 0);
+    p.set(kFocusFixed, m_params.focusDistance);
+    const float blend = m_params.smoothing <= 0.0f
+                            ? 1.0f
+                            : 1.0f - std::exp(-ctx.input.dt * 3.0f / m_params.smoothing);
+    p.set(kFocusBlend, blend);
+    p.set(kFocusFirst, m_focusValid ? 0 : 1);
+    m_distance.bind(kUnitEffect0);
+    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
+    ctx.drawFullscreen();
+    m_focusCurrent = next;
+    m_focusValid = true;
+}
+
+void DepthOfField::blurPass(FrameContext& ctx) {
+    m_outputFbo.bindWithViewport(m_size);
+    glDisable(GL_DEPTH_TEST);
+    const gl::Program& p = *m_blurProgram[static_cast<std::size_t>(m_params.precision)];
+    p.use();
+    p.set(kBlurRange, glm::vec2(m_range.dmin, m_range.dmax));
+    p.setArray(kBlurOffsets, dof::kOffsets.data(), static_cast<int>(dof::kOffsets.size()));
+    p.set(kBlurScale, m_params.s);
+    p.set(kBlurReject, m_params.reject ? 1 : 0);
+    p.set(kBlurAspect, m_params.aspect ? 1 : 0);
+    p.set(kBlurMaxCoc, m_params.maxCoc);
+    p.set(kBlurFocusPlane, m_params.focusPlane ? 1 : 0);
+    ctx.targets.presentSource->bind(kUnitSource);
+    m_distance.bind(kUnitEffect0);
+    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
+    ctx.drawFullscreen();
+    ctx.targets.presentSource = &m_output;
+}
+
+} // namespace pfx

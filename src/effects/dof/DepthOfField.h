@@ -1,0 +1,70 @@
+#pragma once
+/// Task 3, depth of field: the scene image, the distance of every pixel from
+/// the camera (8-bit as the brief, or float), the focus distance at the pixel
+/// under the mouse (read on the GPU), and the brief's 32-sample blur scaled
+/// by the circle of confusion.
+
+#include "effects/dof/DofMath.h"
+#include "gl/Framebuffer.h"
+#include "render/Effect.h"
+
+#include <array>
+
+namespace pfx {
+
+class DepthOfField : public Effect {
+public:
+    enum Precision { kBrief8Bit, kFloat };
+    enum Focus { kFocusMouse, kFocusPixel, kFocusDistance };
+
+    struct Params {
+        bool enabled = false;
+        float s = 0.01f;
+        int precision = kBrief8Bit;
+        int focus = kFocusMouse;
+        glm::vec2 focusPixel{-1.0f, -1.0f}; ///< x, y from the bottom-left; -1: the centre
+        float focusDistance = 10.0f;
+        bool reject = true;
+        float smoothing = 0.0f; ///< seconds to move most of the way to a new focus (0: at once)
+        bool aspect = false;
+        float maxCoc = 0.0f;
+        bool focusPlane = false;
+
+        void describe(ParamBuilder& b);
+    };
+
+    std::string_view name() const override { return "dof"; }
+    void describe(ParamBuilder& b) override { m_params.describe(b); }
+    void init(EffectSetup& setup) override;
+    bool enabled() const override { return m_params.enabled; }
+
+    const Params& params() const { return m_params; }
+    /// dmin / dmax of the last frame.
+    dof::Range range() const { return m_range; }
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    void ensureTargets(glm::ivec2 size);
+    void distancePass(FrameContext& ctx);
+    void focusPass(FrameContext& ctx);
+    void blurPass(FrameContext& ctx);
+
+    Params m_params;
+    std::array<const gl::Program*, 2> m_distanceProgram{};
+    std::array<const gl::Program*, 2> m_focusProgram{};
+    std::array<const gl::Program*, 2> m_blurProgram{};
+    gl::Texture2D m_distance;
+    gl::Renderbuffer m_depth;
+    gl::Framebuffer m_distanceFbo;
+    int m_distancePrecision = -1;
+    std::array<gl::Texture2D, 2> m_focus; ///< 1x1 d0, ping-pong for smoothing
+    std::array<gl::Framebuffer, 2> m_focusFbo;
+    int m_focusCurrent = 0;
+    bool m_focusValid = false;
+    gl::Texture2D m_output;
+    gl::Framebuffer m_outputFbo;
+    glm::ivec2 m_size{0};
+    dof::Range m_range;
+};
+
+} // namespace pfx

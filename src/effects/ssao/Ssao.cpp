@@ -1,0 +1,235 @@
+// Screen-space ambient occlusion (brief, task 8).
+// Pass 1, the G-buffer (one pass, four targets: distance, diffuse colour,
+// normal, tangent) is the renderer's. Pass 2 (ao.frag) runs on a target of
+// ceil(W/dX) x ceil(H/dY) texels, one per block, computed at the block's
+// representative pixel: the depth map taken as a height field (s pixels per
+// metre), a hemisphere of radius R pixels round the normal with its base
+// through the tangent, N rays from a Poisson-disc (or normal) kernel marched
+// in screen space; AO = hits / rays. Pass 3 (blur.frag) smooths X then Y,
+// Gaussian or bilateral (depth and normal aware), upsampling the blocks.
+// Final (composite.frag): diffuse * (1 - AO), or the AO alone; or, with
+// ssao.view = lit, the lit scene takes the AO into its ambient and diffuse light.
+
+#include "effects/ssao/Ssao.h"
+
+#include "gl/ShaderLibrary.h"
+#include "render/Renderer.h"
+#include "render/TextureUnits.h"
+
+#include <array>
+
+namespace pfx {
+namespace {
+
+constexpr int kMaxRays = 128;
+constexpr std::array<int, 4> kBlockSizes = {1, 2, 4, 8};
+
+enum AoSlot {
+    kAoBlock, kAoRays, kAoSteps, kAoRadius, kAoWorldRadius, kAoDepthScale, kAoBias, kAoMethod,
+    kAoKernel
+};
+enum BlurSlot { kBlurInputBlock, kBlurDirection, kBlurRadius, kBlurMode, kBlurSharpness,
+                kBlurStrength };
+enum CompositeSlot { kCompositeAoOnly };
+
+gl::ProgramDesc aoProgram() {
+    return {"ssao-ao",
+            "common/fullscreen.vert",
+            "ssao/ao.frag",
+            {},
+            {{"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}, {"uGTangent", kUnitGTangent}},
+            {"uBlock", "uRays", "uSteps", "uRadius", "uWorldRadius", "uDepthScale", "uBias",
+             "uMethod", "uKernel"}};
+}
+
+gl::ProgramDesc blurProgram() {
+    return {"ssao-blur",
+            "common/fullscreen.vert",
+            "ssao/blur.frag",
+            {},
+            {{"uAo", kUnitEffect0}, {"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
+            {"uInputBlock", "uDirection", "uRadius", "uMode", "uSharpness", "uStrength"}};
+}
+
+gl::ProgramDesc compositeProgram() {
+    return {"ssao-composite",
+            "common/fullscreen.vert",
+            "ssao/composite.frag",
+            {},
+            {{"uAo", kUnitEffect0}, {"uGDiffuse", kUnitGDiffuse}, {"uGDepth", kUnitGDepth}},
+            {"uShowAoOnly"}};
+}
+
+} // namespace
+
+void Ssao::Params::describe(ParamBuilder& b) {
+    b.flag("enabled", enabled, "screen-space ambient occlusion");
+    b.choice("block_x", blockX, {"1", "2", "4", "8"},
+             "dX: block width; one pixel per dX x dY block computes the AO");
+    b.choice("block_y", blockY, {"1", "2", "4", "8"}, "dY: block height");
+    b.integer("rays", rays, 1, kMaxRays, "N: rays per block");
+    b.integer("steps", steps, 1, 64, "march steps along each ray");
+    b.number("radius", radius, 1.0f, 128.0f, "R: hemisphere radius", "px");
+    b.number("depth_scale", depthScale, 1.0f, 1000.0f,
+             "normalisation of depth into height: pixels per metre (at 600 px of height)");
+    b.number("bias", bias, 0.0f, 20.0f, "height a ray must be under the surface to hit", "px");
+    b.choice("distribution", distribution, {"poisson", "normal"},
+             "ray directions: Poisson disc or normal distribution in the hemisphere");
+    b.choice("method", method, {"brief", "weighted", "view-space"},
+             "brief: hits / rays; weighted: nearer hits count more, far occluders not at all; "
+             "view-space: normal-oriented hemisphere in metres");
+    b.number("world_radius", worldRadius, 0.05f, 10.0f, "view-space method: radius", "m");
+    b.choice("blur", blur, {"none", "gaussian", "bilateral"},
+             "smoothing: separable Gaussian, or bilateral (depth and normal aware)");
+    b.integer("blur_radius", blurRadius, 0, 32, "smoothing radius", "px");
+    b.number("sharpness", sharpness, 0.1f, 10.0f, "bilateral: how strongly edges stop the blur");
+    b.number("strength", strength, 0.0f, 2.0f, "AO multiplier");
+    b.choice("view", view, {"composite", "ao", "lit"},
+             "composite: diffuse darkened by AO (the brief); ao: AO only, grey; lit: the lit "
+             "scene with AO in its ambient and diffuse light");
+}
+
+glm::ivec2 Ssao::Params::block() const {
+    return {kBlockSizes[static_cast<std::size_t>(blockX)],
+            kBlockSizes[static_cast<std::size_t>(blockY)]};
+}
+
+std::vector<gl::ProgramDesc> Ssao::programVariants() {
+    return {aoProgram(), blurProgram(), compositeProgram(),
+            Renderer::sceneProgramDesc({"SSAO_LIGHTING"})};
+}
+
+void Ssao::init(EffectSetup& setup) {
+    m_aoProgram = &setup.shaders.get(aoProgram());
+    m_blurProgram = &setup.shaders.get(blurProgram());
+    m_compositeProgram = &setup.shaders.get(compositeProgram());
+    setup.addPass({"ssao.ao", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
+                   [this](FrameContext& ctx) { aoPass(ctx); }});
+    setup.addPass({"ssao.blur", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
+                   [this](FrameContext& ctx) { blurPass(ctx); }});
+    setup.addPass({"ssao.composite", Stage::Main,
+                   [this] { return m_params.enabled && m_params.view != kLit; },
+                   [this](FrameContext& ctx) { compositePass(ctx); }});
+    setup.addTarget({"ssao.raw", [this] { return &m_raw; }, {0.0f, 1.0f}, TargetChannels::R,
+                     false, "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
+    setup.addTarget({"ssao.ao", [this] { return m_final; }, {0.0f, 1.0f}, TargetChannels::R,
+                     false, "smoothed full-resolution AO times the strength"});
+}
+
+void Ssao::ensureTargets(glm::ivec2 size) {
+    const glm::ivec2 block = m_params.block();
+    if (size == m_size && block == m_block && m_raw.id() != 0) {
+        return;
+    }
+    m_size = size;
+    m_block = block;
+    const glm::ivec2 grid = ssao::blockGridSize(size, block);
+    m_raw = gl::Texture2D(grid, GL_RG16F);
+    m_raw.setFilter(GL_NEAREST, GL_NEAREST);
+    m_rawFbo = gl::Framebuffer::create("SSAO blocks");
+    m_rawFbo.attachColor(0, m_raw);
+    m_rawFbo.setDrawBuffers(1);
+    m_rawFbo.check();
+    m_blurX = gl::Texture2D(size, GL_RG16F);
+    m_blurX.setFilter(GL_NEAREST, GL_NEAREST);
+    m_blurXFbo = gl::Framebuffer::create("SSAO blur X");
+    m_blurXFbo.attachColor(0, m_blurX);
+    m_blurXFbo.setDrawBuffers(1);
+    m_blurXFbo.check();
+    m_blurY = gl::Texture2D(size, GL_RG16F);
+    m_blurY.setFilter(GL_NEAREST, GL_NEAREST);
+    m_blurYFbo = gl::Framebuffer::create("SSAO blur Y");
+    m_blurYFbo.attachColor(0, m_blurY);
+    m_blurYFbo.setDrawBuffers(1);
+    m_blurYFbo.check();
+}
+
+void Ssao::aoPass(FrameContext& ctx) {
+    ensureTargets(ctx.targets.size);
+    if (m_kernelRays != m_params.rays || m_kernelDistribution != m_params.distribution) {
+        m_kernel = ssao::kernel(m_params.rays,
+                                m_params.distribution == 0 ? ssao::Distribution::Poisson
+                                                           : ssao::Distribution::Normal,
+                                0x55a0u);
+        m_kernelRays = m_params.rays;
+        m_kernelDistribution = m_params.distribution;
+    }
+    const GBuffer& g = ctx.targets.gbuffer;
+    m_rawFbo.bindWithViewport(m_raw.size());
+    glDisable(GL_DEPTH_TEST);
+    const gl::Program& p = *m_aoProgram;
+    p.use();
+    p.set(kAoBlock, m_block);
+    p.set(kAoRays, m_params.rays);
+    p.set(kAoSteps, m_params.steps);
+    p.set(kAoRadius, m_params.radius);
+    p.set(kAoWorldRadius, m_params.worldRadius);
+    // The normalisation is given for 600 pixels of height; scale it with the frame.
+    p.set(kAoDepthScale, m_params.depthScale * static_cast<float>(ctx.targets.size.y) / 600.0f);
+    p.set(kAoBias, m_params.method == kViewSpace ? m_params.bias * 0.01f : m_params.bias);
+    p.set(kAoMethod, m_params.method);
+    p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
+    g.depth.bind(kUnitGDepth);
+    g.normal.bind(kUnitGNormal);
+    g.tangent.bind(kUnitGTangent);
+    ctx.drawFullscreen();
+}
+
+void Ssao::blurPass(FrameContext& ctx) {
+    const GBuffer& g = ctx.targets.gbuffer;
+    const gl::Program& p = *m_blurProgram;
+    p.use();
+    glDisable(GL_DEPTH_TEST);
+    g.depth.bind(kUnitGDepth);
+    g.normal.bind(kUnitGNormal);
+    const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
+    p.set(kBlurRadius, m_params.blurRadius);
+    p.set(kBlurMode, smooth ? m_params.blur : kBlurNone);
+    p.set(kBlurSharpness, m_params.sharpness);
+    // X (upsampling the blocks) into blurX; then Y into blurY. Unsmoothed:
+    // one pass that only upsamples.
+    m_blurXFbo.bindWithViewport(ctx.targets.size);
+    p.set(kBlurInputBlock, m_block);
+    p.set(kBlurDirection, glm::ivec2(1, 0));
+    p.set(kBlurStrength, smooth ? 1.0f : m_params.strength);
+    m_raw.bind(kUnitEffect0);
+    ctx.drawFullscreen();
+    if (!smooth) {
+        m_final = &m_blurX;
+        return;
+    }
+    m_blurYFbo.bindWithViewport(ctx.targets.size);
+    p.set(kBlurInputBlock, glm::ivec2(1));
+    p.set(kBlurDirection, glm::ivec2(0, 1));
+    p.set(kBlurStrength, m_params.strength);
+    m_blurX.bind(kUnitEffect0);
+    ctx.drawFullscreen();
+    m_final = &m_blurY;
+}
+
+void Ssao::compositePass(FrameContext& ctx) {
+    ctx.targets.sceneFbo.bindWithViewport(ctx.targets.size);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    const gl::Program& p = *m_compositeProgram;
+    p.use();
+    p.set(kCompositeAoOnly, m_params.view == kAoOnly ? 1 : 0);
+    m_final->bind(kUnitEffect0);
+    ctx.targets.gbuffer.diffuse.bind(kUnitGDiffuse);
+    ctx.targets.gbuffer.depth.bind(kUnitGDepth);
+    ctx.drawFullscreen();
+}
+
+void Ssao::shadeScene(SceneShading& shading, const SceneView& view) const {
+    if (m_params.view == kLit && view.kind == SceneView::Kind::Camera) {
+        shading.define("SSAO_LIGHTING");
+    }
+}
+
+void Ssao::bindShading(const SceneView& view) const {
+    if (m_params.view == kLit && view.kind == SceneView::Kind::Camera) {
+        m_final->bind(kUnitAmbientOcclusion);
+    }
+}
+
+} // namespace pfx

@@ -1,0 +1,83 @@
+#pragma once
+/// Task 8, screen-space ambient occlusion: the G-buffer (filled by the
+/// renderer), AO on a grid of dX x dY blocks, separable Gaussian or
+/// bilateral smoothing, then the diffuse colour darkened by the AO (or the AO
+/// alone, or the AO in the lit scene's ambient and diffuse light).
+
+#include "effects/ssao/SsaoMath.h"
+#include "gl/Framebuffer.h"
+#include "render/Effect.h"
+
+#include <vector>
+
+namespace pfx {
+
+class Ssao : public Effect {
+public:
+    enum Method { kBrief, kWeighted, kViewSpace };
+    enum Blur { kBlurNone, kBlurGaussian, kBlurBilateral };
+    enum View { kComposite, kAoOnly, kLit };
+
+    struct Params {
+        bool enabled = false;
+        int blockX = 0;      ///< index into {1, 2, 4, 8}
+        int blockY = 0;
+        int rays = 16;
+        int steps = 8;
+        float radius = 16.0f;     ///< pixels
+        float depthScale = 40.0f; ///< pixels per metre of depth, at 600 pixels of height
+        float bias = 0.5f;        ///< pixels of height
+        int distribution = 0;     ///< poisson, normal
+        int method = kBrief;
+        float worldRadius = 0.6f; ///< metres (view-space method)
+        int blur = kBlurBilateral;
+        int blurRadius = 4;
+        float sharpness = 1.0f;
+        float strength = 1.0f;
+        int view = kComposite;
+
+        void describe(ParamBuilder& b);
+        glm::ivec2 block() const;
+    };
+
+    std::string_view name() const override { return "ssao"; }
+    void describe(ParamBuilder& b) override { m_params.describe(b); }
+    void init(EffectSetup& setup) override;
+    bool enabled() const override { return m_params.enabled; }
+    bool needsGBuffer() const override { return true; }
+    bool replacesMainPass() const override { return m_params.view != kLit; }
+    void shadeScene(SceneShading& shading, const SceneView& view) const override;
+    void bindShading(const SceneView& view) const override;
+
+    const Params& params() const { return m_params; }
+    /// The raw AO on the block grid (r: AO, g: depth of the block's pixel).
+    const gl::Texture2D& rawAo() const { return m_raw; }
+    /// The smoothed, full-resolution AO times the strength.
+    const gl::Texture2D& ao() const { return *m_final; }
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    void ensureTargets(glm::ivec2 size);
+    void aoPass(FrameContext& ctx);
+    void blurPass(FrameContext& ctx);
+    void compositePass(FrameContext& ctx);
+
+    Params m_params;
+    const gl::Program* m_aoProgram = nullptr;
+    const gl::Program* m_blurProgram = nullptr;
+    const gl::Program* m_compositeProgram = nullptr;
+    gl::Texture2D m_raw;
+    gl::Texture2D m_blurX;
+    gl::Texture2D m_blurY;
+    gl::Framebuffer m_rawFbo;
+    gl::Framebuffer m_blurXFbo;
+    gl::Framebuffer m_blurYFbo;
+    const gl::Texture2D* m_final = &m_blurY;
+    glm::ivec2 m_size{0};
+    glm::ivec2 m_block{0};
+    std::vector<glm::vec3> m_kernel;
+    int m_kernelRays = -1;
+    int m_kernelDistribution = -1;
+};
+
+} // namespace pfx

@@ -1,0 +1,143 @@
+// Depth of field on the GPU: focusing the near object keeps its edges sharp
+// and blurs the far one, focusing the far one swaps that; s = 0 leaves the
+// image as it was; the brief's rejection rule keeps a sharp object from
+// bleeding onto the blurred background (and without it, it does).
+
+#include "GlTestSupport.h"
+
+#include "scene/MeshGen.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+namespace pfx::test {
+namespace {
+
+constexpr glm::ivec2 kSize{256, 192};
+
+glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+
+/// Near red box (3 m), far green box (15 m), grey wall behind (30 m); all emissive.
+std::unique_ptr<Scene> dofScene() {
+    auto s = std::make_unique<Scene>();
+    s->add(s->addMesh("near", meshgen::box(glm::vec3(0.6f), 0.2f)),
+           s->addMaterial(emissive({1.0f, 0.0f, 0.0f})), at({-0.55f, 0.0f, -3.0f}));
+    s->add(s->addMesh("far", meshgen::box(glm::vec3(3.0f), 0.5f)),
+           s->addMaterial(emissive({0.0f, 1.0f, 0.0f})), at({3.0f, 0.0f, -15.0f}));
+    s->add(s->addMesh("wall", meshgen::box({80.0f, 60.0f, 0.5f}, 2.0f)),
+           s->addMaterial(emissive({0.2f, 0.2f, 0.2f})), at({0.0f, 0.0f, -30.0f}));
+    return s;
+}
+
+struct DofImage {
+    Image image;
+    glm::vec2 nearCenter;
+    glm::vec2 farCenter;
+};
+
+Image render(const std::vector<std::pair<std::string, std::string>>& sets) {
+    auto r = makeRenderer();
+    r->setCustomScene(dofScene());
+    r->params().set("dof.enabled", "true");
+    for (const auto& [k, v] : sets) {
+        r->params().set(k, v);
+    }
+    return renderImage(*r, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
+}
+
+/// How blurred an object's outline is: along the row through its centre, the
+/// pixels part way between the object's colour and the grey wall (the object's
+/// channel minus the other one, 15-85 % of full). A sharp outline has about
+/// one such pixel per edge.
+int blurWidth(const Image& img, glm::vec2 center, int channel, int span) {
+    const int y = static_cast<int>(center.y);
+    const int other = channel == 0 ? 1 : 0;
+    int count = 0;
+    for (int x = std::max(0, static_cast<int>(center.x) - span);
+         x < std::min(img.width, static_cast<int>(center.x) + span); ++x) {
+        const std::uint8_t* p = img.at(x, y);
+        const float t = static_cast<float>(int(p[channel]) - int(p[other])) / 255.0f;
+        count += (t > 0.15f && t < 0.85f) ? 1 : 0;
+    }
+    return count;
+}
+
+/// Focus pixel (from the bottom-left) for a point found at image position c (rows top first).
+std::string focusAt(glm::vec2 c) {
+    return std::to_string(c.x) + "," + std::to_string(static_cast<float>(kSize.y) - c.y);
+}
+
+class DofTest : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        const Image sharp = render({{"dof.s", "0"}});
+        m_near = findColor(sharp, {255, 0, 0}, 30).center;
+        m_far = findColor(sharp, {0, 255, 0}, 30).center;
+        ASSERT_GT(findColor(sharp, {255, 0, 0}, 30).pixels, 100);
+        ASSERT_GT(findColor(sharp, {0, 255, 0}, 30).pixels, 100);
+    }
+    glm::vec2 m_near{0.0f};
+    glm::vec2 m_far{0.0f};
+};
+
+TEST_F(DofTest, FocusedObjectIsSharpAndTheOtherBlurred) {
+    const Image nearFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+                                    {"dof.focus_px", focusAt(m_near)}});
+    const Image farFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+                                   {"dof.focus_px", focusAt(m_far)}});
+    const int nearWhenNear = blurWidth(nearFocus, m_near, 0, 30);
+    const int farWhenNear = blurWidth(nearFocus, m_far, 1, 30);
+    const int nearWhenFar = blurWidth(farFocus, m_near, 0, 30);
+    const int farWhenFar = blurWidth(farFocus, m_far, 1, 30);
+    EXPECT_LE(nearWhenNear, 3) << saveForInspection(nearFocus, "dof-near");
+    EXPECT_LE(farWhenFar, 3) << saveForInspection(farFocus, "dof-far");
+    EXPECT_GE(farWhenNear, 6) << "focusing near did not blur the far box";
+    EXPECT_GE(nearWhenFar, 6) << "focusing far did not blur the near box";
+}
+
+TEST_F(DofTest, ZeroScaleLeavesTheImageUnchanged) {
+    auto plain = makeRenderer();
+    plain->setCustomScene(dofScene());
+    const Image off = renderImage(*plain, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
+    for (const char* precision : {"8bit", "float"}) {
+        const Image zero = render({{"dof.s", "0"}, {"dof.precision", precision}});
+        EXPECT_EQ(differingFraction(off, zero, 1), 0.0) << precision;
+    }
+}
+
+TEST_F(DofTest, RejectionKeepsTheSharpObjectFromBleeding) {
+    // Focus on the near red box: the wall behind is far out of focus. Just
+    // outside the box's outline, wall pixels must not turn red.
+    const auto redness = [&](const Image& img) {
+        double sum = 0.0;
+        int n = 0;
+        const glm::ivec2 c(m_near);
+        for (int y = c.y - 30; y <= c.y + 30; ++y) {
+            for (int x = c.x - 30; x <= c.x + 30; ++x) {
+                const std::uint8_t* p = img.at(x, y);
+                const bool box = p[0] > 200 && p[1] < 60;
+                const bool wall = std::abs(p[1] - 124) < 40 && !box; // grey 0.2 -> sRGB ~124
+                if (wall || (!box && p[0] > p[1] + 10)) {
+                    sum += std::max(0, int(p[0]) - int(p[1]));
+                    ++n;
+                }
+            }
+        }
+        return n > 0 ? sum / n : 0.0;
+    };
+    const std::vector<std::pair<std::string, std::string>> focusNear = {
+        {"dof.s", "0.01"}, {"dof.focus", "pixel"}, {"dof.focus_px", focusAt(m_near)}};
+    auto withRule = focusNear;
+    withRule.emplace_back("dof.reject", "true");
+    auto withoutRule = focusNear;
+    withoutRule.emplace_back("dof.reject", "false");
+    const Image rejecting = render(withRule);
+    const Image bleeding = render(withoutRule);
+    EXPECT_LT(redness(rejecting), 3.0) << saveForInspection(rejecting, "dof-reject");
+    EXPECT_GT(redness(bleeding), 10.0) << saveForInspection(bleeding, "dof-bleed");
+}
+
+} // namespace
+} // namespace pfx::test

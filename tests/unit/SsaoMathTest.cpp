@@ -1,0 +1,89 @@
+// SSAO on the CPU: the kernel's directions lie in the hemisphere round the
+// normal and are spread as their distribution says; the block grid covers
+// the frame and each block's representative pixel lies inside it.
+
+#include "effects/ssao/SsaoMath.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace pfx::ssao {
+namespace {
+
+TEST(SsaoMathTest, KernelDirectionsAreUnitAndInTheHemisphere) {
+    for (Distribution d : {Distribution::Poisson, Distribution::Normal}) {
+        for (int n : {1, 8, 64, 128}) {
+            const auto k = kernel(n, d, 7);
+            ASSERT_EQ(k.size(), static_cast<std::size_t>(n));
+            for (const glm::vec3& v : k) {
+                EXPECT_NEAR(glm::length(v), 1.0f, 1e-5f);
+                EXPECT_GT(v.z, 0.0f);
+            }
+        }
+    }
+}
+
+TEST(SsaoMathTest, DirectionsCoverTheHemisphere) {
+    for (Distribution d : {Distribution::Poisson, Distribution::Normal}) {
+        const auto k = kernel(128, d, 11);
+        // Uniform over the hemisphere: E[z] = 1/2, the mean direction's xy near 0,
+        // and every quadrant of azimuth used.
+        glm::vec3 mean{0.0f};
+        int quadrants[4] = {0, 0, 0, 0};
+        for (const glm::vec3& v : k) {
+            mean += v;
+            quadrants[(v.x > 0 ? 1 : 0) + (v.y > 0 ? 2 : 0)]++;
+        }
+        mean /= 128.0f;
+        EXPECT_NEAR(mean.z, 0.5f, 0.08f);
+        EXPECT_LT(std::hypot(mean.x, mean.y), 0.12f);
+        for (int q : quadrants) {
+            EXPECT_GT(q, 16);
+        }
+    }
+}
+
+TEST(SsaoMathTest, PoissonKeepsDirectionsApart) {
+    const auto poisson = kernel(32, Distribution::Poisson, 3);
+    const auto normal = kernel(32, Distribution::Normal, 3);
+    const auto closest = [](const std::vector<glm::vec3>& k) {
+        float best = 1e9f;
+        for (std::size_t i = 0; i < k.size(); ++i) {
+            for (std::size_t j = i + 1; j < k.size(); ++j) {
+                best = std::min(best, std::acos(std::clamp(glm::dot(k[i], k[j]), -1.0f, 1.0f)));
+            }
+        }
+        return best;
+    };
+    EXPECT_GT(closest(poisson), 0.2f);
+    EXPECT_GT(closest(poisson), closest(normal));
+}
+
+TEST(SsaoMathTest, BlockGridCoversTheFrame) {
+    const glm::ivec2 frame{257, 193};
+    for (int bx : {1, 2, 4, 8}) {
+        for (int by : {1, 2, 4, 8}) {
+            const glm::ivec2 block{bx, by};
+            const glm::ivec2 grid = blockGridSize(frame, block);
+            EXPECT_GE(grid.x * bx, frame.x);
+            EXPECT_LT((grid.x - 1) * bx, frame.x);
+            EXPECT_GE(grid.y * by, frame.y);
+            for (int y = 0; y < frame.y; y += 7) {
+                for (int x = 0; x < frame.x; x += 5) {
+                    const glm::ivec2 b = blockOf({x, y}, block);
+                    ASSERT_LT(b.x, grid.x);
+                    ASSERT_LT(b.y, grid.y);
+                    const glm::ivec2 rep = representativePixel(b, block, frame);
+                    EXPECT_EQ(blockOf(rep, block), b);
+                    EXPECT_LT(rep.x, frame.x);
+                    EXPECT_LT(rep.y, frame.y);
+                }
+            }
+        }
+    }
+}
+
+} // namespace
+} // namespace pfx::ssao
