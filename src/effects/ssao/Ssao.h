@@ -29,7 +29,7 @@ public:
         float bias = 0.5f;        ///< pixels of height
         int distribution = 0;     ///< poisson, normal
         int method = kBrief;
-        float worldRadius = 0.6f; ///< metres (view-space method)
+        float worldRadius = 1.0f; ///< metres (view-space method)
         int blur = kBlurBilateral;
         int blurRadius = 4;
         float sharpness = 1.0f;
