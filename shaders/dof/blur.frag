@@ -1,8 +1,8 @@
 // Depth of field, pass 4 (the brief's full-screen pass). vUv is (0,0) at the
 // bottom-left, (1,1) at the top-right. coc(d) = |d - d0| * s; the 32 offsets
 // are scaled by the centre pixel's coc; the centre and the samples are
-// averaged, skipping every sample whose own coc is less than half the
-// centre's (so sharp objects do not bleed onto the blurred background).
+// averaged, skipping every sample whose own coc is at most half the centre's
+// (so sharp objects do not bleed onto the blurred background).
 // Improved options: offsets corrected for the aspect ratio, a largest coc,
 // and a focus-plane view (in focus green, nearer red, farther blue).
 
@@ -39,7 +39,7 @@ void main() {
     for (int i = 0; i < 32; ++i) {
         vec2 q = vUv + uOffsets[i] * centre * stretch;
         float c = coc(decode(texture(uDistance, q)));
-        if (uReject == 1 && c < 0.5 * centre) {
+        if (uReject == 1 && c <= 0.5 * centre) { // "at least half smaller" (the brief)
             continue;
         }
         sum += texture(uScene, q).rgb;

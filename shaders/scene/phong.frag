@@ -2,10 +2,14 @@
 // material, its surface texture modulating ambient and diffuse. Variants
 // (defines set by enabled effects for the camera view):
 //   SSAO_LIGHTING: the screen-space AO darkens the ambient and diffuse light.
+//   SHADOWS: the spot lamp's and the sun's shadow maps (common/shadow.glsl).
 
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "common/material.glsl"
+
+// (empty unless SHADOWS is defined)
+#include "common/shadow.glsl"
 
 #ifdef SSAO_LIGHTING
 uniform sampler2D uAmbientOcclusion; // r: strength * AO at this pixel
@@ -33,6 +37,19 @@ void main() {
     m.ambient *= 1.0 - ao;
     m.diffuse *= 1.0 - 0.5 * ao;
 #endif
-    vec3 color = shadeLights(vWorldPos, N, V, m, 1.0, 1.0) + materialEmission();
+    float sunVisibility = 1.0;
+    float spotVisibility = 1.0;
+#ifdef SHADOWS
+    int cascade = 0;
+    spotVisibility = spotShadow(vWorldPos, N);
+    sunVisibility = sunShadow(vWorldPos, N, -vViewPos.z, cameraView(), cascade);
+#endif
+    vec3 color = shadeLights(vWorldPos, N, V, m, sunVisibility, spotVisibility) +
+                 materialEmission();
+#ifdef SHADOWS
+    if (uShadowSunParams.w > 0.5 && uShadowSunParams.x > 0.5) {
+        color *= cascadeColor(cascade);
+    }
+#endif
     fragColor = vec4(color, uMatDiffuse.w);
 }

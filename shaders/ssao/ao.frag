@@ -123,7 +123,7 @@ void main() {
     ivec2 block = ivec2(gl_FragCoord.xy);
     ivec2 rep = min(block * uBlock + uBlock / 2, size - 1);
     float z = planarDepth(rep);
-    if (z >= farPlane() * 0.999) {
+    if (z >= farPlane() * 0.999 || z <= 1e-4) {
         fragAo = vec2(0.0, z); // the sky
         return;
     }

@@ -4,6 +4,7 @@
 #include "effects/dof/DepthOfField.h"
 #include "effects/fisheye/Fisheye.h"
 #include "effects/glass/Glass.h"
+#include "effects/shadows/Shadows.h"
 #include "effects/ssao/Ssao.h"
 #include "render/Effect.h"
 
@@ -11,8 +12,10 @@ namespace pfx {
 
 const std::vector<EffectInfo>& effectRegistry() {
     static const std::vector<EffectInfo> registry = {
-        {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
+        {"shadows", [] { return std::make_unique<Shadows>(); }, &Shadows::programVariants},
+        // The glass's environment before the fisheye's panorama, which shows the glass.
         {"glass", [] { return std::make_unique<Glass>(); }, &Glass::programVariants},
+        {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
         {"ssao", [] { return std::make_unique<Ssao>(); }, &Ssao::programVariants},
         {"dof", [] { return std::make_unique<DepthOfField>(); }, &DepthOfField::programVariants},
     };

@@ -95,15 +95,30 @@ struct Expander {
         std::istringstream lines(*text);
         std::string line;
         int number = 0;
-        static const std::regex kInclude(R"(^\s*#\s*include\s+\"([^\"]+)\"\s*$)");
+        static const std::regex kInclude(R"(^\s*#\s*include\s+\"([^\"]+)\"\s*(//.*)?$)");
         static const std::regex kVersion(R"(^\s*#\s*version\b.*)");
+        static const std::regex kIf(R"(^\s*#\s*(if|ifdef|ifndef)\b.*)");
+        static const std::regex kEndif(R"(^\s*#\s*endif\b.*)");
+        int conditionals = 0;
         while (std::getline(lines, line)) {
             ++number;
             if (!line.empty() && line.back() == '\r') {
                 line.pop_back();
             }
             std::smatch m;
+            if (std::regex_match(line, kIf)) {
+                ++conditionals;
+            } else if (std::regex_match(line, kEndif)) {
+                --conditionals;
+            }
             if (std::regex_match(line, m, kInclude)) {
+                if (conditionals > 0) {
+                    // A skipped block would also skip the #line markers round the
+                    // included text, and every later line number would be wrong.
+                    throw ShaderError(path + ":" + std::to_string(number) +
+                                      ": #include inside #if/#ifdef: include unconditionally "
+                                      "and put the condition inside the included file");
+                }
                 expand(m[1].str(), path, number, depth + 1);
                 out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) +
                             "\n";

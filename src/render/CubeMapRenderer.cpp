@@ -40,7 +40,7 @@ SceneView CubeMapRenderer::faceSceneView(int face, glm::vec3 center, int size, f
     return v;
 }
 
-void CubeMapRenderer::ensure(int size, bool mipmaps, const std::string& name) {
+void CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
     if (size == m_size && mipmaps == m_mipmaps && m_color.id() != 0) {
         return;
     }
@@ -51,7 +51,7 @@ void CubeMapRenderer::ensure(int size, bool mipmaps, const std::string& name) {
     m_depth = gl::Renderbuffer({size, size}, GL_DEPTH_COMPONENT24);
     for (int face = 0; face < 6; ++face) {
         gl::Framebuffer& fb = m_fbos[static_cast<std::size_t>(face)];
-        fb = gl::Framebuffer::create(name + " face " + std::to_string(face));
+        fb = gl::Framebuffer::create(std::string(name) + " face " + std::to_string(face));
         fb.attachCubeFace(0, m_color, face);
         fb.attachDepth(m_depth);
         fb.setDrawBuffers(1);

@@ -29,7 +29,7 @@ public:
 
     /// Allocates faces of `size` x `size` (RGBA16F, linear colour) when the size or
     /// the mipmap choice changed; cheap otherwise.
-    void ensure(int size, bool mipmaps, const std::string& name);
+    void ensure(int size, bool mipmaps, const char* name);
 
     /// Draws the lit scene seen from `center` onto every face, then the mip chain.
     void render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,

@@ -24,6 +24,7 @@
 namespace pfx {
 
 class Renderer;
+class Settings;
 struct FrameContext;
 struct FrameBlock;
 struct SceneView;
@@ -86,6 +87,7 @@ struct TargetDesc {
 struct EffectSetup {
     gl::ShaderLibrary& shaders;
     const gl::GlInfo& glInfo;
+    const Settings& settings; ///< every setting (effects may read the lights')
     std::function<void(PassDesc)> addPass;
     std::function<void(TargetDesc)> addTarget;
 };

@@ -61,6 +61,7 @@ void resetState(glm::ivec2 size) {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
     glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_FRAMEBUFFER_SRGB);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     for (GLuint unit = 0; unit < kSamplerUnitsReset; ++unit) {
@@ -85,7 +86,13 @@ gl::ProgramDesc Renderer::sceneProgramDesc(const std::vector<std::string>& defin
             "scene/scene.vert",
             "scene/phong.frag",
             defines,
-            {{"uSurfaces", kUnitSurfaces}, {"uAmbientOcclusion", kUnitAmbientOcclusion}},
+            {{"uSurfaces", kUnitSurfaces},
+             {"uAmbientOcclusion", kUnitAmbientOcclusion},
+             {"uSpotDepth", kUnitShadowSpotDepth},
+             {"uSpotCompare", kUnitShadowSpotCompare},
+             {"uSpotMoments", kUnitShadowSpotMoments},
+             {"uSunCompare", kUnitShadowSunCompare},
+             {"uSunMoments", kUnitShadowSunMoments}},
             {}};
 }
 
@@ -157,7 +164,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     m_targetDescs.push_back({"gbuffer.tangent", [&g] { return &g.tangent; }, {-1.0f, 1.0f},
                              TargetChannels::Rgb, false, "view-space tangent, -1..1 shown"});
 
-    EffectSetup setup{m_shaders, m_context.info(), [this](PassDesc d) { addPass(std::move(d)); },
+    EffectSetup setup{m_shaders, m_context.info(), *m_settings,
+                      [this](PassDesc d) { addPass(std::move(d)); },
                       [this](TargetDesc d) { m_targetDescs.push_back(std::move(d)); }};
     for (auto& e : m_settings->effects) {
         e->init(setup);
@@ -169,6 +177,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
     m_viewProgram = &m_shaders.get(targetViewProgramDesc());
+    // Cube maps filter across face edges (OpenGL 3.3 clamps at each face otherwise).
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     m_viewSampler = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
     m_viewSampler.setDepthCompare(false);
 }
@@ -290,13 +300,14 @@ FrameBlock Renderer::frameBlockFor(const SceneView& v) const {
                   1.0f / static_cast<float>(std::max(v.size.y, 1))};
     f.projection = v.projection;
     f.misc = m_frameData.misc;
+    f.misc.w = v.kind == SceneView::Kind::Camera ? 0.0f : 1.0f;
     return f;
 }
 
 void Renderer::updateUniforms(const FrameInput& input, const SceneView& camera) {
     m_frameData.cameraPos.w = static_cast<float>(input.time);
     m_frameData.misc = {input.dt, static_cast<float>(m_frameStats.frameIndex),
-                        m_settings->render.exposure, 0.0f};
+                        m_settings->render.exposure, 0.0f}; // w: 0 for the camera view
     m_frameData = frameBlockFor(camera);
     for (const Effect* e : m_enabled) {
         e->adjustCamera(m_frameData, input.size);
@@ -482,8 +493,10 @@ void Renderer::gbufferPass(FrameContext& ctx) {
     glClearBufferfv(GL_COLOR, 3, zero);
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_CLIP_DISTANCE0);
+    glEnable(GL_FRAMEBUFFER_SRGB); // the diffuse target is sRGB: encode what is written to it
     m_gbufferProgram->use();
     ctx.drawScene({});
+    glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_CLIP_DISTANCE0);
 }
 

@@ -4,6 +4,10 @@
 
 namespace pfx {
 
+/// Units are per program: the lit scene's programs (phong and the effects'
+/// objects drawn inside it) use kUnitSurfaces, kUnitAmbientOcclusion,
+/// kUnitEnvironment and the kUnitShadow* units; full-screen passes reuse the
+/// same numbers for their own inputs (every pass binds what it reads).
 enum TextureUnit : int {
     kUnitSurfaces = 0,   ///< the park's surface texture array (every scene shader)
     kUnitSource = 1,     ///< the input image of a full-screen pass
@@ -18,6 +22,12 @@ enum TextureUnit : int {
     kUnitEffect0 = 10,    ///< first unit an effect's full-screen passes use freely
     kUnitEffect1 = 11,
     kUnitEffect2 = 12,
+    // The lit scene's shadow maps (shaders/common/shadow.glsl).
+    kUnitShadowSpotDepth = 1,    ///< read as values (hard shadows)
+    kUnitShadowSpotCompare = 2,  ///< compared by the hardware (PCF)
+    kUnitShadowSpotMoments = 3,  ///< VSM moments
+    kUnitShadowSunCompare = 6,   ///< the cascades' depth array, compared
+    kUnitShadowSunMoments = 7,   ///< the cascades' moments array
 };
 
 } // namespace pfx

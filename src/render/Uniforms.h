@@ -19,7 +19,7 @@ struct FrameBlock {
     glm::vec4 cameraPos{0.0f};  ///< xyz world position, w = time in seconds
     glm::vec4 viewport{0.0f};   ///< width, height, 1/width, 1/height
     glm::vec4 projection{0.0f}; ///< near, far, fisheye a, mode (0 perspective, 1 fisheye)
-    glm::vec4 misc{0.0f};       ///< x = dt (s), y = frame index, z = exposure, w unused
+    glm::vec4 misc{0.0f};       ///< x = dt (s), y = frame index, z = exposure, w = 0 camera, 1 other view
 };
 static_assert(sizeof(FrameBlock) == 5 * 64 + 4 * 16);
 

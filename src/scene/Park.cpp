@@ -369,18 +369,21 @@ Scene buildPark(const ParkOptions& options) {
     // shadows fall west across the path.
     Rng fixedRng(7);
     {
-        b.bench({2.5f, 0.0f, -18.0f}, -90.0f);
-        b.deciduousTree({4.0f, 0.0f, -22.5f}, 1.0f, 20.0f, fixedRng);
-        const glm::vec3 foot{7.0f, 0.0f, -19.5f};
-        const float poleHeight = 5.4f;
-        s.add(s.addMesh("spot-pole", cylinder(0.09f, poleHeight, 12, 20, true)), m.metal, at(foot));
-        s.add(s.addMesh("spot-arm", box({1.4f, 0.08f, 0.08f}, 0.25f)), m.metal,
-              at(foot + glm::vec3(-0.7f, poleHeight - 0.1f, 0.0f)));
-        L.spotPosition = foot + glm::vec3(-1.35f, poleHeight - 0.35f, 0.0f);
-        L.spotDirection = glm::normalize(glm::vec3(-5.0f, -L.spotPosition.y, 0.0f));
+        // A low lamp a few metres east of the bench and the tree, aimed at the
+        // avenue: their shadows are long enough to reach across it.
+        b.bench({2.6f, 0.0f, -18.2f}, -90.0f);
+        b.deciduousTree({3.4f, 0.0f, -21.0f}, 1.0f, 20.0f, fixedRng);
+        const glm::vec3 foot{8.5f, 0.0f, -19.4f};
+        const float poleHeight = 4.2f;
+        s.add(s.addMesh("spot-pole", cylinder(0.09f, poleHeight, 12, 16, true)), m.metal, at(foot));
+        s.add(s.addMesh("spot-arm", box({1.0f, 0.08f, 0.08f}, 0.25f)), m.metal,
+              at(foot + glm::vec3(-0.5f, poleHeight - 0.1f, 0.0f)));
+        L.spotPosition = foot + glm::vec3(-0.95f, poleHeight - 0.35f, 0.0f);
+        L.spotDirection = glm::normalize(glm::vec3(0.0f, 0.0f, -19.6f) - L.spotPosition);
         s.add(b.lampCap, m.metal, at(L.spotPosition + glm::vec3(0, 0.1f, 0)));
         s.add(b.sphere, m.lampGlass, at(L.spotPosition) * scaled(0.15f), kTagLamp);
-        b.clear.rects.emplace_back(1.0f, -25.0f, 9.0f, -15.0f);
+        b.clear.rects.emplace_back(1.0f, -25.0f, 10.0f, -15.0f);
+        b.clear.rects.emplace_back(-10.0f, -25.0f, -1.0f, -14.0f); // the shadow presets' view
     }
 
     // --- Lamp posts along the avenues (their point lights light the dusk mode).

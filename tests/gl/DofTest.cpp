@@ -97,6 +97,30 @@ TEST_F(DofTest, FocusedObjectIsSharpAndTheOtherBlurred) {
     EXPECT_GE(nearWhenFar, 6) << "focusing far did not blur the near box";
 }
 
+TEST_F(DofTest, FocusFollowsTheMouse) {
+    // The viewer's mode: d0 is the distance under the cursor (FrameInput::cursor).
+    const auto renderWithCursor = [&](glm::vec2 imagePos) {
+        auto r = makeRenderer();
+        r->setCustomScene(dofScene());
+        r->params().set("dof.enabled", "true");
+        r->params().set("dof.s", "0.01");
+        r->params().set("dof.focus", "mouse");
+        FrameInput in;
+        in.size = kSize;
+        in.camera = CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};
+        in.cursor = glm::ivec2(static_cast<int>(imagePos.x),
+                               kSize.y - 1 - static_cast<int>(imagePos.y));
+        r->render(in);
+        return r->readOutput();
+    };
+    const Image onNear = renderWithCursor(m_near);
+    const Image onFar = renderWithCursor(m_far);
+    EXPECT_LE(blurWidth(onNear, m_near, 0, 30), 3) << saveForInspection(onNear, "dof-mouse-near");
+    EXPECT_GE(blurWidth(onNear, m_far, 1, 30), 6);
+    EXPECT_LE(blurWidth(onFar, m_far, 1, 30), 3) << saveForInspection(onFar, "dof-mouse-far");
+    EXPECT_GE(blurWidth(onFar, m_near, 0, 30), 6);
+}
+
 TEST_F(DofTest, ZeroScaleLeavesTheImageUnchanged) {
     auto plain = makeRenderer();
     plain->setCustomScene(dofScene());

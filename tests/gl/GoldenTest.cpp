@@ -22,7 +22,8 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
-                         ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao"));
+                         ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao",
+                                           "shadows-vsm", "shadows-pcf", "shadows-csm"));
 
 } // namespace
 } // namespace pfx::test

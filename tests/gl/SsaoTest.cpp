@@ -49,9 +49,23 @@ AoImage readRed(const gl::Texture& t) {
 }
 
 struct AoRun {
-    AoImage raw;  ///< the block grid
-    AoImage full; ///< smoothed / upsampled, full resolution
+    AoImage raw;      ///< the block grid (r: AO)
+    AoImage rawDepth; ///< the block grid (g: depth of the pixel that computed the block)
+    AoImage full;     ///< smoothed / upsampled, full resolution
+    AoImage depth;    ///< the G-buffer's planar depth
 };
+
+AoImage readGreen(const gl::Texture& t) {
+    AoImage a;
+    a.size = t.size();
+    const auto raw = t.read(0, GL_RG, GL_FLOAT);
+    const std::size_t n = raw.size() / (2 * sizeof(float));
+    a.values.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        std::memcpy(&a.values[i], raw.data() + (2 * i + 1) * sizeof(float), sizeof(float));
+    }
+    return a;
+}
 
 AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
              const std::vector<std::pair<std::string, std::string>>& sets) {
@@ -64,7 +78,9 @@ AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
     }
     renderImage(*r, kSize, pose);
     return {readRed(*r->findTarget("ssao.raw")->texture()),
-            readRed(*r->findTarget("ssao.ao")->texture())};
+            readGreen(*r->findTarget("ssao.raw")->texture()),
+            readRed(*r->findTarget("ssao.ao")->texture()),
+            readGreen(*r->findTarget("gbuffer.distance")->texture())};
 }
 
 /// Floor (y = 0) meeting a wall (z = -4) along a crease; the camera looks at it.
@@ -124,6 +140,31 @@ TEST_F(SsaoTest, PlaneFacingTheCameraIsUnoccluded) {
     EXPECT_LT(meanOver(run.raw, 0, run.raw.size.x - 1, 0, run.raw.size.y - 1), 0.01);
 }
 
+TEST_F(SsaoTest, CompositeWithoutOcclusionIsTheDiffuseColour) {
+    auto s = std::make_unique<Scene>();
+    s->add(s->addMesh("plane", meshgen::box({30.0f, 30.0f, 0.2f}, 1.0f)), s->addMaterial(grey()),
+           at({0.0f, 0.0f, -6.0f}));
+    auto r = makeRenderer();
+    r->setCustomScene(std::move(s));
+    r->params().set("ssao.enabled", "true");
+    r->params().set("ssao.view", "composite");
+    r->params().set("ssao.strength", "0");
+    const Image img = renderImage(*r, kSize, {{0, 0, 0}, 0, 0});
+    // Diffuse 0.7 (linear) shown as sRGB: 0.854 -> 218.
+    EXPECT_NEAR(img.at(kSize.x / 2, kSize.y / 2)[0], 218, 2);
+}
+
+TEST_F(SsaoTest, OffCentreWallSeenObliquelyIsUnoccluded) {
+    // A wall to the right, parallel to the view: only the exact height-field
+    // transform (with the pixel's offset from the image centre) keeps it flat.
+    auto s = std::make_unique<Scene>();
+    s->add(s->addMesh("wall", meshgen::box({0.2f, 30.0f, 60.0f}, 1.0f)), s->addMaterial(grey()),
+           at({2.5f, 0.0f, -20.0f}));
+    const AoRun run = renderAo(std::move(s), {{0, 0, 0}, 0, 0}, {{"ssao.blur", "none"}});
+    // The wall fills the right part of the image.
+    EXPECT_LT(meanOver(run.raw, 200, 250, 20, 170), 0.02);
+}
+
 TEST_F(SsaoTest, InsideCornerIsMoreOccludedThanTheOpenFloor) {
     const AoRun run = renderAo(cornerScene(), kCornerView, {{"ssao.blur", "none"}, {"ssao.rays", "32"}});
     const int crease = creaseRow();
@@ -151,6 +192,18 @@ TEST_F(SsaoTest, FourByFourBlocksComputeOncePerBlock) {
         }
     }
     EXPECT_EQ(varying, 0);
+    // Each block was computed at its representative pixel (its centre): the depth
+    // the AO pass read is the G-buffer's there.
+    int mismatched = 0;
+    for (int by = 0; by < run.raw.size.y; ++by) {
+        for (int bx = 0; bx < run.raw.size.x; ++bx) {
+            const glm::ivec2 rep = ssao::representativePixel({bx, by}, {4, 4}, kSize);
+            const float want = run.depth.at(rep.x, rep.y);
+            const float got = run.rawDepth.at(bx, by);
+            mismatched += std::abs(got - want) > 0.002f * want + 1e-3f ? 1 : 0;
+        }
+    }
+    EXPECT_EQ(mismatched, 0) << "blocks were not computed at their centre pixels";
     const double atCrease = meanOver(run.full, 40, 215, creaseRow() - 3, creaseRow() - 1);
     EXPECT_GT(atCrease, 0.1) << "the blocks lost the AO";
 }

@@ -22,7 +22,8 @@ MemoryShaderFiles files() {
                               {"cycle1.glsl", "#include \"cycle2.glsl\"\n"},
                               {"cycle2.glsl", "#include \"cycle1.glsl\"\nfloat c;\n"},
                               {"bad-include.frag", "float x;\n#include \"nope.glsl\"\n"},
-                              {"versioned.frag", "#version 450\nvoid main() {}\n"}},
+                              {"versioned.frag", "#version 450\nvoid main() {}\n"},
+                              {"conditional.frag", "#ifdef X\n#include \"common/b.glsl\"\n#endif\n"}},
                              "test files");
 }
 
@@ -63,6 +64,8 @@ TEST(ShaderSourceTest, ErrorsNameTheFile) {
     }
     EXPECT_THROW(expandShader(files(), "missing.frag", {}), ShaderError);
     EXPECT_THROW(expandShader(files(), "versioned.frag", {}), ShaderError);
+    // #line markers inside a skipped block would be skipped too: refused.
+    EXPECT_THROW(expandShader(files(), "conditional.frag", {}), ShaderError);
     // A cycle is cut by the at-most-once rule instead of recursing forever.
     EXPECT_NO_THROW(expandShader(files(), "cycle1.glsl", {}));
 }

@@ -25,11 +25,9 @@ TEST(SsaoMathTest, KernelDirectionsAreUnitAndInTheHemisphere) {
     }
 }
 
-TEST(SsaoMathTest, DirectionsCoverTheHemisphere) {
+TEST(SsaoMathTest, DirectionsFollowTheirDistribution) {
     for (Distribution d : {Distribution::Poisson, Distribution::Normal}) {
         const auto k = kernel(128, d, 11);
-        // Uniform over the hemisphere: E[z] = 1/2, the mean direction's xy near 0,
-        // and every quadrant of azimuth used.
         glm::vec3 mean{0.0f};
         int quadrants[4] = {0, 0, 0, 0};
         for (const glm::vec3& v : k) {
@@ -37,10 +35,15 @@ TEST(SsaoMathTest, DirectionsCoverTheHemisphere) {
             quadrants[(v.x > 0 ? 1 : 0) + (v.y > 0 ? 2 : 0)]++;
         }
         mean /= 128.0f;
-        EXPECT_NEAR(mean.z, 0.5f, 0.08f);
-        EXPECT_LT(std::hypot(mean.x, mean.y), 0.12f);
+        if (d == Distribution::Poisson) {
+            EXPECT_NEAR(mean.z, 0.5f, 0.08f); // uniform over the hemisphere: E[z] = 1/2
+        } else {
+            // Angles ~ |N(0, 30 deg)|: E[cos theta] = exp(-sigma^2 / 2) = 0.87.
+            EXPECT_NEAR(mean.z, 0.87f, 0.05f);
+        }
+        EXPECT_LT(std::hypot(mean.x, mean.y), 0.12f); // no side preferred
         for (int q : quadrants) {
-            EXPECT_GT(q, 16);
+            EXPECT_GT(q, 16); // every quadrant of azimuth used
         }
     }
 }

@@ -153,6 +153,7 @@ void Ssao::aoPass(FrameContext& ctx) {
                                 0x55a0u);
         m_kernelRays = m_params.rays;
         m_kernelDistribution = m_params.distribution;
+        m_kernelUploadedTo = 0;
     }
     const GBuffer& g = ctx.targets.gbuffer;
     m_rawFbo.bindWithViewport(m_raw.size());
@@ -168,7 +169,10 @@ void Ssao::aoPass(FrameContext& ctx) {
     p.set(kAoDepthScale, m_params.depthScale * static_cast<float>(ctx.targets.size.y) / 600.0f);
     p.set(kAoBias, m_params.method == kViewSpace ? m_params.bias * 0.01f : m_params.bias);
     p.set(kAoMethod, m_params.method);
-    p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
+    if (m_kernelUploadedTo != p.id()) { // new kernel, or the program was rebuilt
+        p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
+        m_kernelUploadedTo = p.id();
+    }
     g.depth.bind(kUnitGDepth);
     g.normal.bind(kUnitGNormal);
     g.tangent.bind(kUnitGTangent);

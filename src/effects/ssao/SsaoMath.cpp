@@ -34,15 +34,19 @@ std::vector<glm::vec3> kernel(int count, Distribution distribution, std::uint32_
     std::vector<glm::vec3> out;
     out.reserve(static_cast<std::size_t>(count));
     if (distribution == Distribution::Normal) {
+        // The angle from the normal normally distributed (sigma 30 degrees, folded
+        // to one side and kept under 88 degrees), the azimuth uniform: rays
+        // gather round the normal, where occluders matter most.
+        const float sigma = kPi / 6.0f;
+        const float maxTheta = kPi * 0.5f * 0.98f;
         while (static_cast<int>(out.size()) < count) {
-            glm::vec3 v{gaussian(rng), gaussian(rng), gaussian(rng)};
-            const float len = glm::length(v);
-            if (len < 1e-4f) {
+            const float theta = std::abs(gaussian(rng)) * sigma;
+            if (theta >= maxTheta) {
                 continue;
             }
-            v /= len;
-            v.z = std::max(std::abs(v.z), 1e-3f);
-            out.push_back(glm::normalize(v));
+            const float phi = 2.0f * kPi * rng.uniform();
+            out.push_back({std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                           std::cos(theta)});
         }
         return out;
     }

@@ -14,8 +14,9 @@ namespace pfx::ssao {
 enum class Distribution { Poisson, Normal };
 
 /// `count` unit directions with z > 0 (the hemisphere round the normal, +Z),
-/// seeded. Poisson: dart throwing with the largest minimum angle it can keep;
-/// Normal: normalised Gaussian samples folded into the upper half.
+/// seeded. Poisson: uniform over the hemisphere by dart throwing, keeping the
+/// largest minimum angle it can; Normal: the angle from the normal normally
+/// distributed (sigma 30 degrees), so the rays gather round the normal.
 std::vector<glm::vec3> kernel(int count, Distribution distribution, std::uint32_t seed);
 
 /// Size of the AO target for blocks of dX x dY pixels (each block one texel).
