@@ -48,7 +48,8 @@ void main() {
                  materialEmission();
 #ifdef SHADOWS
     if (uShadowSunParams.w > 0.5 && uShadowSunParams.x > 0.5) {
-        color *= cascadeColor(cascade);
+        // Cascade debug view: the cascade's colour, as bright as the shaded point.
+        color = mix(color, cascadeColor(cascade) * (0.25 + luminance(color)), 0.7);
     }
 #endif
     fragColor = vec4(color, uMatDiffuse.w);
