@@ -234,6 +234,13 @@ int runBench(const Options& o) {
                         s["p95"].get<double>());
             passes.push_back({{"name", name}, {"gpu_ms", s}});
         }
+        nlohmann::json stats = nlohmann::json::object();
+        for (const Effect* e : r.enabledEffects()) {
+            for (const auto& [name, value] : e->stats()) {
+                stats[name] = value;
+                std::printf("  %-24s %10.0f\n", name.c_str(), value);
+            }
+        }
         const nlohmann::json cpuSummary = summary(cpu);
         std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n", "(gpu frame, sum)", gpuFrame,
                     "(cpu frame)", cpuSummary["median"].get<double>(), "(draw calls)",
@@ -242,7 +249,8 @@ int runBench(const Options& o) {
                                   {"passes", passes},
                                   {"gpu_frame_ms", {{"median", gpuFrame}}},
                                   {"cpu_ms", cpuSummary},
-                                  {"draw_calls", r.frameStats().drawCalls}});
+                                  {"draw_calls", r.frameStats().drawCalls},
+                                  {"stats", stats}});
     }
     const auto& startup = out["startup_ms"];
     std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "

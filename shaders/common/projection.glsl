@@ -11,24 +11,7 @@
 // so a point's image radius is a * sin(theta / 2) (the equisolid lens) in
 // units of half the shorter side of the viewport (circles stay round).
 
-#include "common/frame.glsl"
-
-const float kProjectionPerspective = 0.0;
-const float kProjectionFisheye = 1.0;
-
-bool fisheyeProjection() { return uProjection.w == kProjectionFisheye; }
-
-// Image-plane scale of the fisheye: a * sin(theta/2) / r, with its limit
-// a / (2 |v|) as r -> 0 in front of the camera (no division by zero, no NaN).
-float fisheyeScale(vec3 v, float a) {
-    float r = length(v.xy);
-    float len = length(v);
-    if (r < 1e-6 * max(len, 1e-6)) {
-        return v.z <= 0.0 ? a * 0.5 / max(len, 1e-20) : 0.0;
-    }
-    float theta = atan(r, -v.z); // in [0, pi]
-    return a * sin(theta * 0.5) / r;
-}
+#include "common/lens.glsl"
 
 vec4 projectToClip(vec3 viewPos) {
     if (!fisheyeProjection()) {
@@ -37,14 +20,8 @@ vec4 projectToClip(vec3 viewPos) {
     }
     float a = uProjection.z;
     float len = length(viewPos);
-    // Keep circles round: NDC units are half the viewport's side, the lens's are
-    // half the shorter side.
     float shorter = min(uViewport.x, uViewport.y);
-    vec2 toNdc = vec2(shorter / uViewport.x, shorter / uViewport.y);
-    vec4 p;
-    p.xy = viewPos.xy * fisheyeScale(viewPos, a) * toNdc;
-    p.z = 2.0 * len / farPlane() - 1.0;
-    p.w = 1.0;
+    vec4 p = lensClip(viewPos);
     // Triangles that reach round behind the camera would be smeared across the
     // image (their vertices land on opposite sides of the image circle): clip
     // what lies beyond the largest angle the viewport shows (and beyond 175 deg).

@@ -4,6 +4,7 @@
 #include "effects/dof/DepthOfField.h"
 #include "effects/fisheye/Fisheye.h"
 #include "effects/glass/Glass.h"
+#include "effects/relief/Relief.h"
 #include "effects/shadows/Shadows.h"
 #include "effects/ssao/Ssao.h"
 #include "render/Effect.h"
@@ -16,6 +17,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         // The glass's environment before the fisheye's panorama, which shows the glass.
         {"glass", [] { return std::make_unique<Glass>(); }, &Glass::programVariants},
         {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
+        {"relief", [] { return std::make_unique<Relief>(); }, &Relief::programVariants},
         {"ssao", [] { return std::make_unique<Ssao>(); }, &Ssao::programVariants},
         {"dof", [] { return std::make_unique<DepthOfField>(); }, &DepthOfField::programVariants},
     };

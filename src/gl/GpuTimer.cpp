@@ -10,43 +10,44 @@ Query Query::create() {
     return Query(id);
 }
 
-GpuTimer::GpuTimer() {
+QueryRing::QueryRing(GLenum target) : m_target(target) {
     for (Query& q : m_queries) {
         q = Query::create();
     }
 }
 
-void GpuTimer::begin() {
+void QueryRing::begin() {
     if (m_open) {
-        throw RuntimeError("internal error: GpuTimer::begin() twice without end()");
+        throw RuntimeError("internal error: query begun twice without end()");
     }
     if (m_pending[static_cast<std::size_t>(m_next)]) {
-        // The ring is full of unfinished queries: skip timing this span rather than wait.
+        // The ring is full of unfinished queries: skip this span rather than wait.
         return;
     }
-    glBeginQuery(GL_TIME_ELAPSED, m_queries[static_cast<std::size_t>(m_next)].id());
+    glBeginQuery(m_target, m_queries[static_cast<std::size_t>(m_next)].id());
     m_open = true;
 }
 
-void GpuTimer::end() {
+void QueryRing::end() {
     if (!m_open) {
         return;
     }
-    glEndQuery(GL_TIME_ELAPSED);
+    glEndQuery(m_target);
     m_pending[static_cast<std::size_t>(m_next)] = true;
     m_next = (m_next + 1) % kRing;
     m_open = false;
 }
 
-void GpuTimer::collect(int index) {
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(m_queries[static_cast<std::size_t>(index)].id(), GL_QUERY_RESULT, &ns);
+void QueryRing::collect(int index) {
+    GLuint64 value = 0;
+    glGetQueryObjectui64v(m_queries[static_cast<std::size_t>(index)].id(), GL_QUERY_RESULT,
+                          &value);
     m_pending[static_cast<std::size_t>(index)] = false;
-    m_last = static_cast<double>(ns) * 1e-6;
-    m_samples.push_back(*m_last);
+    m_last = value;
+    m_results.push_back(value);
 }
 
-int GpuTimer::poll() {
+int QueryRing::poll() {
     int arrived = 0;
     // Oldest first: m_next is the oldest slot in the ring.
     for (int k = 0; k < kRing; ++k) {
@@ -66,7 +67,7 @@ int GpuTimer::poll() {
     return arrived;
 }
 
-void GpuTimer::finish() {
+void QueryRing::finish() {
     for (int k = 0; k < kRing; ++k) {
         const int i = (m_next + k) % kRing;
         if (m_pending[static_cast<std::size_t>(i)]) {
@@ -75,9 +76,29 @@ void GpuTimer::finish() {
     }
 }
 
+std::vector<GLuint64> QueryRing::take() {
+    std::vector<GLuint64> out;
+    out.swap(m_results);
+    return out;
+}
+
+GpuTimer::GpuTimer() = default;
+
+void GpuTimer::begin() { m_ring.begin(); }
+void GpuTimer::end() { m_ring.end(); }
+int GpuTimer::poll() { return m_ring.poll(); }
+void GpuTimer::finish() { m_ring.finish(); }
+
+std::optional<double> GpuTimer::lastMs() const {
+    const auto ns = m_ring.last();
+    return ns ? std::optional<double>(static_cast<double>(*ns) * 1e-6) : std::nullopt;
+}
+
 std::vector<double> GpuTimer::takeSamples() {
     std::vector<double> out;
-    out.swap(m_samples);
+    for (GLuint64 ns : m_ring.take()) {
+        out.push_back(static_cast<double>(ns) * 1e-6);
+    }
     return out;
 }
 

@@ -23,9 +23,40 @@ private:
     explicit Query(GLuint id) : Object(id) {}
 };
 
-class GpuTimer {
+
+/// A ring of queries of one target (GL_TIME_ELAPSED, GL_SAMPLES_PASSED) read
+/// without waiting: results arrive a few frames late.
+class QueryRing {
 public:
     static constexpr int kRing = 4;
+
+    explicit QueryRing(GLenum target);
+    /// Only one query of a target may be open at a time (GL rule).
+    void begin();
+    void end();
+    /// Collects finished results without waiting; returns how many arrived.
+    int poll();
+    /// Waits for every outstanding result.
+    void finish();
+    std::optional<GLuint64> last() const { return m_last; }
+    /// Every result since the last take, oldest first.
+    std::vector<GLuint64> take();
+
+private:
+    void collect(int index);
+
+    GLenum m_target;
+    std::array<Query, kRing> m_queries;
+    std::array<bool, kRing> m_pending{};
+    int m_next = 0;
+    bool m_open = false;
+    std::optional<GLuint64> m_last;
+    std::vector<GLuint64> m_results;
+};
+
+class GpuTimer {
+public:
+    static constexpr int kRing = QueryRing::kRing;
 
     GpuTimer();
 
@@ -38,19 +69,12 @@ public:
     void finish();
 
     /// Most recent result in milliseconds, if any has arrived.
-    std::optional<double> lastMs() const { return m_last; }
+    std::optional<double> lastMs() const;
     /// Every result collected since the last takeSamples().
     std::vector<double> takeSamples();
 
 private:
-    std::array<Query, kRing> m_queries;
-    std::array<bool, kRing> m_pending{};
-    int m_next = 0;
-    bool m_open = false;
-    std::optional<double> m_last;
-    std::vector<double> m_samples;
-
-    void collect(int index);
+    QueryRing m_ring{GL_TIME_ELAPSED};
 };
 
 } // namespace pfx::gl

@@ -120,6 +120,8 @@ public:
     /// Draws this effect's objects into a lit scene view (the camera, a cube face),
     /// after the park's opaque batches and before the sky.
     virtual void drawInScene(FrameContext& /*ctx*/, const SceneView& /*view*/) {}
+    /// Draws its semi-transparent objects, after the sky (blended over everything opaque).
+    virtual void drawTransparent(FrameContext& /*ctx*/, const SceneView& /*view*/) {}
     /// Adjusts the camera's Frame block (the fisheye lens sets its projection here).
     virtual void adjustCamera(FrameBlock& /*frame*/, glm::ivec2 /*size*/) const {}
     /// True when this effect makes the camera image itself (so the main pass is skipped).
@@ -130,6 +132,8 @@ public:
     virtual void shadeScene(SceneShading& /*shading*/, const SceneView& /*view*/) const {}
     /// Binds what those defines read (textures, uniform blocks) before the lit scene is drawn.
     virtual void bindShading(const SceneView& /*view*/) const {}
+    /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
+    virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
 };
 
 /// A registry entry: how to make the effect and every program variant it may

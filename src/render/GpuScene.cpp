@@ -134,7 +134,7 @@ int GpuScene::draw(const DrawFilter& filter) const {
     m_vao.bind();
     m_instances.bindAs(GL_ARRAY_BUFFER);
     for (const Batch& b : m_batches) {
-        if (!filter.accepts(b.tags, b.castsShadow)) {
+        if (!filter.accepts(b.tags, b.castsShadow, b.index)) {
             continue;
         }
         if (filter.materials && b.material != boundMaterial) {

@@ -22,10 +22,11 @@ struct DrawFilter {
     std::uint32_t only = kTagNone;
     bool shadowCastersOnly = false;
     bool materials = true; ///< bind each batch's material range (off for depth-only passes)
+    int index = -1;        ///< only instances with this Instance::index (-1: any)
 
-    bool accepts(std::uint32_t tags, bool castsShadow) const {
+    bool accepts(std::uint32_t tags, bool castsShadow, int instanceIndex) const {
         return (tags & exclude) == 0 && (only == 0 || (tags & only) != 0) &&
-               (!shadowCastersOnly || castsShadow);
+               (!shadowCastersOnly || castsShadow) && (index < 0 || index == instanceIndex);
     }
 };
 

@@ -81,19 +81,18 @@ int layerCount(const gl::Texture& t) {
 
 constexpr int kViewSlots = 32; // Frame blocks of non-camera views per frame (cube faces)
 
+std::vector<std::pair<std::string, int>> Renderer::sceneSamplers() {
+    return {{"uSurfaces", kUnitSurfaces},
+            {"uAmbientOcclusion", kUnitAmbientOcclusion},
+            {"uSpotDepth", kUnitShadowSpotDepth},
+            {"uSpotCompare", kUnitShadowSpotCompare},
+            {"uSpotMoments", kUnitShadowSpotMoments},
+            {"uSunCompare", kUnitShadowSunCompare},
+            {"uSunMoments", kUnitShadowSunMoments}};
+}
+
 gl::ProgramDesc Renderer::sceneProgramDesc(const std::vector<std::string>& defines) {
-    return {"phong",
-            "scene/scene.vert",
-            "scene/phong.frag",
-            defines,
-            {{"uSurfaces", kUnitSurfaces},
-             {"uAmbientOcclusion", kUnitAmbientOcclusion},
-             {"uSpotDepth", kUnitShadowSpotDepth},
-             {"uSpotCompare", kUnitShadowSpotCompare},
-             {"uSpotMoments", kUnitShadowSpotMoments},
-             {"uSunCompare", kUnitShadowSunCompare},
-             {"uSunMoments", kUnitShadowSunMoments}},
-            {}};
+    return {"phong", "scene/scene.vert", "scene/phong.frag", defines, sceneSamplers(), {}};
 }
 
 void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.draw(filter); }
@@ -445,6 +444,7 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     for (const Effect* e : m_enabled) {
         e->bindShading(view);
     }
+    ctx.shading = &shading;
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
     ctx.drawScene(filter);
@@ -453,6 +453,10 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     ctx.drawSky();
+    for (Effect* e : m_enabled) {
+        e->drawTransparent(ctx, view);
+    }
+    ctx.shading = nullptr;
     glDisable(GL_CLIP_DISTANCE0);
     if (!camera) {
         m_frameBlock.bind();

@@ -90,6 +90,9 @@ struct FrameContext {
     SharedTargets& targets;
     gl::ShaderLibrary& shaders;
     int drawCalls = 0;
+    /// While a lit scene is drawn: the shading defines of that view (effects drawing
+    /// into it pick matching variants of their own programs).
+    const SceneShading* shading = nullptr;
 
     /// Draws the scene's batches accepted by `filter` with the program in use.
     void drawScene(const DrawFilter& filter);
@@ -185,6 +188,9 @@ public:
     static std::vector<gl::ProgramDesc> programVariants();
     /// The lit scene's program with shading variant `defines` (effects list theirs).
     static gl::ProgramDesc sceneProgramDesc(const std::vector<std::string>& defines = {});
+    /// The texture units of the lit scene's shading (surfaces, AO, shadow maps), for
+    /// effects whose programs draw into the lit scene and read the same shading.
+    static std::vector<std::pair<std::string, int>> sceneSamplers();
 
 private:
     struct Pass {

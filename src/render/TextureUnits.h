@@ -28,6 +28,9 @@ enum TextureUnit : int {
     kUnitShadowSpotMoments = 3,  ///< VSM moments
     kUnitShadowSunCompare = 6,   ///< the cascades' depth array, compared
     kUnitShadowSunMoments = 7,   ///< the cascades' moments array
+    // Objects drawn into the lit scene.
+    kUnitReliefColor = 8,        ///< relief walls: colour maps
+    kUnitReliefMap = 9,          ///< relief walls: normal + depth maps
 };
 
 } // namespace pfx

@@ -395,8 +395,9 @@ Scene buildPark(const ParkOptions& options) {
                           : side == 1 ? glm::vec3(along, 0, -across)
                           : side == 2 ? glm::vec3(-across, 0, -along)
                                       : glm::vec3(-along, 0, across);
-            if (side == 2 && k == 0) {
-                p.x = -p.x; // keep the spot-lamp corner's east side clear
+            if ((side == 2 || side == 1) && k == 0) {
+                // Keep the spot-lamp corner's east side and the relief walls' front clear.
+                p = side == 2 ? glm::vec3(-p.x, p.y, p.z) : glm::vec3(p.x, p.y, -p.z);
             }
             b.lampPost(p, true);
         }

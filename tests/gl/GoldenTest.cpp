@@ -7,6 +7,11 @@
 
 #include "render/Presets.h"
 
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace pfx::test {
 namespace {
 
@@ -23,7 +28,38 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
                          ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao",
-                                           "shadows-vsm", "shadows-pcf", "shadows-csm"));
+                                           "shadows-vsm", "shadows-pcf", "shadows-csm", "relief"));
+
+/// Variations that have no preset of their own.
+struct Variation {
+    const char* name;
+    const char* preset;
+    std::vector<std::pair<std::string, std::string>> sets;
+    CameraPose camera;
+};
+
+class GoldenVariationTest : public GlTest, public ::testing::WithParamInterface<Variation> {};
+
+TEST_P(GoldenVariationTest, MatchesItsGoldenImage) {
+    const Variation& v = GetParam();
+    auto r = makeRenderer();
+    r->applyPreset(findPreset(v.preset));
+    r->params().set("scene.texture_size", "128");
+    for (const auto& [key, value] : v.sets) {
+        r->params().set(key, value);
+    }
+    expectMatchesGolden(renderImage(*r, {256, 192}, v.camera), v.name);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Variations, GoldenVariationTest,
+    ::testing::Values(Variation{"relief-split", "relief", {{"relief.split", "true"}},
+                                CameraPose{{15.2f, 1.0f, -1.6f}, 42.0f, -4.0f}}),
+    [](const ::testing::TestParamInfo<Variation>& param) {
+        std::string name = param.param.name;
+        std::replace(name.begin(), name.end(), '-', '_');
+        return name;
+    });
 
 } // namespace
 } // namespace pfx::test

@@ -1,0 +1,271 @@
+// Relief mapping (brief, task 7). Per pixel: the view direction from the eye
+// to the surface point taken into tangent space (T, B, N); A, where it meets
+// depth 0 (the pixel's own texture coordinate), and B, where it meets depth 1
+// (A + V'.xy / -V'.z times the relief's depth); a linear search along AB in
+// equal steps for the first point at or below the height field, then a binary
+// search within that step; the colour, the normal map and Phong lighting
+// (specular included) at the coordinates found. The extras: three walls with
+// different texture sets, lit by a directional, a point and a spot light
+// (one each), semi-transparent walls drawn after everything opaque and the
+// sky, back to front; plain bump mapping and a split view; self-shadowing and
+// depth correction.
+
+#include "effects/relief/Relief.h"
+
+#include "core/Error.h"
+#include "gl/ShaderLibrary.h"
+#include "render/Renderer.h"
+#include "render/TextureUnits.h"
+#include "scene/ReliefMaps.h"
+
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace pfx {
+namespace {
+
+enum Slot {
+    kLayer, kDepthScale, kLinearSteps, kBinarySteps, kMode, kSplit, kLighting, kOwnType, kOwnOn,
+    kOwnPosition, kOwnDirection, kOwnColor, kOwnCone, kOwnAmbient, kOpacity, kSelfShadow,
+    kDepthCorrection
+};
+
+constexpr std::array<int, 4> kMapSides = {128, 256, 512, 1024};
+constexpr std::uint32_t kMapSeed = 7u;
+
+gl::ProgramDesc reliefProgram(std::vector<std::string> defines) {
+    std::vector<std::pair<std::string, int>> samplers = Renderer::sceneSamplers();
+    samplers.emplace_back("uReliefColor", kUnitReliefColor);
+    samplers.emplace_back("uReliefMap", kUnitReliefMap);
+    return {"relief",
+            "relief/relief.vert",
+            "relief/relief.frag",
+            std::move(defines),
+            samplers,
+            {"uLayer", "uDepthScale", "uLinearSteps", "uBinarySteps", "uMode", "uSplit",
+             "uLighting", "uOwnType", "uOwnOn", "uOwnPosition", "uOwnDirection", "uOwnColor",
+             "uOwnCone", "uOwnAmbient", "uOpacity", "uSelfShadow", "uDepthCorrection"}};
+}
+
+glm::vec3 column(const glm::mat4& m, int c) { return glm::vec3(m[c]); }
+
+} // namespace
+
+void Relief::Params::describe(ParamBuilder& b) {
+    b.flag("enabled", enabled, "relief mapping on the three stone-wall pieces");
+    b.choice("mode", mode, {"relief", "bump", "flat"},
+             "relief: the brief's search; bump: the same normal map without it; flat: neither");
+    b.flag("split", split, "split view: relief on the left half of the image, bump on the right");
+    b.number("depth", depth, 0.0f, 0.3f, "depth of the relief", "m");
+    b.integer("linear_steps", linearSteps, 1, 256, "steps of the linear search");
+    b.integer("binary_steps", binarySteps, 0, 32, "halvings of the binary search");
+    b.choice("lighting", lighting, {"own", "scene"},
+             "own: each wall its own light (directional, point, spot); scene: the park's "
+             "lights, shadows and AO");
+    b.flag("directional", directional, "the first wall's directional light is on");
+    b.flag("point", point, "the second wall's point light is on");
+    b.flag("spot", spot, "the third wall's spot light is on");
+    b.number("intensity", intensity, 0.0f, 10.0f, "intensity of the walls' own lights");
+    b.vec3("sun_direction", sunDirection, -1.0f, 1.0f,
+           "the first wall's directional light: direction towards it");
+    b.vec3("opacity", opacity, 0.0f, 1.0f,
+           "opacity of each wall (below 1: semi-transparent, blended back to front)");
+    b.flag("self_shadow", selfShadow, "improved: the relief shadows itself (a search to the light)");
+    b.flag("depth_correction", depthCorrection,
+           "improved: write the hit point's depth (relief surfaces intersect correctly)");
+    b.choice("map_size", mapSize, {"128", "256", "512", "1024"}, "size of the procedural maps");
+    b.text("maps", maps,
+           "a directory with color.png and relief.png (normal in rgb, depth in alpha) for every "
+           "wall (empty: the procedural bricks, cobblestones and tiles)");
+}
+
+int Relief::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
+
+std::vector<gl::ProgramDesc> Relief::programVariants() {
+    return {reliefProgram({}), reliefProgram({"SHADOWS"}), reliefProgram({"SSAO_LIGHTING"}),
+            reliefProgram({"SHADOWS", "SSAO_LIGHTING"})};
+}
+
+void Relief::init(EffectSetup& setup) {
+    m_shaders = &setup.shaders;
+    m_programs[SceneShading{}.key()] = &setup.shaders.get(reliefProgram({}));
+    m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
+    setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
+                     TargetChannels::A, false,
+                     "relief maps, a layer a wall: depth (alpha) shown; rgb holds the normal"});
+    setup.addTarget({"relief.color_map", [this] { return &m_color; }, {0.0f, 1.0f},
+                     TargetChannels::Rgb, true, "colour maps, a layer a wall"});
+}
+
+void Relief::ensureMaps() {
+    if (m_params.mapSide() == m_builtSide && m_params.maps == m_builtMaps) {
+        return;
+    }
+    std::array<ReliefMaps, 3> sets;
+    if (m_params.maps.empty()) {
+        for (int i = 0; i < 3; ++i) {
+            sets[static_cast<std::size_t>(i)] =
+                makeReliefMaps(static_cast<ReliefPattern>(i), m_params.mapSide(), kMapSeed);
+        }
+    } else {
+        try {
+            sets[0] = loadReliefMaps(m_params.maps);
+        } catch (const UsageError& e) {
+            m_params.maps = m_builtMaps == "-" ? std::string() : m_builtMaps; // the last good
+            throw UsageError(std::string("relief.maps: ") + e.what());
+        }
+        sets[1] = sets[0];
+        sets[2] = sets[0];
+    }
+    const glm::ivec2 size{sets[0].color.width, sets[0].color.height};
+    m_color = gl::Texture2DArray(size, 3, GL_SRGB8_ALPHA8, gl::kFullMipChain);
+    m_relief = gl::Texture2DArray(size, 3, GL_RGBA8, gl::kFullMipChain);
+    for (int i = 0; i < 3; ++i) {
+        m_color.uploadLayer(i, sets[static_cast<std::size_t>(i)].color.pixels.data());
+        m_relief.uploadLayer(i, sets[static_cast<std::size_t>(i)].relief.pixels.data());
+    }
+    for (gl::Texture2DArray* t : {&m_color, &m_relief}) {
+        t->generateMipmaps();
+        t->setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+        t->setWrap(GL_REPEAT);
+    }
+    m_builtSide = m_params.mapSide();
+    m_builtMaps = m_params.maps;
+}
+
+const gl::Program& Relief::programFor(const SceneShading* shading) {
+    const std::size_t key = shading != nullptr ? shading->key() : SceneShading{}.key();
+    const auto it = m_programs.find(key);
+    if (it != m_programs.end()) {
+        return *it->second;
+    }
+    std::vector<std::string> defines;
+    for (std::size_t i = 0; shading != nullptr && i < shading->count(); ++i) {
+        defines.emplace_back(shading->at(i));
+    }
+    const gl::Program* p = &m_shaders->get(reliefProgram(defines));
+    m_programs.emplace(key, p);
+    return *p;
+}
+
+void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const {
+    const ParkLayout& layout = ctx.scene.layout;
+    const glm::mat4& model = layout.reliefWalls[static_cast<std::size_t>(wall)];
+    const glm::vec3 center = column(model, 3);
+    const glm::vec3 front = glm::normalize(column(model, 2));
+    const glm::vec3 right = glm::normalize(column(model, 0));
+    const glm::vec3 up{0.0f, 1.0f, 0.0f};
+    p.set(kLayer, static_cast<float>(wall));
+    p.set(kOpacity, m_params.opacity[wall]);
+    p.set(kOwnType, wall);
+    const bool on = wall == 0 ? m_params.directional : wall == 1 ? m_params.point : m_params.spot;
+    p.set(kOwnOn, on ? 1 : 0);
+    const glm::vec3 color = glm::vec3(1.0f, 0.95f, 0.88f) * m_params.intensity;
+    p.set(kOwnColor, color);
+    if (wall == 0) {
+        const glm::vec3 d = m_params.sunDirection;
+        p.set(kOwnDirection, glm::length(d) > 1e-6f ? glm::normalize(d) : front);
+        p.set(kOwnPosition, center);
+    } else if (wall == 1) {
+        // A point light a little in front of the wall, off to one side, at head height.
+        p.set(kOwnPosition, center + front * 1.6f + right * -1.2f + up * 0.7f);
+        p.set(kOwnDirection, front);
+    } else {
+        // A spot light aimed at the wall from the front right, above.
+        const glm::vec3 pos = center + front * 2.6f + right * 1.6f + up * 1.6f;
+        p.set(kOwnPosition, pos);
+        p.set(kOwnDirection, glm::normalize(center - pos));
+        p.set(kOwnCone, glm::vec2(std::cos(glm::radians(34.0f)), std::cos(glm::radians(24.0f))));
+    }
+    (void)ctx;
+}
+
+void Relief::drawWall(FrameContext& ctx, const gl::Program& p, int wall) {
+    setWallUniforms(ctx, p, wall);
+    DrawFilter only;
+    only.only = kTagRelief;
+    only.index = wall;
+    only.materials = false;
+    ctx.drawScene(only);
+}
+
+void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
+    ensureMaps();
+    const gl::Program& p = programFor(ctx.shading);
+    p.use();
+    p.set(kDepthScale, m_params.depth);
+    p.set(kLinearSteps, m_params.linearSteps);
+    p.set(kBinarySteps, m_params.binarySteps);
+    p.set(kMode, m_params.mode);
+    p.set(kSplit, m_params.split ? 1 : 0);
+    p.set(kLighting, m_params.lighting);
+    p.set(kOwnAmbient, glm::vec3(ctx.renderer.lights().ambient) * 0.6f);
+    p.set(kSelfShadow, m_params.selfShadow ? 1 : 0);
+    p.set(kDepthCorrection, m_params.depthCorrection ? 1 : 0);
+    m_color.bind(kUnitReliefColor);
+    m_relief.bind(kUnitReliefMap);
+    m_counting = view.kind == SceneView::Kind::Camera;
+    if (m_counting) {
+        m_samples->poll();
+        m_samples->begin();
+    }
+    for (int wall = 0; wall < 3; ++wall) {
+        if (m_params.opacity[wall] >= 0.999f) {
+            drawWall(ctx, p, wall);
+        }
+    }
+    if (m_counting && m_params.opacity.x >= 0.999f && m_params.opacity.y >= 0.999f &&
+        m_params.opacity.z >= 0.999f) {
+        m_samples->end();
+        m_counting = false;
+    }
+}
+
+void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
+    std::array<int, 3> order{};
+    int count = 0;
+    for (int wall = 0; wall < 3; ++wall) {
+        if (m_params.opacity[wall] < 0.999f) {
+            order[static_cast<std::size_t>(count++)] = wall;
+        }
+    }
+    if (count > 0) {
+        // Back to front from this view's eye.
+        const ParkLayout& layout = ctx.scene.layout;
+        const auto distance = [&](int wall) {
+            return glm::distance(view.eye, column(layout.reliefWalls[static_cast<std::size_t>(wall)], 3));
+        };
+        std::sort(order.begin(), order.begin() + count,
+                  [&](int a, int b) { return distance(a) > distance(b); });
+        const gl::Program& p = programFor(ctx.shading);
+        p.use(); // the uniforms set in drawInScene stay with the program
+        m_color.bind(kUnitReliefColor);
+        m_relief.bind(kUnitReliefMap);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glDepthMask(GL_FALSE);
+        for (int k = 0; k < count; ++k) {
+            // Each box: its far faces, then its near ones.
+            glCullFace(GL_FRONT);
+            drawWall(ctx, p, order[static_cast<std::size_t>(k)]);
+            glCullFace(GL_BACK);
+            drawWall(ctx, p, order[static_cast<std::size_t>(k)]);
+        }
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+    if (m_counting) {
+        m_samples->end();
+        m_counting = false;
+    }
+}
+
+std::vector<std::pair<std::string, double>> Relief::stats() const {
+    const auto last = m_samples ? m_samples->last() : std::nullopt;
+    return {{"relief.covered_pixels", last ? static_cast<double>(*last) : 0.0}};
+}
+
+} // namespace pfx

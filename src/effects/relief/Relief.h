@@ -1,0 +1,77 @@
+#pragma once
+/// Task 7, relief mapping (Policarpo, Oliveira, Comba 2005) on the park's
+/// three stone-wall pieces: each with its own texture set (bricks,
+/// cobblestones, tiles) and its own light (directional, point, spot), any of
+/// them semi-transparent, with plain bump mapping and a split view to compare,
+/// and the improved self-shadowing and depth correction.
+
+#include "gl/GpuTimer.h"
+#include "gl/Texture.h"
+#include "render/Effect.h"
+#include "scene/Scene.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+namespace pfx {
+
+class Relief : public Effect {
+public:
+    enum Mode { kRelief, kBump, kFlat };
+    enum Lighting { kOwnLights, kSceneLights };
+
+    struct Params {
+        bool enabled = false;
+        int mode = kRelief;
+        bool split = false;
+        float depth = 0.06f;     ///< m (the walls' texture coordinates are in metres)
+        int linearSteps = 16;
+        int binarySteps = 6;
+        int lighting = kOwnLights;
+        bool directional = true; ///< wall 1's light
+        bool point = true;       ///< wall 2's light
+        bool spot = true;        ///< wall 3's light
+        float intensity = 1.3f;
+        glm::vec3 sunDirection{-0.45f, 0.55f, 0.7f};
+        glm::vec3 opacity{1.0f};
+        bool selfShadow = false;
+        bool depthCorrection = false;
+        int mapSize = 2;         ///< index into {128, 256, 512, 1024}
+        std::string maps;        ///< a directory with color.png and relief.png (empty: procedural)
+
+        void describe(ParamBuilder& b);
+        int mapSide() const;
+    };
+
+    std::string_view name() const override { return "relief"; }
+    void describe(ParamBuilder& b) override { m_params.describe(b); }
+    void init(EffectSetup& setup) override;
+    bool enabled() const override { return m_params.enabled; }
+    std::uint32_t ownedTags() const override { return kTagRelief; }
+    void drawInScene(FrameContext& ctx, const SceneView& view) override;
+    void drawTransparent(FrameContext& ctx, const SceneView& view) override;
+    std::vector<std::pair<std::string, double>> stats() const override;
+
+    const Params& params() const { return m_params; }
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    void ensureMaps();
+    const gl::Program& programFor(const SceneShading* shading);
+    void drawWall(FrameContext& ctx, const gl::Program& p, int wall);
+    void setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const;
+
+    Params m_params;
+    gl::ShaderLibrary* m_shaders = nullptr;
+    std::unordered_map<std::size_t, const gl::Program*> m_programs;
+    gl::Texture2DArray m_color;
+    gl::Texture2DArray m_relief;
+    int m_builtSide = 0;
+    std::string m_builtMaps = "-";
+    std::unique_ptr<gl::QueryRing> m_samples; ///< pixels the walls cover in the camera view
+    bool m_counting = false;
+};
+
+} // namespace pfx
