@@ -241,12 +241,31 @@ int runBench(const Options& o) {
                 std::printf("  %-24s %10.0f\n", name.c_str(), value);
             }
         }
+        nlohmann::json parts = nlohmann::json::array();
+        for (auto& [name, samples] : r.takePartSamples()) {
+            if (samples.empty()) {
+                continue;
+            }
+            const nlohmann::json s = summary(samples);
+            const double median = s["median"].get<double>();
+            std::printf("  %-24s %10.3f %10.3f  (part of a pass)\n", name.c_str(), median,
+                        s["p95"].get<double>());
+            parts.push_back({{"name", name}, {"gpu_ms", s}});
+            // A part that reports the pixels it covered also gets its cost per pixel.
+            const std::string pixels = name + ".covered_pixels";
+            if (stats.contains(pixels) && stats[pixels].get<double>() > 0.0) {
+                const double ns = median * 1e6 / stats[pixels].get<double>();
+                stats[name + ".ns_per_pixel"] = ns;
+                std::printf("  %-24s %10.3f\n", (name + ".ns_per_pixel").c_str(), ns);
+            }
+        }
         const nlohmann::json cpuSummary = summary(cpu);
         std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n", "(gpu frame, sum)", gpuFrame,
                     "(cpu frame)", cpuSummary["median"].get<double>(), "(draw calls)",
                     r.frameStats().drawCalls);
         out["presets"].push_back({{"name", run.label},
                                   {"passes", passes},
+                                  {"parts", parts},
                                   {"gpu_frame_ms", {{"median", gpuFrame}}},
                                   {"cpu_ms", cpuSummary},
                                   {"draw_calls", r.frameStats().drawCalls},

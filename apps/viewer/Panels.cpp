@@ -189,6 +189,17 @@ void timingPanel(const Renderer& renderer) {
                 ImGui::TextUnformatted("-");
             }
         }
+        for (const PassStats& p : renderer.partStats()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("  part: %s", p.name.c_str());
+            ImGui::TableNextColumn();
+            if (p.gpuMs) {
+                ImGui::TextDisabled("%.3f", *p.gpuMs);
+            } else {
+                ImGui::TextDisabled("-");
+            }
+        }
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::TextUnformatted("total");

@@ -8,6 +8,8 @@
 // Lighting: each wall its own light (directional, point, spot: the brief's
 // extra) or the scene's lights with their shadows and the AO. Improved:
 // self-shadowing, and depth correction (the depth of the hit point).
+// With GBUFFER defined it writes the G-buffer instead (the hit point's
+// distance, colour, normal and tangent), so SSAO and DoF see the relief.
 
 #include "common/lens.glsl"
 #include "common/lighting.glsl"
@@ -43,7 +45,14 @@ in vec3 vNormal;
 in vec4 vTangent;
 in vec2 vUv;
 
+#ifdef GBUFFER
+layout(location = 0) out vec2 outDepth;   // as scene/gbuffer.frag
+layout(location = 1) out vec4 outDiffuse;
+layout(location = 2) out vec4 outNormal;
+layout(location = 3) out vec4 outTangent;
+#else
 out vec4 fragColor;
+#endif
 
 float reliefDepthAt(vec2 uv) { return texture(uReliefMap, vec3(uv, uLayer)).a; }
 
@@ -91,6 +100,14 @@ void main() {
     vec3 nT = texture(uReliefMap, vec3(uv, uLayer)).rgb * 2.0 - 1.0;
     vec3 n = mode == 2 ? N : normalize(T * nT.x + B * nT.y + N * nT.z);
     vec3 albedo = texture(uReliefColor, vec3(uv, uLayer)).rgb;
+    vec3 Pv = (uView * vec4(P, 1.0)).xyz;
+#ifdef GBUFFER
+    outDepth = vec2(length(Pv), -Pv.z); // the hit point: SSAO sees into the joints
+    outDiffuse = vec4(albedo, 1.0);
+    outNormal = vec4(normalize(mat3(uView) * n), 0.0);
+    vec3 tv = mat3(uView) * T;
+    outTangent = vec4(normalize(tv - outNormal.xyz * dot(outNormal.xyz, tv)), vTangent.w);
+#else
     vec3 toEye = -V;
 
     PhongMaterial m;
@@ -119,7 +136,7 @@ void main() {
 #ifdef SHADOWS
         int cascade = 0;
         spotVisibility = spotShadow(P, n);
-        sunVisibility = sunShadow(P, n, -(uView * vec4(P, 1.0)).z, cameraView(), cascade);
+        sunVisibility = sunShadow(P, n, -Pv.z, cameraView(), cascade);
 #endif
         if (uSelfShadow == 1 && mode == 0 && uSunDirection.w > 0.5) {
             vec3 Lt = vec3(dot(uSunDirection.xyz, T), dot(uSunDirection.xyz, B),
@@ -128,11 +145,12 @@ void main() {
         }
         color = shadeLights(P, n, toEye, m, sunVisibility, spotVisibility);
     }
+    fragColor = vec4(color, uOpacity);
+#endif
     if (uDepthCorrection == 1 && mode == 0) {
-        vec4 clip = lensClip((uView * vec4(P, 1.0)).xyz);
+        vec4 clip = lensClip(Pv);
         gl_FragDepth = clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
     } else {
         gl_FragDepth = gl_FragCoord.z;
     }
-    fragColor = vec4(color, uOpacity);
 }

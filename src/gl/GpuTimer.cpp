@@ -14,6 +14,11 @@ QueryRing::QueryRing(GLenum target) : m_target(target) {
     for (Query& q : m_queries) {
         q = Query::create();
     }
+    if (m_target == GL_TIMESTAMP) {
+        for (Query& q : m_ends) {
+            q = Query::create();
+        }
+    }
 }
 
 void QueryRing::begin() {
@@ -24,7 +29,12 @@ void QueryRing::begin() {
         // The ring is full of unfinished queries: skip this span rather than wait.
         return;
     }
-    glBeginQuery(m_target, m_queries[static_cast<std::size_t>(m_next)].id());
+    const GLuint id = m_queries[static_cast<std::size_t>(m_next)].id();
+    if (m_target == GL_TIMESTAMP) {
+        glQueryCounter(id, GL_TIMESTAMP);
+    } else {
+        glBeginQuery(m_target, id);
+    }
     m_open = true;
 }
 
@@ -32,18 +42,31 @@ void QueryRing::end() {
     if (!m_open) {
         return;
     }
-    glEndQuery(m_target);
+    if (m_target == GL_TIMESTAMP) {
+        glQueryCounter(m_ends[static_cast<std::size_t>(m_next)].id(), GL_TIMESTAMP);
+    } else {
+        glEndQuery(m_target);
+    }
     m_pending[static_cast<std::size_t>(m_next)] = true;
     m_next = (m_next + 1) % kRing;
     m_open = false;
 }
 
 void QueryRing::collect(int index) {
+    const auto i = static_cast<std::size_t>(index);
     GLuint64 value = 0;
-    glGetQueryObjectui64v(m_queries[static_cast<std::size_t>(index)].id(), GL_QUERY_RESULT,
-                          &value);
+    glGetQueryObjectui64v(m_queries[i].id(), GL_QUERY_RESULT, &value);
+    if (m_target == GL_TIMESTAMP) {
+        GLuint64 endStamp = 0;
+        glGetQueryObjectui64v(m_ends[i].id(), GL_QUERY_RESULT, &endStamp);
+        value = endStamp > value ? endStamp - value : 0;
+    }
     m_pending[static_cast<std::size_t>(index)] = false;
     m_last = value;
+    if (m_results.size() >= kMaxKept) {
+        // Nobody is taking the results (the viewer only shows the last): keep the newest.
+        m_results.erase(m_results.begin(), m_results.begin() + kMaxKept / 2);
+    }
     m_results.push_back(value);
 }
 
@@ -56,8 +79,9 @@ int QueryRing::poll() {
             continue;
         }
         GLint available = 0;
-        glGetQueryObjectiv(m_queries[static_cast<std::size_t>(i)].id(),
-                           GL_QUERY_RESULT_AVAILABLE, &available);
+        const auto slot = static_cast<std::size_t>(i);
+        const Query& last = m_target == GL_TIMESTAMP ? m_ends[slot] : m_queries[slot];
+        glGetQueryObjectiv(last.id(), GL_QUERY_RESULT_AVAILABLE, &available);
         if (available == 0) {
             break; // later ones cannot be done before earlier ones
         }
@@ -82,7 +106,7 @@ std::vector<GLuint64> QueryRing::take() {
     return out;
 }
 
-GpuTimer::GpuTimer() = default;
+GpuTimer::GpuTimer(Kind kind) : m_ring(kind == Kind::Pass ? GL_TIME_ELAPSED : GL_TIMESTAMP) {}
 
 void GpuTimer::begin() { m_ring.begin(); }
 void GpuTimer::end() { m_ring.end(); }

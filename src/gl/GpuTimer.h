@@ -9,6 +9,7 @@
 #include "gl/Object.h"
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -25,10 +26,14 @@ private:
 
 
 /// A ring of queries of one target (GL_TIME_ELAPSED, GL_SAMPLES_PASSED) read
-/// without waiting: results arrive a few frames late.
+/// without waiting: results arrive a few frames late. GL_TIMESTAMP makes each
+/// span a pair of time stamps and its result their difference in ns: such a
+/// span may lie inside an open GL_TIME_ELAPSED query (a part of a pass).
 class QueryRing {
 public:
     static constexpr int kRing = 4;
+    /// Results kept for take() at most (a benchmark takes them well before).
+    static constexpr std::size_t kMaxKept = std::size_t{1} << 20;
 
     explicit QueryRing(GLenum target);
     /// Only one query of a target may be open at a time (GL rule).
@@ -47,6 +52,7 @@ private:
 
     GLenum m_target;
     std::array<Query, kRing> m_queries;
+    std::array<Query, kRing> m_ends; ///< GL_TIMESTAMP only: each span's end stamp
     std::array<bool, kRing> m_pending{};
     int m_next = 0;
     bool m_open = false;
@@ -58,9 +64,14 @@ class GpuTimer {
 public:
     static constexpr int kRing = QueryRing::kRing;
 
-    GpuTimer();
+    enum class Kind {
+        Pass, ///< GL_TIME_ELAPSED: one open at a time
+        Part, ///< time stamps: may run inside a Pass timer's span
+    };
 
-    /// Only one GpuTimer may be between begin() and end() at a time (GL rule).
+    explicit GpuTimer(Kind kind = Kind::Pass);
+
+    /// Only one Pass timer may be between begin() and end() at a time (GL rule).
     void begin();
     void end();
     /// Collects finished results without waiting; returns how many arrived.
@@ -74,7 +85,7 @@ public:
     std::vector<double> takeSamples();
 
 private:
-    QueryRing m_ring{GL_TIME_ELAPSED};
+    QueryRing m_ring;
 };
 
 } // namespace pfx::gl

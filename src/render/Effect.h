@@ -21,6 +21,10 @@
 #include <string_view>
 #include <vector>
 
+namespace pfx::gl {
+class GpuTimer;
+}
+
 namespace pfx {
 
 class Renderer;
@@ -120,6 +124,9 @@ public:
     /// Draws this effect's objects into a lit scene view (the camera, a cube face),
     /// after the park's opaque batches and before the sky.
     virtual void drawInScene(FrameContext& /*ctx*/, const SceneView& /*view*/) {}
+    /// Draws its owned objects into the G-buffer (bound, with the camera's Frame
+    /// block) and returns true; false leaves them to the G-buffer's plain program.
+    virtual bool drawInGBuffer(FrameContext& /*ctx*/) { return false; }
     /// Draws its semi-transparent objects, after the sky (blended over everything opaque).
     virtual void drawTransparent(FrameContext& /*ctx*/, const SceneView& /*view*/) {}
     /// Adjusts the camera's Frame block (the fisheye lens sets its projection here).
@@ -134,6 +141,9 @@ public:
     virtual void bindShading(const SceneView& /*view*/) const {}
     /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
     virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
+    /// Timers of parts of a pass (GpuTimer::Kind::Part), by name, e.g. "main/relief":
+    /// shown under the passes and reported by the benchmark, not added to the frame's sum.
+    virtual std::vector<std::pair<std::string, gl::GpuTimer*>> partTimers() { return {}; }
 };
 
 /// A registry entry: how to make the effect and every program variant it may

@@ -415,6 +415,11 @@ void Renderer::render(const FrameInput& input) {
         pass.timer->end();
     }
     gl::Framebuffer::bindDefault();
+    for (Effect* e : m_enabled) {
+        for (auto& [name, timer] : e->partTimers()) {
+            timer->poll();
+        }
+    }
     m_frameStats.drawCalls = ctx.drawCalls;
     m_frameStats.cpuMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -498,8 +503,14 @@ void Renderer::gbufferPass(FrameContext& ctx) {
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_FRAMEBUFFER_SRGB); // the diffuse target is sRGB: encode what is written to it
+    DrawFilter filter;
+    for (Effect* e : m_enabled) {
+        if (e->ownedTags() != 0 && e->drawInGBuffer(ctx)) {
+            filter.exclude |= e->ownedTags();
+        }
+    }
     m_gbufferProgram->use();
-    ctx.drawScene({});
+    ctx.drawScene(filter);
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_CLIP_DISTANCE0);
 }
@@ -573,6 +584,32 @@ void Renderer::finishTimers() {
     for (Pass& p : m_passes) {
         p.timer->finish();
     }
+    for (auto& e : m_settings->effects) {
+        for (auto& [name, timer] : e->partTimers()) {
+            timer->finish();
+        }
+    }
+}
+
+std::vector<std::pair<std::string, std::vector<double>>> Renderer::takePartSamples() {
+    std::vector<std::pair<std::string, std::vector<double>>> out;
+    for (auto& e : m_settings->effects) {
+        for (auto& [name, timer] : e->partTimers()) {
+            timer->poll();
+            out.emplace_back(name, timer->takeSamples());
+        }
+    }
+    return out;
+}
+
+std::vector<PassStats> Renderer::partStats() const {
+    std::vector<PassStats> out;
+    for (Effect* e : m_enabled) {
+        for (auto& [name, timer] : e->partTimers()) {
+            out.push_back({name, Stage::Main, true, timer->lastMs()});
+        }
+    }
+    return out;
 }
 
 const TargetDesc* Renderer::findTarget(const std::string& name) const {

@@ -139,9 +139,13 @@ public:
     Image readOutput() const;
 
     const std::vector<PassStats>& passStats() const { return m_passStats; }
+    /// The enabled effects' part timers (a span inside a pass), last results.
+    std::vector<PassStats> partStats() const;
     const FrameStats& frameStats() const { return m_frameStats; }
     /// Every timer result per pass since the last call (the benchmark's samples).
     std::vector<std::pair<std::string, std::vector<double>>> takeTimerSamples();
+    /// The same for every effect's part timers (not to be added to the passes' sum).
+    std::vector<std::pair<std::string, std::vector<double>>> takePartSamples();
     /// Copies output() to the window's framebuffer (the viewer).
     void blitOutputToDefault(glm::ivec2 windowSize) const;
     /// Waits for the GPU and all outstanding timer queries (the benchmark's end).

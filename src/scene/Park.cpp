@@ -389,7 +389,8 @@ Scene buildPark(const ParkOptions& options) {
     // --- Lamp posts along the avenues (their point lights light the dusk mode).
     for (int side = 0; side < 4; ++side) {
         for (int k = 0; k < 3; ++k) {
-            const float along = 14.0f + 11.0f * static_cast<float>(k);
+            // East avenue: the middle post stands in the gap between two relief walls.
+            const float along = side == 1 && k == 1 ? 27.5f : 14.0f + 11.0f * static_cast<float>(k);
             const float across = (k % 2 == 0 ? 1.0f : -1.0f) * (kAvenueHalfWidth + 0.7f);
             glm::vec3 p = side == 0   ? glm::vec3(across, 0, along)
                           : side == 1 ? glm::vec3(along, 0, -across)

@@ -359,6 +359,28 @@ TEST_F(Cli, BenchWritesJsonWithPassTimings) {
     }
 }
 
+TEST_F(Cli, BenchReportsTheReliefWallsCostPerCoveredPixel) {
+    const std::string file = path("relief.json");
+    const RunResult r = runParkfx({"bench", "--preset", "relief", "--size", "96x64", "--frames",
+                                   "3", "--warmup", "1", "--json", file});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const nlohmann::json j = nlohmann::json::parse(readFile(file));
+    const nlohmann::json& run = j["presets"][0];
+    ASSERT_TRUE(run["parts"].is_array()) << run.dump(2);
+    bool found = false;
+    for (const auto& part : run["parts"]) {
+        found = found || part.value("name", "") == "relief";
+    }
+    EXPECT_TRUE(found) << "no 'relief' part timing: " << run.dump(2);
+    const nlohmann::json& stats = run["stats"];
+    ASSERT_TRUE(stats.contains("relief.covered_pixels")) << stats.dump(2);
+    EXPECT_GT(stats["relief.covered_pixels"].get<double>(), 96.0 * 64.0 * 0.05)
+        << "the preset looks at a wall: it should cover a good part of the image";
+    EXPECT_LT(stats["relief.covered_pixels"].get<double>(), 96.0 * 64.0);
+    ASSERT_TRUE(stats.contains("relief.ns_per_pixel")) << stats.dump(2);
+    EXPECT_GT(stats["relief.ns_per_pixel"].get<double>(), 0.0);
+}
+
 TEST_F(Cli, BenchCompareOfAFileWithItselfIsRatioOne) {
     const std::string file = path("bench.json");
     const RunResult b = bench(file);

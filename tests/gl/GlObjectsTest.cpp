@@ -184,5 +184,38 @@ TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
     gl::Framebuffer::bindDefault();
 }
 
+TEST_F(GlObjectsTest, PartTimerRunsInsideAPassTimer) {
+    // A part timer (time stamps) inside an open GL_TIME_ELAPSED query: both
+    // give one result per span and the GL reports no error (the debug output
+    // would fail the test).
+    gl::GpuTimer pass;
+    gl::GpuTimer part(gl::GpuTimer::Kind::Part);
+    gl::Texture2D t({256, 256}, GL_RGBA8);
+    gl::Framebuffer fb = gl::Framebuffer::create("part timer target");
+    fb.attachColor(0, t);
+    fb.setDrawBuffers(1);
+    fb.bindWithViewport({256, 256});
+    for (int i = 0; i < 3; ++i) { // fewer spans than the ring holds: none is skipped
+        pass.begin();
+        glClear(GL_COLOR_BUFFER_BIT);
+        part.begin();
+        glClear(GL_COLOR_BUFFER_BIT);
+        part.end();
+        pass.end();
+    }
+    pass.finish();
+    part.finish();
+    const auto passMs = pass.takeSamples();
+    const auto partMs = part.takeSamples();
+    ASSERT_EQ(passMs.size(), 3u);
+    ASSERT_EQ(partMs.size(), 3u);
+    for (double ms : partMs) {
+        EXPECT_GE(ms, 0.0);
+        EXPECT_LT(ms, 1000.0) << "a stamp difference this large means the stamps were misread";
+    }
+    EXPECT_TRUE(part.lastMs().has_value());
+    gl::Framebuffer::bindDefault();
+}
+
 } // namespace
 } // namespace pfx::test

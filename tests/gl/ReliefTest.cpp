@@ -154,6 +154,18 @@ TEST_F(ReliefTest, BarAppearsWhereTheSearchPutsItAndBumpShowsNoDisplacement) {
     EXPECT_GT(mismatches(bump, true, 64, 8), bumpOwn * 2);
 }
 
+TEST_F(ReliefTest, TheGBufferHoldsTheSearchedSurface) {
+    // SSAO's composite view shows the G-buffer's diffuse colour: the relief
+    // walls must be there as the search finds them, not as plain boxes.
+    const Image composite =
+        renderWall({{"relief.mode", "relief"}, {"relief.linear_steps", "64"},
+                    {"relief.binary_steps", "8"}, {"ssao.enabled", "true"},
+                    {"ssao.view", "composite"}, {"ssao.strength", "0"}});
+    const int own = mismatches(composite, true, 64, 8);
+    EXPECT_LT(own, 220) << saveForInspection(composite, "relief-gbuffer");
+    EXPECT_GT(mismatches(composite, false, 0, 0), own * 2) << "the G-buffer shows no relief";
+}
+
 TEST_F(ReliefTest, MoreLinearStepsReduceTheStairSteps) {
     // The saw pattern's slopes: too few linear steps show as terraces. Against
     // the search with 256 linear and 12 binary steps (the bar test above checks

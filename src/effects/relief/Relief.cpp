@@ -86,13 +86,14 @@ int Relief::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(
 
 std::vector<gl::ProgramDesc> Relief::programVariants() {
     return {reliefProgram({}), reliefProgram({"SHADOWS"}), reliefProgram({"SSAO_LIGHTING"}),
-            reliefProgram({"SHADOWS", "SSAO_LIGHTING"})};
+            reliefProgram({"SHADOWS", "SSAO_LIGHTING"}), reliefProgram({"GBUFFER"})};
 }
 
 void Relief::init(EffectSetup& setup) {
     m_shaders = &setup.shaders;
     m_programs[SceneShading{}.key()] = &setup.shaders.get(reliefProgram({}));
     m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
+    m_timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part);
     setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
                      TargetChannels::A, false,
                      "relief maps, a layer a wall: depth (alpha) shown; rgb holds the normal"});
@@ -192,9 +193,8 @@ void Relief::drawWall(FrameContext& ctx, const gl::Program& p, int wall) {
     ctx.drawScene(only);
 }
 
-void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
+void Relief::useProgram(FrameContext& ctx, const gl::Program& p) {
     ensureMaps();
-    const gl::Program& p = programFor(ctx.shading);
     p.use();
     p.set(kDepthScale, m_params.depth);
     p.set(kLinearSteps, m_params.linearSteps);
@@ -207,20 +207,42 @@ void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
     p.set(kDepthCorrection, m_params.depthCorrection ? 1 : 0);
     m_color.bind(kUnitReliefColor);
     m_relief.bind(kUnitReliefMap);
-    m_counting = view.kind == SceneView::Kind::Camera;
-    if (m_counting) {
+}
+
+bool Relief::drawInGBuffer(FrameContext& ctx) {
+    // The opaque walls as the search finds them; the semi-transparent ones stay
+    // out of the G-buffer (screen-space effects see what is behind them).
+    if (m_gbufferProgram == nullptr) {
+        m_gbufferProgram = &m_shaders->get(reliefProgram({"GBUFFER"}));
+    }
+    useProgram(ctx, *m_gbufferProgram);
+    for (int wall = 0; wall < 3; ++wall) {
+        if (m_params.opacity[wall] >= 0.999f) {
+            drawWall(ctx, *m_gbufferProgram, wall);
+        }
+    }
+    return true;
+}
+
+void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
+    const gl::Program& p = programFor(ctx.shading);
+    useProgram(ctx, p);
+    // The cost per covered pixel is measured on the opaque walls in the camera
+    // view; semi-transparent ones are drawn later, after the sky.
+    const bool measure = view.kind == SceneView::Kind::Camera;
+    if (measure) {
         m_samples->poll();
         m_samples->begin();
+        m_timer->begin();
     }
     for (int wall = 0; wall < 3; ++wall) {
         if (m_params.opacity[wall] >= 0.999f) {
             drawWall(ctx, p, wall);
         }
     }
-    if (m_counting && m_params.opacity.x >= 0.999f && m_params.opacity.y >= 0.999f &&
-        m_params.opacity.z >= 0.999f) {
+    if (measure) {
+        m_timer->end();
         m_samples->end();
-        m_counting = false;
     }
 }
 
@@ -241,9 +263,7 @@ void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
         std::sort(order.begin(), order.begin() + count,
                   [&](int a, int b) { return distance(a) > distance(b); });
         const gl::Program& p = programFor(ctx.shading);
-        p.use(); // the uniforms set in drawInScene stay with the program
-        m_color.bind(kUnitReliefColor);
-        m_relief.bind(kUnitReliefMap);
+        useProgram(ctx, p);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);
@@ -256,10 +276,6 @@ void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
         }
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
-    }
-    if (m_counting) {
-        m_samples->end();
-        m_counting = false;
     }
 }
 

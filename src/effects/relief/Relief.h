@@ -51,14 +51,23 @@ public:
     bool enabled() const override { return m_params.enabled; }
     std::uint32_t ownedTags() const override { return kTagRelief; }
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
+    bool drawInGBuffer(FrameContext& ctx) override;
     void drawTransparent(FrameContext& ctx, const SceneView& view) override;
     std::vector<std::pair<std::string, double>> stats() const override;
+    std::vector<std::pair<std::string, gl::GpuTimer*>> partTimers() override {
+        if (!m_timer) {
+            return {}; // before init(): no GL context yet
+        }
+        return {{"relief", m_timer.get()}};
+    }
 
     const Params& params() const { return m_params; }
     static std::vector<gl::ProgramDesc> programVariants();
 
 private:
     void ensureMaps();
+    /// Makes `p` current with the uniforms and maps every wall shares.
+    void useProgram(FrameContext& ctx, const gl::Program& p);
     const gl::Program& programFor(const SceneShading* shading);
     void drawWall(FrameContext& ctx, const gl::Program& p, int wall);
     void setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const;
@@ -66,12 +75,14 @@ private:
     Params m_params;
     gl::ShaderLibrary* m_shaders = nullptr;
     std::unordered_map<std::size_t, const gl::Program*> m_programs;
+    const gl::Program* m_gbufferProgram = nullptr;
     gl::Texture2DArray m_color;
     gl::Texture2DArray m_relief;
     int m_builtSide = 0;
     std::string m_builtMaps = "-";
-    std::unique_ptr<gl::QueryRing> m_samples; ///< pixels the walls cover in the camera view
-    bool m_counting = false;
+    /// Pixels the opaque walls cover in the camera view, and their GPU time.
+    std::unique_ptr<gl::QueryRing> m_samples;
+    std::unique_ptr<gl::GpuTimer> m_timer;
 };
 
 } // namespace pfx
