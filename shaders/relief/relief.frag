@@ -13,12 +13,7 @@
 
 #include "common/lens.glsl"
 #include "common/lighting.glsl"
-// (empty unless SHADOWS is defined)
-#include "common/shadow.glsl"
-
-#ifdef SSAO_LIGHTING
-uniform sampler2D uAmbientOcclusion;
-#endif
+#include "common/visibility.glsl"
 uniform sampler2DArray uReliefColor; // one texture set a layer (sRGB colour)
 uniform sampler2DArray uReliefMap;   // rgb: tangent-space normal, a: depth
 uniform float uLayer;
@@ -115,6 +110,7 @@ void main() {
     m.diffuse = albedo;
     m.specular = vec3(0.25);
     m.shininess = 24.0;
+    occludeMaterial(m); // the AO, when SSAO is on
     vec3 color;
     if (uLighting == 0) {
         vec3 L;
@@ -126,24 +122,13 @@ void main() {
         }
         color = uOwnAmbient * m.ambient + phongTerm(n, toEye, L, light, m) * self;
     } else {
-#ifdef SSAO_LIGHTING
-        float ao = clamp(texelFetch(uAmbientOcclusion, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0);
-        m.ambient *= 1.0 - ao;
-        m.diffuse *= 1.0 - 0.5 * ao;
-#endif
-        float sunVisibility = 1.0;
-        float spotVisibility = 1.0;
-#ifdef SHADOWS
-        int cascade = 0;
-        spotVisibility = spotShadow(P, n);
-        sunVisibility = sunShadow(P, n, -Pv.z, cameraView(), cascade);
-#endif
+        LightVisibility lit = lightVisibility(P, n, -Pv.z);
         if (uSelfShadow == 1 && mode == 0 && uSunDirection.w > 0.5) {
             vec3 Lt = vec3(dot(uSunDirection.xyz, T), dot(uSunDirection.xyz, B),
                            dot(uSunDirection.xyz, N));
-            sunVisibility *= reliefSelfShadow(uv, t, Lt, uDepthScale, 16);
+            lit.sun *= reliefSelfShadow(uv, t, Lt, uDepthScale, 16);
         }
-        color = shadeLights(P, n, toEye, m, sunVisibility, spotVisibility);
+        color = shadeLights(P, n, toEye, m, lit.sun, lit.spot);
     }
     fragColor = vec4(color, uOpacity);
 #endif

@@ -7,13 +7,7 @@
 #include "common/frame.glsl"
 #include "common/lighting.glsl"
 #include "common/material.glsl"
-
-// (empty unless SHADOWS is defined)
-#include "common/shadow.glsl"
-
-#ifdef SSAO_LIGHTING
-uniform sampler2D uAmbientOcclusion; // r: strength * AO at this pixel
-#endif
+#include "common/visibility.glsl"
 
 in vec3 vWorldPos;
 in vec3 vViewPos;
@@ -32,24 +26,13 @@ void main() {
     m.diffuse = uMatDiffuse.rgb * texel;
     m.specular = uMatSpecular.rgb;
     m.shininess = uMatSpecular.w;
-#ifdef SSAO_LIGHTING
-    float ao = clamp(texelFetch(uAmbientOcclusion, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0);
-    m.ambient *= 1.0 - ao;
-    m.diffuse *= 1.0 - 0.5 * ao;
-#endif
-    float sunVisibility = 1.0;
-    float spotVisibility = 1.0;
-#ifdef SHADOWS
-    int cascade = 0;
-    spotVisibility = spotShadow(vWorldPos, N);
-    sunVisibility = sunShadow(vWorldPos, N, -vViewPos.z, cameraView(), cascade);
-#endif
-    vec3 color = shadeLights(vWorldPos, N, V, m, sunVisibility, spotVisibility) +
-                 materialEmission();
+    occludeMaterial(m);
+    LightVisibility lit = lightVisibility(vWorldPos, N, -vViewPos.z);
+    vec3 color = shadeLights(vWorldPos, N, V, m, lit.sun, lit.spot) + materialEmission();
 #ifdef SHADOWS
     if (uShadowSunParams.w > 0.5 && uShadowSunParams.x > 0.5) {
         // Cascade debug view: the cascade's colour, as bright as the shaded point.
-        color = mix(color, cascadeColor(cascade) * (0.25 + luminance(color)), 0.7);
+        color = mix(color, cascadeColor(lit.cascade) * (0.25 + luminance(color)), 0.7);
     }
 #endif
     fragColor = vec4(color, uMatDiffuse.w);
