@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "scene/Noise.h"
+#include "scene/TextureMath.h"
 
 #include <cmath>
 #include <string>
@@ -15,46 +16,7 @@ using noise::hash;
 using noise::hashToUnit;
 using noise::perlin;
 using noise::worley;
-
-constexpr int kMinSize = 16;
-constexpr int kMaxSize = 2048;
-
-/// A colour in sRGB-encoded [0, 1] (the textures are authored and mixed in sRGB).
-struct Rgb {
-    float r;
-    float g;
-    float b;
-};
-
-Rgb operator*(Rgb c, float s) {
-    return {c.r * s, c.g * s, c.b * s};
-}
-
-float saturate(float x) {
-    return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
-}
-
-float smoothstep(float e0, float e1, float x) {
-    const float t = saturate((x - e0) / (e1 - e0));
-    return t * t * (3.0f - 2.0f * t);
-}
-
-Rgb mix(Rgb a, Rgb b, float t) {
-    return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
-}
-
-float fract(float x) {
-    return x - std::floor(x);
-}
-
-std::uint8_t toByte(float v) {
-    return static_cast<std::uint8_t>(saturate(v) * 255.0f + 0.5f);
-}
-
-/// Independent sub-seeds for the layers of one texture.
-std::uint32_t layerSeed(std::uint32_t seed, std::uint32_t layer) {
-    return hash(seed + layer * 0x9e3779b9u);
-}
+using namespace texmath;
 
 /// Fills a size x size image with shade(u, v), u and v in [0, 1) (u to the right, v down).
 /// Every noise inside shade is sampled with a period that maps u = 1 and v = 1 onto whole
@@ -202,12 +164,6 @@ Blob blobAt(float x, float y, int period, std::uint32_t seed, float major, float
         best.hit = best.dist < 1.0f;
     }
     return best;
-}
-
-/// Tileable fbm over the unit square with `period` base cells.
-float fbmUv(float u, float v, int octaves, int period, std::uint32_t seed, float gain = 0.5f) {
-    const auto p = static_cast<float>(period);
-    return fbm(u * p, v * p, octaves, period, seed, gain);
 }
 
 // Lawn seen from above: mottled dark green ground with short blades lying every way, each
@@ -567,11 +523,7 @@ std::string_view surfaceName(Surface s) {
 }
 
 Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed) {
-    if (size < kMinSize || size > kMaxSize || (size & (size - 1)) != 0) {
-        throw RuntimeError("internal error: surface texture size " + std::to_string(size) +
-                           " is not a power of two in [" + std::to_string(kMinSize) + ", " +
-                           std::to_string(kMaxSize) + "]");
-    }
+    checkSize(size, "surface texture");
     // Each surface gets its own stream of seeds, so two surfaces never share a pattern.
     const std::uint32_t s = hash(seed ^ hash(static_cast<std::uint32_t>(surface) + 0x3c6ef372u));
     switch (surface) {

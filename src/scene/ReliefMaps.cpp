@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "scene/Noise.h"
+#include "scene/TextureMath.h"
 
 #include <stb_image.h>
 
@@ -19,62 +20,11 @@ using noise::hash;
 using noise::hashToUnit;
 using noise::perlin;
 using noise::worley;
-
-constexpr int kMinSize = 16;
-constexpr int kMaxSize = 2048;
-
-/// A colour in sRGB-encoded [0, 1] (authored and mixed in sRGB, like ProceduralTextures).
-struct Rgb {
-    float r;
-    float g;
-    float b;
-};
-
-Rgb operator*(Rgb c, float s) {
-    return {c.r * s, c.g * s, c.b * s};
-}
-
-float saturate(float x) {
-    return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
-}
-
-float smoothstep(float e0, float e1, float x) {
-    const float t = saturate((x - e0) / (e1 - e0));
-    return t * t * (3.0f - 2.0f * t);
-}
-
-float mix(float a, float b, float t) {
-    return a + (b - a) * t;
-}
-
-Rgb mix(Rgb a, Rgb b, float t) {
-    return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
-}
-
-std::uint8_t toByte(float v) {
-    return static_cast<std::uint8_t>(saturate(v) * 255.0f + 0.5f);
-}
-
-/// Independent sub-seeds for the layers of one texture.
-std::uint32_t layerSeed(std::uint32_t seed, std::uint32_t layer) {
-    return hash(seed + layer * 0x9e3779b9u);
-}
+using namespace texmath;
 
 /// Integer cell index wrapped into [0, period), period a power of two.
 std::uint32_t wrapCell(int i, int period) {
     return static_cast<std::uint32_t>(i) & static_cast<std::uint32_t>(period - 1);
-}
-
-/// Tileable perlin noise over the unit square with `period` cells per texture.
-float perlinUv(float u, float v, int period, std::uint32_t seed) {
-    const auto p = static_cast<float>(period);
-    return perlin(u * p, v * p, 0.0f, period, seed);
-}
-
-/// Tileable fbm over the unit square with `period` base cells.
-float fbmUv(float u, float v, int octaves, int period, std::uint32_t seed, float gain = 0.5f) {
-    const auto p = static_cast<float>(period);
-    return fbm(u * p, v * p, octaves, period, seed, gain);
 }
 
 /// Signed distance to a box of half sizes (hx, hy) centred at the origin, its corners rounded
@@ -465,11 +415,7 @@ std::string_view reliefPatternName(ReliefPattern p) {
 }
 
 ReliefMaps makeReliefMaps(ReliefPattern pattern, int size, std::uint32_t seed) {
-    if (size < kMinSize || size > kMaxSize || (size & (size - 1)) != 0) {
-        throw RuntimeError("internal error: relief map size " + std::to_string(size) +
-                           " is not a power of two in [" + std::to_string(kMinSize) + ", " +
-                           std::to_string(kMaxSize) + "]");
-    }
+    checkSize(size, "relief map");
     const std::uint32_t s = hash(seed ^ hash(static_cast<std::uint32_t>(pattern) + 0x7f4a7c15u));
     switch (pattern) {
     case ReliefPattern::Bricks:
