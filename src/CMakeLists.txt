@@ -5,15 +5,18 @@ file(GLOB_RECURSE PARKFX_ENGINE_SOURCES CONFIGURE_DEPENDS
 
 file(GLOB_RECURSE PARKFX_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*")
 file(GLOB PARKFX_PRESET_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/assets/presets/*.json")
+file(GLOB PARKFX_ASSET_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/assets/paint/*.png")
 set(PARKFX_EMBEDDED "${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedResources.cpp")
 add_custom_command(
     OUTPUT "${PARKFX_EMBEDDED}"
     COMMAND "${CMAKE_COMMAND}" -DOUTPUT=${PARKFX_EMBEDDED}
             -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
             -DPRESET_DIR=${PROJECT_SOURCE_DIR}/assets/presets
+            -DASSET_DIR=${PROJECT_SOURCE_DIR}/assets
             -P "${PROJECT_SOURCE_DIR}/cmake/Embed.cmake"
-    DEPENDS ${PARKFX_SHADER_FILES} ${PARKFX_PRESET_FILES} "${PROJECT_SOURCE_DIR}/cmake/Embed.cmake"
-    COMMENT "Embedding shaders and presets"
+    DEPENDS ${PARKFX_SHADER_FILES} ${PARKFX_PRESET_FILES} ${PARKFX_ASSET_FILES}
+            "${PROJECT_SOURCE_DIR}/cmake/Embed.cmake"
+    COMMENT "Embedding shaders, presets and assets"
     VERBATIM)
 
 add_library(parkfx_engine STATIC ${PARKFX_ENGINE_SOURCES} "${PARKFX_EMBEDDED}")

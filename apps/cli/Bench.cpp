@@ -251,12 +251,17 @@ int runBench(const Options& o) {
             std::printf("  %-24s %10.3f %10.3f  (part of a pass)\n", name.c_str(), median,
                         s["p95"].get<double>());
             parts.push_back({{"name", name}, {"gpu_ms", s}});
-            // A part that reports the pixels it covered also gets its cost per pixel.
-            const std::string pixels = name + ".covered_pixels";
-            if (stats.contains(pixels) && stats[pixels].get<double>() > 0.0) {
-                const double ns = median * 1e6 / stats[pixels].get<double>();
-                stats[name + ".ns_per_pixel"] = ns;
-                std::printf("  %-24s %10.3f\n", (name + ".ns_per_pixel").c_str(), ns);
+            // A part that reports the pixels it covered (or the texels it computed)
+            // also gets its cost per pixel (texel).
+            for (const auto& [count, perUnit] :
+                 {std::pair<std::string, std::string>{".covered_pixels", ".ns_per_pixel"},
+                  {".texels", ".ns_per_texel"}}) {
+                const std::string key = name + count;
+                if (stats.contains(key) && stats[key].get<double>() > 0.0) {
+                    const double ns = median * 1e6 / stats[key].get<double>();
+                    stats[name + perUnit] = ns;
+                    std::printf("  %-24s %10.3f\n", (name + perUnit).c_str(), ns);
+                }
             }
         }
         const nlohmann::json cpuSummary = summary(cpu);

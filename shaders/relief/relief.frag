@@ -11,6 +11,7 @@
 // With GBUFFER defined it writes the G-buffer instead (the hit point's
 // distance, colour, normal and tangent), so SSAO and DoF see the relief.
 
+#include "common/gbuffer.glsl"
 #include "common/lens.glsl"
 #include "common/lighting.glsl"
 #include "common/visibility.glsl"
@@ -40,12 +41,7 @@ in vec3 vNormal;
 in vec4 vTangent;
 in vec2 vUv;
 
-#ifdef GBUFFER
-layout(location = 0) out vec2 outDepth;   // as scene/gbuffer.frag
-layout(location = 1) out vec4 outDiffuse;
-layout(location = 2) out vec4 outNormal;
-layout(location = 3) out vec4 outTangent;
-#else
+#ifndef GBUFFER
 out vec4 fragColor;
 #endif
 
@@ -97,11 +93,7 @@ void main() {
     vec3 albedo = texture(uReliefColor, vec3(uv, uLayer)).rgb;
     vec3 Pv = (uView * vec4(P, 1.0)).xyz;
 #ifdef GBUFFER
-    outDepth = vec2(length(Pv), -Pv.z); // the hit point: SSAO sees into the joints
-    outDiffuse = vec4(albedo, 1.0);
-    outNormal = vec4(normalize(mat3(uView) * n), 0.0);
-    vec3 tv = mat3(uView) * T;
-    outTangent = vec4(normalize(tv - outNormal.xyz * dot(outNormal.xyz, tv)), vTangent.w);
+    writeGBuffer(Pv, albedo, n, vec4(T, vTangent.w)); // the hit point: SSAO sees the joints
 #else
     vec3 toEye = -V;
 

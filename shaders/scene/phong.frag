@@ -5,9 +5,8 @@
 //   SHADOWS: the spot lamp's and the sun's shadow maps (common/shadow.glsl).
 
 #include "common/frame.glsl"
-#include "common/lighting.glsl"
-#include "common/material.glsl"
-#include "common/visibility.glsl"
+#include "common/math.glsl"
+#include "common/surface.glsl"
 
 in vec3 vWorldPos;
 in vec3 vViewPos;
@@ -20,19 +19,13 @@ out vec4 fragColor;
 void main() {
     vec3 N = normalize(vNormal);
     vec3 V = normalize(uCameraPos.xyz - vWorldPos);
-    vec3 texel = materialTexel(vUv);
-    PhongMaterial m;
-    m.ambient = uMatAmbient.rgb * texel;
-    m.diffuse = uMatDiffuse.rgb * texel;
-    m.specular = uMatSpecular.rgb;
-    m.shininess = uMatSpecular.w;
-    occludeMaterial(m);
-    LightVisibility lit = lightVisibility(vWorldPos, N, -vViewPos.z);
-    vec3 color = shadeLights(vWorldPos, N, V, m, lit.sun, lit.spot) + materialEmission();
+    int cascade = 0;
+    vec3 color = shadeParkSurface(vWorldPos, N, V, parkMaterial(vUv), -vViewPos.z, cascade) +
+                 materialEmission();
 #ifdef SHADOWS
     if (uShadowSunParams.w > 0.5 && uShadowSunParams.x > 0.5) {
         // Cascade debug view: the cascade's colour, as bright as the shaded point.
-        color = mix(color, cascadeColor(lit.cascade) * (0.25 + luminance(color)), 0.7);
+        color = mix(color, cascadeColor(cascade) * (0.25 + luminance(color)), 0.7);
     }
 #endif
     fragColor = vec4(color, uMatDiffuse.w);

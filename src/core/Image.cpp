@@ -59,6 +59,26 @@ Image loadImage(const std::filesystem::path& path, int channels, const std::stri
     return img;
 }
 
+Image decodeImage(const std::string& bytes, int channels, const std::string& what) {
+    const auto* begin = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int length = static_cast<int>(bytes.size());
+    int w = 0;
+    int h = 0;
+    int n = 0;
+    if (bytes.empty() || stbi_info_from_memory(begin, length, &w, &h, &n) == 0 || w <= 0 ||
+        h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
+        throw RuntimeError("internal error: the built-in " + what + " is not a readable image");
+    }
+    std::unique_ptr<stbi_uc, void (*)(void*)> data(
+        stbi_load_from_memory(begin, length, &w, &h, &n, channels), stbi_image_free);
+    if (!data) {
+        throw RuntimeError("internal error: the built-in " + what + " could not be decoded");
+    }
+    Image img(w, h, channels);
+    std::memcpy(img.pixels.data(), data.get(), img.pixels.size());
+    return img;
+}
+
 void ensureParentDirectory(const std::filesystem::path& path) {
     const auto parent = path.parent_path();
     if (parent.empty()) {

@@ -46,6 +46,9 @@ inline constexpr int kMaxImageSide = 16384;
 /// truncated or oversized files. `what` names the role ("paint image").
 Image loadImage(const std::filesystem::path& path, int channels, const std::string& what);
 
+/// Decodes an image built into the program (bytes of a PNG); RuntimeError if it is broken.
+Image decodeImage(const std::string& bytes, int channels, const std::string& what);
+
 /// Writes a PNG; throws UsageError when the path cannot be written.
 void savePng(const std::filesystem::path& path, const Image& image);
 /// Writes a PFM (portable float map, 1 or 3 channels, bottom row first as the format says).

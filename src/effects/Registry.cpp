@@ -4,6 +4,8 @@
 #include "effects/dof/DepthOfField.h"
 #include "effects/fisheye/Fisheye.h"
 #include "effects/glass/Glass.h"
+#include "effects/hatching/Hatching.h"
+#include "effects/paint/Paint.h"
 #include "effects/relief/Relief.h"
 #include "effects/shadows/Shadows.h"
 #include "effects/ssao/Ssao.h"
@@ -17,6 +19,8 @@ const std::vector<EffectInfo>& effectRegistry() {
         // The glass's environment before the fisheye's panorama, which shows the glass.
         {"glass", [] { return std::make_unique<Glass>(); }, &Glass::programVariants},
         {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
+        {"hatching", [] { return std::make_unique<Hatching>(); }, &Hatching::programVariants},
+        {"paint", [] { return std::make_unique<Paint>(); }, &Paint::programVariants},
         {"relief", [] { return std::make_unique<Relief>(); }, &Relief::programVariants},
         {"ssao", [] { return std::make_unique<Ssao>(); }, &Ssao::programVariants},
         {"dof", [] { return std::make_unique<DepthOfField>(); }, &DepthOfField::programVariants},

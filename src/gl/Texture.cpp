@@ -17,6 +17,7 @@ constexpr std::array kFormats = {
     FormatInfo{GL_RG8, GL_RG, GL_UNSIGNED_BYTE, 2, 2, false, false, "RG8"},
     FormatInfo{GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE, 3, 3, false, false, "RGB8"},
     FormatInfo{GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, false, false, "RGBA8"},
+    FormatInfo{GL_SRGB8, GL_RGB, GL_UNSIGNED_BYTE, 3, 3, false, false, "SRGB8"},
     FormatInfo{GL_SRGB8_ALPHA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, 4, false, false, "SRGB8_ALPHA8"},
     FormatInfo{GL_R16F, GL_RED, GL_FLOAT, 1, 4, false, true, "R16F"},
     FormatInfo{GL_RG16F, GL_RG, GL_FLOAT, 2, 8, false, true, "RG16F"},

@@ -139,6 +139,12 @@ public:
     virtual void shadeScene(SceneShading& /*shading*/, const SceneView& /*view*/) const {}
     /// Binds what those defines read (textures, uniform blocks) before the lit scene is drawn.
     virtual void bindShading(const SceneView& /*view*/) const {}
+    /// A program that replaces the park's lit-scene program in every view (the
+    /// pencil hatching), built with `shading`'s defines; nullptr keeps Phong.
+    /// Its textures are bound in bindShading().
+    virtual const gl::Program* sceneProgram(const SceneShading& /*shading*/) { return nullptr; }
+    /// A program that replaces the sky dome's (same vertex stage); nullptr keeps the sky.
+    virtual const gl::Program* skyProgram() { return nullptr; }
     /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
     virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
     /// Timers of parts of a pass (GpuTimer::Kind::Part), by name, e.g. "main/relief":

@@ -23,7 +23,7 @@ namespace pfx {
 namespace {
 
 gl::ProgramDesc gbufferProgramDesc() {
-    return {"gbuffer", "scene/scene.vert", "scene/gbuffer.frag", {},
+    return {"gbuffer", "scene/scene.vert", "scene/gbuffer.frag", {"GBUFFER"},
             {{"uSurfaces", kUnitSurfaces}}, {}};
 }
 gl::ProgramDesc skyProgramDesc() {
@@ -100,7 +100,7 @@ void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.d
 void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
 
 void FrameContext::drawSky() {
-    renderer.skyProgram().use();
+    renderer.activeSkyProgram().use();
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE); // seen from inside
@@ -114,6 +114,12 @@ void FrameContext::drawSky() {
 void FrameContext::drawFullscreen() {
     renderer.emptyVao().bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++drawCalls;
+}
+
+void FrameContext::drawQuad() {
+    renderer.emptyVao().bind();
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     ++drawCalls;
 }
 
@@ -445,7 +451,13 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     for (const Effect* e : m_enabled) {
         e->shadeScene(shading, view);
     }
-    sceneProgramFor(shading).use();
+    const gl::Program* program = nullptr;
+    for (Effect* e : m_enabled) {
+        if (program == nullptr) {
+            program = e->sceneProgram(shading);
+        }
+    }
+    (program != nullptr ? *program : sceneProgramFor(shading)).use();
     for (const Effect* e : m_enabled) {
         e->bindShading(view);
     }
@@ -528,6 +540,15 @@ const gl::Program& Renderer::sceneProgramFor(const SceneShading& shading) {
     const gl::Program* p = &m_shaders.get(sceneProgramDesc(defines));
     m_sceneVariants.emplace(key, p);
     return *p;
+}
+
+const gl::Program& Renderer::activeSkyProgram() const {
+    for (Effect* e : m_enabled) {
+        if (const gl::Program* p = e->skyProgram()) {
+            return *p;
+        }
+    }
+    return *m_skyProgram;
 }
 
 void Renderer::mainPass(FrameContext& ctx) {

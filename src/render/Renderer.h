@@ -100,7 +100,11 @@ struct FrameContext {
     void drawLitScene(const SceneView& view);
     /// The sky dome with the sky program (into whatever framebuffer is bound).
     void drawSky();
+    /// One triangle over the viewport (common/fullscreen.vert).
     void drawFullscreen();
+    /// A 4-vertex triangle strip for a shader that makes the quad's corners from
+    /// gl_VertexID (paint/quad.vert), no vertex buffer.
+    void drawQuad();
 };
 
 struct PassStats {
@@ -174,6 +178,8 @@ public:
     const FrameBlock& frame() const { return m_frameData; }
     const GpuMesh& skyDome() const { return m_skyDome; }
     const gl::Program& skyProgram() const { return *m_skyProgram; }
+    /// The sky's program this frame: an enabled effect's replacement, else skyProgram().
+    const gl::Program& activeSkyProgram() const;
     const gl::VertexArray& emptyVao() const { return m_emptyVao; }
     /// Projection of the current camera settings at `size`.
     glm::mat4 projection(glm::ivec2 size) const;

@@ -31,6 +31,9 @@ enum TextureUnit : int {
     // Objects drawn into the lit scene.
     kUnitReliefColor = 8,        ///< relief walls: colour maps
     kUnitReliefMap = 9,          ///< relief walls: normal + depth maps
+    kUnitHatchA = 10,            ///< hatching: tones 0, 1, 2 (the park's program, replaced)
+    kUnitHatchB = 11,            ///< hatching: tones 3, 4, 5
+    kUnitPaint = 12,             ///< the paint wall's current simulation texture
 };
 
 } // namespace pfx

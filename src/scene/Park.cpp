@@ -310,7 +310,7 @@ Scene buildPark(const ParkOptions& options) {
         s.add(s.addMesh("paint-wall", box(L.paintWallSize, 0.25f, BoxUv::PerFace)), m.plaster,
               L.paintWall, kTagPaintWall);
         b.clear.rects.emplace_back(c.x - 6.5f, c.z - 5.0f, c.x + 6.5f, c.z + 5.5f);
-        b.bench(c + glm::vec3(-2.0f, 0.3f, -1.8f), 0.0f);
+        b.bench(c + glm::vec3(-3.3f, 0.3f, 0.2f), 90.0f); // by a side, clear of the paint wall
     }
 
     // --- Three stone-wall pieces (relief mapping) north of the east avenue, facing it.

@@ -4,8 +4,10 @@
 #include "scene/Noise.h"
 #include "scene/TextureMath.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace pfx {
 
@@ -550,6 +552,36 @@ Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed) {
     }
     throw RuntimeError("internal error: makeSurfaceTexture of an invalid surface " +
                        std::to_string(static_cast<int>(surface)));
+}
+
+Image makeNoiseTexture(int size, int cells, int octaves, std::uint32_t seed) {
+    checkSize(size, "noise texture");
+    if (cells < 1 || (cells & (cells - 1)) != 0 || octaves < 1 || octaves > 9 ||
+        cells * (1 << (octaves - 1)) > 256) {
+        throw RuntimeError("internal error: noise texture of " + std::to_string(cells) +
+                           " cells and " + std::to_string(octaves) +
+                           " octaves (cells a power of two, cells * 2^(octaves-1) <= 256)");
+    }
+    std::vector<float> values(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
+    float lo = 1e9f;
+    float hi = -1e9f;
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(size);
+            const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(size);
+            const float n = fbmUv(u, v, octaves, cells, seed);
+            values[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+                   static_cast<std::size_t>(x)] = n;
+            lo = std::min(lo, n);
+            hi = std::max(hi, n);
+        }
+    }
+    Image img(size, size, 1);
+    const float range = hi > lo ? hi - lo : 1.0f;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        img.pixels[i] = toByte((values[i] - lo) / range);
+    }
+    return img;
 }
 
 } // namespace pfx

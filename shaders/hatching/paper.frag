@@ -1,0 +1,10 @@
+// The sky while hatching: blank paper (with sky.vert, which projects the dome).
+
+uniform vec3 uPaper;
+
+in vec3 vDirection;
+out vec4 fragColor;
+
+void main() {
+    fragColor = vec4(uPaper, 1.0);
+}

@@ -1,0 +1,234 @@
+// Pencil hatching (brief, task 4; Praun, Hoppe, Webb, Finkelstein, "Real-Time
+// Hatching", 2001). Six tonal art maps, every darker tone holding all the
+// strokes of the lighter ones and every mip level drawn with strokes of the
+// same pixel width, are packed into two RGB textures, a tone a channel. The
+// vertex shader computes i = 5 <N,L>^4 with one directional light along the
+// camera's axis; the integer part of i picks a pair of neighbouring tones,
+// the fractional part the blend, in two vec3 of weights (all but two are 0).
+// The fragment shader sums dot(weights, rgb) of both textures and mixes the
+// dark material colour with white by it. The whole park is drawn this way.
+// Improved: weights per fragment, the park's lights and shadows as the light,
+// ink tinted by the material, and outlines from the G-buffer.
+
+#include "effects/hatching/Hatching.h"
+
+#include "core/Error.h"
+#include "gl/ShaderLibrary.h"
+#include "render/Renderer.h"
+#include "render/Settings.h"
+#include "render/TextureUnits.h"
+#include "scene/TonalArtMaps.h"
+
+#include <glm/trigonometric.hpp>
+
+#include <array>
+#include <cmath>
+
+namespace pfx {
+namespace {
+
+// Uniform slots (prefixed: Hatching's own enums share names like kPerFragment).
+enum Slot {
+    kUScale, kUInk, kUPaper, kUExponent, kUSceneExponent, kUPerFragment, kUSceneLight, kUTint
+};
+enum PaperSlot { kPaperColor };
+enum OutlineSlot { kOutlineInk, kOutlineWidth, kOutlineDepth, kOutlineNormal };
+
+constexpr std::array<int, 3> kMapSides = {128, 256, 512};
+constexpr std::uint32_t kMapSeed = 11u;
+
+gl::ProgramDesc hatchingProgram(std::vector<std::string> defines) {
+    std::vector<std::pair<std::string, int>> samplers = Renderer::sceneSamplers();
+    samplers.emplace_back("uHatchA", kUnitHatchA);
+    samplers.emplace_back("uHatchB", kUnitHatchB);
+    return {"hatching",
+            "hatching/hatching.vert",
+            "hatching/hatching.frag",
+            std::move(defines),
+            samplers,
+            {"uScale", "uInk", "uPaper", "uExponent", "uSceneExponent", "uPerFragment",
+             "uSceneLight", "uTint"}};
+}
+
+gl::ProgramDesc paperProgram() {
+    return {"hatching-paper", "scene/sky.vert", "hatching/paper.frag", {}, {}, {"uPaper"}};
+}
+
+gl::ProgramDesc outlineProgram() {
+    return {"hatching-outline",
+            "common/fullscreen.vert",
+            "hatching/outline.frag",
+            {},
+            {{"uSource", kUnitSource}, {"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
+            {"uInk", "uWidth", "uDepthThreshold", "uNormalThreshold"}};
+}
+
+} // namespace
+
+void Hatching::Params::describe(ParamBuilder& b) {
+    b.flag("enabled", enabled, "pencil hatching of the whole park");
+    b.choice("map_size", mapSize, {"128", "256", "512"}, "size of the procedural tonal art maps");
+    b.text("tones", tones,
+           "a directory with tone1.png (lightest) .. tone6.png (darkest), all one size (empty: "
+           "the procedural tonal art maps)");
+    b.number("scale", scale, 0.05f, 16.0f,
+             "tonal art map repeats per unit of the meshes' texture coordinates");
+    b.color("ink", ink, "the brief's fixed material colour: the unlit colour (keep it dark)");
+    b.color("paper", paper, "the colour the strokes are drawn on (the brief: white)");
+    b.number("exponent", exponent, 0.25f, 16.0f, "k in i = 5 <N,L>^k (the brief: 4)");
+    b.choice("weights", weights, {"vertex", "fragment"},
+             "where the tone weights are computed: per vertex (the brief) or, improved, per "
+             "fragment");
+    b.choice("light", light, {"camera", "scene"},
+             "camera: one directional light along the camera's axis (the brief); scene: "
+             "improved, the park's lights with their shadows and the AO (per fragment)");
+    b.number("scene_exponent", sceneExponent, 0.25f, 8.0f,
+             "light = scene: i = 5 * light^k with this k");
+    b.flag("tint", tint, "improved: the ink takes each material's colour instead of one colour");
+    b.flag("outline", outline, "improved: ink outlines at silhouettes and creases (from the G-buffer)");
+    b.integer("outline_width", outlineWidth, 1, 4, "outline width", "px");
+    b.number("outline_depth", outlineDepth, 0.005f, 1.0f,
+             "an outline where the distance jumps by more than this fraction");
+    b.number("outline_angle", outlineAngle, 5.0f, 90.0f,
+             "an outline where the normal turns by more than this", "deg");
+}
+
+int Hatching::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
+
+std::vector<gl::ProgramDesc> Hatching::programVariants() {
+    return {hatchingProgram({}),
+            hatchingProgram({"SHADOWS"}),
+            hatchingProgram({"SSAO_LIGHTING"}),
+            hatchingProgram({"SHADOWS", "SSAO_LIGHTING"}),
+            paperProgram(),
+            outlineProgram()};
+}
+
+void Hatching::init(EffectSetup& setup) {
+    m_shaders = &setup.shaders;
+    m_settings = &setup.settings;
+    m_hasAnisotropy = setup.glInfo.hasAnisotropy;
+    m_software = setup.glInfo.softwareRenderer();
+    m_programs[SceneShading{}.key()] = &setup.shaders.get(hatchingProgram({}));
+    m_paper = &setup.shaders.get(paperProgram());
+    m_outline = &setup.shaders.get(outlineProgram());
+    setup.addPass({"hatching.outline", Stage::Post,
+                   [this] { return m_params.enabled && m_params.outline; },
+                   [this](FrameContext& ctx) { outlinePass(ctx); }});
+    setup.addTarget({"hatching.tones_light", [this] { return &m_tonesA; }, {0.0f, 1.0f},
+                     TargetChannels::Rgb, true, "tones 1, 2, 3 (lightest) in r, g, b"});
+    setup.addTarget({"hatching.tones_dark", [this] { return &m_tonesB; }, {0.0f, 1.0f},
+                     TargetChannels::Rgb, true, "tones 4, 5, 6 (darkest) in r, g, b"});
+}
+
+void Hatching::resize(glm::ivec2 /*size*/) {
+    m_output = gl::Texture2D(); // re-made at the new size when the outline is next drawn
+}
+
+void Hatching::ensureMaps() {
+    if (m_params.mapSide() == m_builtSide && m_params.tones == m_builtTones) {
+        return;
+    }
+    TonalArtMap map;
+    if (m_params.tones.empty()) {
+        map = makeTonalArtMap(m_params.mapSide(), kMapSeed);
+    } else {
+        try {
+            map = loadTonalArtMap(m_params.tones);
+        } catch (const UsageError& e) {
+            m_params.tones = m_builtTones == "-" ? std::string() : m_builtTones; // the last good
+            throw UsageError(std::string("hatching.tones: ") + e.what());
+        }
+    }
+    const glm::ivec2 size{map.size, map.size};
+    const bool drawnMips = map.levels.size() > 1;
+    // sRGB: the maps hold tones as seen, the scene colour is linear.
+    m_tonesA = gl::Texture2D(size, GL_SRGB8, gl::kFullMipChain);
+    m_tonesB = gl::Texture2D(size, GL_SRGB8, gl::kFullMipChain);
+    const int levels = drawnMips ? static_cast<int>(map.levels.size()) : 1;
+    for (int level = 0; level < levels && level < m_tonesA.levels(); ++level) {
+        m_tonesA.upload(packTones(map, level, 0).pixels.data(), level, GL_RGB, GL_UNSIGNED_BYTE);
+        m_tonesB.upload(packTones(map, level, 3).pixels.data(), level, GL_RGB, GL_UNSIGNED_BYTE);
+    }
+    for (gl::Texture2D* t : {&m_tonesA, &m_tonesB}) {
+        if (!drawnMips) {
+            t->generateMipmaps(); // tones from files: one level given
+        }
+        t->setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+        t->setWrap(GL_REPEAT);
+    }
+    m_builtSide = m_params.mapSide();
+    m_builtTones = m_params.tones;
+    m_anisotropy = 0.0f;
+}
+
+void Hatching::ensureAnisotropy() {
+    // Ground seen at a grazing angle: without anisotropic filtering the mip level
+    // follows the compressed direction and the strokes blur along the other.
+    const float a = m_settings->scene.maxAnisotropy(m_software);
+    if (m_hasAnisotropy && a != m_anisotropy) {
+        m_tonesA.setMaxAnisotropy(a);
+        m_tonesB.setMaxAnisotropy(a);
+        m_anisotropy = a;
+    }
+}
+
+const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
+    ensureMaps();
+    ensureAnisotropy();
+    const std::size_t key = shading.key();
+    auto it = m_programs.find(key);
+    if (it == m_programs.end()) {
+        std::vector<std::string> defines;
+        for (std::size_t i = 0; i < shading.count(); ++i) {
+            defines.emplace_back(shading.at(i));
+        }
+        it = m_programs.emplace(key, &m_shaders->get(hatchingProgram(defines))).first;
+    }
+    const gl::Program& p = *it->second;
+    p.use();
+    p.set(kUScale, m_params.scale);
+    p.set(kUInk, m_params.ink);
+    p.set(kUPaper, m_params.paper);
+    p.set(kUExponent, m_params.exponent);
+    p.set(kUSceneExponent, m_params.sceneExponent);
+    p.set(kUPerFragment, m_params.weights == kPerFragment ? 1 : 0);
+    p.set(kUSceneLight, m_params.light == kSceneLights ? 1 : 0);
+    p.set(kUTint, m_params.tint ? 1 : 0);
+    return &p;
+}
+
+const gl::Program* Hatching::skyProgram() {
+    m_paper->use();
+    m_paper->set(kPaperColor, m_params.paper);
+    return m_paper;
+}
+
+void Hatching::bindShading(const SceneView& /*view*/) const {
+    m_tonesA.bind(kUnitHatchA);
+    m_tonesB.bind(kUnitHatchB);
+}
+
+void Hatching::outlinePass(FrameContext& ctx) {
+    if (m_output.size() != ctx.targets.size || m_output.id() == 0) {
+        m_output = gl::Texture2D(ctx.targets.size, GL_RGBA16F);
+        m_outputFbo = gl::Framebuffer::create("hatching outline");
+        m_outputFbo.attachColor(0, m_output);
+        m_outputFbo.setDrawBuffers(1);
+        m_outputFbo.check();
+    }
+    m_outputFbo.bindWithViewport(ctx.targets.size);
+    glDisable(GL_DEPTH_TEST);
+    m_outline->use();
+    m_outline->set(kOutlineInk, m_params.ink);
+    m_outline->set(kOutlineWidth, static_cast<float>(m_params.outlineWidth));
+    m_outline->set(kOutlineDepth, m_params.outlineDepth);
+    m_outline->set(kOutlineNormal, std::cos(glm::radians(m_params.outlineAngle)));
+    ctx.targets.presentSource->bind(kUnitSource);
+    ctx.targets.gbuffer.depth.bind(kUnitGDepth);
+    ctx.targets.gbuffer.normal.bind(kUnitGNormal);
+    ctx.drawFullscreen();
+    ctx.targets.presentSource = &m_output;
+}
+
+} // namespace pfx

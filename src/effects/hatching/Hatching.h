@@ -1,0 +1,78 @@
+#pragma once
+/// Task 4, pencil hatching (Praun, Hoppe, Webb, Finkelstein 2001): the whole
+/// park drawn with six tonal art maps packed into two RGB textures, the tone
+/// picked per vertex from i = 5 <N,L>^4 with the light along the camera's
+/// axis; improved modes pick it per fragment, from the park's lights and
+/// shadows, tint the ink by the material, and draw outlines.
+
+#include "gl/Framebuffer.h"
+#include "gl/Texture.h"
+#include "render/Effect.h"
+
+#include <string>
+#include <unordered_map>
+
+namespace pfx {
+
+class Hatching : public Effect {
+public:
+    enum Weights { kPerVertex, kPerFragment };
+    enum Light { kCameraAxis, kSceneLights };
+
+    struct Params {
+        bool enabled = false;
+        int mapSize = 1;          ///< index into {128, 256, 512}
+        std::string tones;        ///< a directory with tone1.png .. tone6.png (empty: procedural)
+        float scale = 1.0f;       ///< texture repeats per unit of texture coordinate
+        glm::vec3 ink{0.02f, 0.02f, 0.03f};
+        glm::vec3 paper{1.0f, 1.0f, 1.0f};
+        float exponent = 4.0f;    ///< the brief: <N,L>^4
+        int weights = kPerVertex;
+        int light = kCameraAxis;
+        float sceneExponent = 1.0f;
+        bool tint = false;
+        bool outline = false;
+        int outlineWidth = 1;
+        float outlineDepth = 0.08f;
+        float outlineAngle = 50.0f; ///< degrees
+
+        void describe(ParamBuilder& b);
+        int mapSide() const;
+    };
+
+    std::string_view name() const override { return "hatching"; }
+    void describe(ParamBuilder& b) override { m_params.describe(b); }
+    void init(EffectSetup& setup) override;
+    void resize(glm::ivec2 size) override;
+    bool enabled() const override { return m_params.enabled; }
+    bool needsGBuffer() const override { return m_params.outline; }
+    const gl::Program* sceneProgram(const SceneShading& shading) override;
+    const gl::Program* skyProgram() override;
+    void bindShading(const SceneView& view) const override;
+
+    const Params& params() const { return m_params; }
+    static std::vector<gl::ProgramDesc> programVariants();
+
+private:
+    void ensureMaps();
+    void ensureAnisotropy();
+    void outlinePass(FrameContext& ctx);
+
+    Params m_params;
+    gl::ShaderLibrary* m_shaders = nullptr;
+    const Settings* m_settings = nullptr;
+    bool m_hasAnisotropy = false;
+    bool m_software = false;
+    float m_anisotropy = 0.0f;
+    std::unordered_map<std::size_t, const gl::Program*> m_programs;
+    const gl::Program* m_paper = nullptr;
+    const gl::Program* m_outline = nullptr;
+    gl::Texture2D m_tonesA; ///< tones 0, 1, 2 (lightest)
+    gl::Texture2D m_tonesB; ///< tones 3, 4, 5
+    int m_builtSide = 0;
+    std::string m_builtTones = "-";
+    gl::Texture2D m_output;
+    gl::Framebuffer m_outputFbo;
+};
+
+} // namespace pfx
