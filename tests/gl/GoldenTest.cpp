@@ -28,7 +28,8 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
 
 INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
                          ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao",
-                                           "shadows-vsm", "shadows-pcf", "shadows-csm", "relief"));
+                                           "shadows-vsm", "shadows-pcf", "shadows-csm", "relief",
+                                           "hatching", "paint"));
 
 /// Variations that have no preset of their own.
 struct Variation {
@@ -54,7 +55,15 @@ TEST_P(GoldenVariationTest, MatchesItsGoldenImage) {
 INSTANTIATE_TEST_SUITE_P(
     Variations, GoldenVariationTest,
     ::testing::Values(Variation{"relief-split", "relief", {{"relief.split", "true"}},
-                                CameraPose{{15.2f, 1.0f, -1.6f}, 42.0f, -4.0f}}),
+                                CameraPose{{15.2f, 1.0f, -1.6f}, 42.0f, -4.0f}},
+                      Variation{"hatching-improved",
+                                "hatching",
+                                {{"hatching.light", "scene"},
+                                 {"hatching.weights", "fragment"},
+                                 {"hatching.outline", "true"},
+                                 {"hatching.tint", "true"},
+                                 {"light.sun", "true"}},
+                                CameraPose{{6.0f, 2.6f, 32.0f}, -40.0f, -14.0f}}),
     [](const ::testing::TestParamInfo<Variation>& param) {
         std::string name = param.param.name;
         std::replace(name.begin(), name.end(), '-', '_');

@@ -11,6 +11,7 @@
 /// (w[3], w[4], w[5]).
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>

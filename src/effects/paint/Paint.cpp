@@ -179,13 +179,16 @@ void Paint::reset() {
 
 void Paint::prepare() {
     ensureResources();
-    if (m_resetRequested || (m_params.resetEvery > 0 && m_steps >= m_params.resetEvery)) {
+    if (m_resetRequested) {
         reset();
     }
 }
 
 void Paint::simulate(FrameContext& ctx) {
     prepare();
+    if (m_params.resetEvery > 0 && m_steps >= m_params.resetEvery) {
+        reset();
+    }
     if (m_params.paused) {
         return;
     }

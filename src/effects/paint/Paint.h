@@ -60,7 +60,7 @@ public:
 
 private:
     void ensureResources();
-    /// The textures made and any reset due done (before a step or a draw).
+    /// The textures made and a requested reset done (before a step or a draw).
     void prepare();
     void reset();
     void simulate(FrameContext& ctx);
