@@ -21,7 +21,6 @@ uniform vec3 uPaper;       // white in the brief
 uniform float uExponent;   // 4 in the brief
 uniform float uSceneExponent;
 uniform int uPerFragment;
-uniform int uSceneLight;
 uniform int uTint;
 
 in vec3 vWorldPos;
@@ -33,7 +32,10 @@ in vec3 vWeightsB;
 
 out vec4 fragColor;
 
+#ifdef SCENE_LIGHT
 // The park's lights on a white surface here, shadows and AO included: 0..1.
+// A program of its own (hatching.light = scene): some rasterisers run both
+// sides of a branch, so the camera-light program leaves this code out.
 float sceneLightAt(vec3 P, vec3 N) {
     PhongMaterial m;
     m.ambient = vec3(1.0);
@@ -45,16 +47,19 @@ float sceneLightAt(vec3 P, vec3 N) {
     return saturate(luminance(shadeLights(P, N, normalize(uCameraPos.xyz - P), m, lit.sun,
                                           lit.spot)));
 }
+#endif
 
 void main() {
     vec3 N = normalize(vNormal);
     vec3 wA = vWeightsA;
     vec3 wB = vWeightsB;
-    if (uSceneLight == 1) {
-        hatchWeights(5.0 * pow(sceneLightAt(vWorldPos, N), uSceneExponent), wA, wB);
-    } else if (uPerFragment == 1) {
+#ifdef SCENE_LIGHT
+    hatchWeights(5.0 * pow(sceneLightAt(vWorldPos, N), uSceneExponent), wA, wB);
+#else
+    if (uPerFragment == 1) {
         hatchWeights(hatchIntensity(dot(N, cameraAxisLight()), uExponent), wA, wB);
     }
+#endif
     vec2 st = vUv * uScale;
     float strokes = dot(wA, texture(uHatchA, st).rgb) + dot(wB, texture(uHatchB, st).rgb);
     vec3 ink = uTint == 1 ? uMatDiffuse.rgb * materialTexel(vUv) * 0.45 : uInk;

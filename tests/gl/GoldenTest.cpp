@@ -8,6 +8,7 @@
 #include "render/Presets.h"
 
 #include <algorithm>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +39,9 @@ struct Variation {
     std::vector<std::pair<std::string, std::string>> sets;
     CameraPose camera;
 };
+
+/// Names the variation in CTest's listing (instead of its bytes).
+[[maybe_unused]] void PrintTo(const Variation& v, std::ostream* os) { *os << v.name; }
 
 class GoldenVariationTest : public GlTest, public ::testing::WithParamInterface<Variation> {};
 

@@ -200,7 +200,10 @@ TEST_F(PaintTest, BadImagesAreRefusedAndTheLastGoodKept) {
     frame(*r);
     const auto notImage = std::filesystem::temp_directory_path() / "parkfx-paint-not-an-image.png";
     std::ofstream(notImage) << "not a png";
-    for (const std::string& bad : {std::string("/no/such/paint.png"), notImage.string()}) {
+    const auto empty = std::filesystem::temp_directory_path() / "parkfx-paint-empty.png";
+    std::ofstream{empty};
+    for (const std::string& bad :
+         {std::string("/no/such/paint.png"), notImage.string(), empty.string()}) {
         r->params().set("paint.image", bad);
         try {
             frame(*r);

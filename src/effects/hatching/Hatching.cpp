@@ -29,7 +29,7 @@ namespace {
 
 // Uniform slots (prefixed: Hatching's own enums share names like kPerFragment).
 enum Slot {
-    kUScale, kUInk, kUPaper, kUExponent, kUSceneExponent, kUPerFragment, kUSceneLight, kUTint
+    kUScale, kUInk, kUPaper, kUExponent, kUSceneExponent, kUPerFragment, kUTint
 };
 enum PaperSlot { kPaperColor };
 enum OutlineSlot { kOutlineInk, kOutlineWidth, kOutlineDepth, kOutlineNormal };
@@ -47,7 +47,7 @@ gl::ProgramDesc hatchingProgram(std::vector<std::string> defines) {
             std::move(defines),
             samplers,
             {"uScale", "uInk", "uPaper", "uExponent", "uSceneExponent", "uPerFragment",
-             "uSceneLight", "uTint"}};
+             "uTint"}};
 }
 
 gl::ProgramDesc paperProgram() {
@@ -97,9 +97,10 @@ int Hatching::Params::mapSide() const { return kMapSides[static_cast<std::size_t
 
 std::vector<gl::ProgramDesc> Hatching::programVariants() {
     return {hatchingProgram({}),
-            hatchingProgram({"SHADOWS"}),
-            hatchingProgram({"SSAO_LIGHTING"}),
-            hatchingProgram({"SHADOWS", "SSAO_LIGHTING"}),
+            hatchingProgram({"SCENE_LIGHT"}),
+            hatchingProgram({"SHADOWS", "SCENE_LIGHT"}),
+            hatchingProgram({"SSAO_LIGHTING", "SCENE_LIGHT"}),
+            hatchingProgram({"SHADOWS", "SSAO_LIGHTING", "SCENE_LIGHT"}),
             paperProgram(),
             outlineProgram()};
 }
@@ -109,7 +110,7 @@ void Hatching::init(EffectSetup& setup) {
     m_settings = &setup.settings;
     m_hasAnisotropy = setup.glInfo.hasAnisotropy;
     m_software = setup.glInfo.softwareRenderer();
-    m_programs[SceneShading{}.key()] = &setup.shaders.get(hatchingProgram({}));
+    m_cameraLight = &setup.shaders.get(hatchingProgram({}));
     m_paper = &setup.shaders.get(paperProgram());
     m_outline = &setup.shaders.get(outlineProgram());
     setup.addPass({"hatching.outline", Stage::Post,
@@ -176,16 +177,22 @@ void Hatching::ensureAnisotropy() {
 const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
     ensureMaps();
     ensureAnisotropy();
-    const std::size_t key = shading.key();
-    auto it = m_programs.find(key);
-    if (it == m_programs.end()) {
-        std::vector<std::string> defines;
-        for (std::size_t i = 0; i < shading.count(); ++i) {
-            defines.emplace_back(shading.at(i));
+    // The brief's camera light needs none of the scene's shading: one program.
+    const gl::Program* program = m_cameraLight;
+    if (m_params.light == kSceneLights) {
+        const std::size_t key = shading.key();
+        auto it = m_sceneLight.find(key);
+        if (it == m_sceneLight.end()) {
+            std::vector<std::string> defines;
+            for (std::size_t i = 0; i < shading.count(); ++i) {
+                defines.emplace_back(shading.at(i));
+            }
+            defines.emplace_back("SCENE_LIGHT");
+            it = m_sceneLight.emplace(key, &m_shaders->get(hatchingProgram(defines))).first;
         }
-        it = m_programs.emplace(key, &m_shaders->get(hatchingProgram(defines))).first;
+        program = it->second;
     }
-    const gl::Program& p = *it->second;
+    const gl::Program& p = *program;
     p.use();
     p.set(kUScale, m_params.scale);
     p.set(kUInk, m_params.ink);
@@ -193,7 +200,6 @@ const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
     p.set(kUExponent, m_params.exponent);
     p.set(kUSceneExponent, m_params.sceneExponent);
     p.set(kUPerFragment, m_params.weights == kPerFragment ? 1 : 0);
-    p.set(kUSceneLight, m_params.light == kSceneLights ? 1 : 0);
     p.set(kUTint, m_params.tint ? 1 : 0);
     return &p;
 }

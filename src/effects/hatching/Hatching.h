@@ -64,7 +64,8 @@ private:
     bool m_hasAnisotropy = false;
     bool m_software = false;
     float m_anisotropy = 0.0f;
-    std::unordered_map<std::size_t, const gl::Program*> m_programs;
+    const gl::Program* m_cameraLight = nullptr; ///< light = camera (the brief)
+    std::unordered_map<std::size_t, const gl::Program*> m_sceneLight; ///< light = scene, per shading
     const gl::Program* m_paper = nullptr;
     const gl::Program* m_outline = nullptr;
     gl::Texture2D m_tonesA; ///< tones 0, 1, 2 (lightest)
