@@ -1,12 +1,17 @@
-// parkfx bench: warm-up, then N frames per preset; per pass the median and
-// 95th percentile of the GPU timer results, the CPU time per frame, the draw
-// calls; start-up times; a table on stdout and JSON on request.
-// parkfx bench --compare OLD NEW prints NEW/OLD ratios.
+// parkfx bench: at each --size, warm-up, then N frames per preset; per pass the
+// median and 95th percentile of the GPU timer results, the CPU time per frame,
+// the draw calls; start-up times; a table on stdout and JSON on request.
+// At each size the limit reference (render/LimitReference.h) first measures the
+// GPU's fetch and fill rates, and every full-screen pass is set against the
+// least time its work needs at those rates (measured / limit).
+// parkfx bench --compare OLD NEW prints NEW/OLD ratios of entries of the same
+// name and size (an older file's entries have its one top-level size).
 
 #include "cli/Commands.h"
 
 #include "core/Error.h"
 #include "gl/Context.h"
+#include "render/LimitReference.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
 
@@ -14,10 +19,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <optional>
 
 namespace pfx::cli {
 namespace {
@@ -62,6 +70,26 @@ double medianOf(const nlohmann::json& j) {
     return j.contains("median") && j["median"].is_number() ? j["median"].get<double>() : -1.0;
 }
 
+nlohmann::json sizeJson(Size2 s) {
+    return {s.width, s.height};
+}
+
+std::string sizeText(const nlohmann::json& size) {
+    if (!size.is_array() || size.size() != 2 || !size[0].is_number() || !size[1].is_number()) {
+        return "?";
+    }
+    return std::to_string(size[0].get<int>()) + "x" + std::to_string(size[1].get<int>());
+}
+
+/// The size `entry` of `file` was measured at: its own, else its file's (older
+/// files measured every entry at their one size); null when neither says.
+nlohmann::json entrySize(const nlohmann::json& file, const nlohmann::json& entry) {
+    if (entry.contains("size")) {
+        return entry["size"];
+    }
+    return file.contains("size") ? file["size"] : nlohmann::json();
+}
+
 int compare(const Options& o) {
     const nlohmann::json a = loadJson(o.compare[0]);
     const nlohmann::json b = loadJson(o.compare[1]);
@@ -71,18 +99,24 @@ int compare(const Options& o) {
     std::printf("old: %s (%s)\nnew: %s (%s)\n\n", o.compare[0].c_str(),
                 a.value("renderer", "?").c_str(), o.compare[1].c_str(),
                 b.value("renderer", "?").c_str());
-    std::printf("%-14s %-22s %10s %10s %8s\n", "preset", "pass", "old ms", "new ms", "new/old");
+    std::printf("%-14s %-10s %-22s %10s %10s %8s\n", "preset", "size", "pass", "old ms", "new ms",
+                "new/old");
     for (const auto& pb : b["presets"]) {
-        const auto pa = std::find_if(a["presets"].begin(), a["presets"].end(),
-                                     [&](const auto& x) { return x["name"] == pb["name"]; });
+        const nlohmann::json sizeB = entrySize(b, pb);
+        const auto pa = std::find_if(a["presets"].begin(), a["presets"].end(), [&](const auto& x) {
+            const nlohmann::json sizeA = entrySize(a, x);
+            return x["name"] == pb["name"] &&
+                   (sizeA.is_null() || sizeB.is_null() || sizeA == sizeB);
+        });
         if (pa == a["presets"].end()) {
             continue;
         }
+        const std::string size = sizeText(sizeB.is_null() ? entrySize(a, *pa) : sizeB);
         const auto row = [&](const std::string& pass, double old, double now) {
             if (old > 0 && now >= 0) {
-                std::printf("%-14s %-22s %10.3f %10.3f %8.2f\n",
-                            pb["name"].get<std::string>().c_str(), pass.c_str(), old, now,
-                            now / old);
+                std::printf("%-14s %-10s %-22s %10.3f %10.3f %8.2f\n",
+                            pb["name"].get<std::string>().c_str(), size.c_str(), pass.c_str(), old,
+                            now, now / old);
             }
         };
         for (const auto& passB : pb["passes"]) {
@@ -99,25 +133,101 @@ int compare(const Options& o) {
     return kExitOk;
 }
 
+/// A number for the JSON; null when it is not finite (not measured).
+nlohmann::json numberOrNull(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nullptr;
+}
+
+/// `v` with `decimals` for the tables; "-" when it is not finite.
+std::string fixed(double v, int decimals) {
+    if (!std::isfinite(v)) {
+        return "-";
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+    return buf;
+}
+
+/// Prints the rates in one line and returns them as the JSON's "limits" entry.
+nlohmann::json reportRates(const limits::Rates& rates, Size2 size, int repetitions, double ms) {
+    nlohmann::json fetch = nlohmann::json::object();
+    nlohmann::json fill = nlohmann::json::object();
+    std::string fetchText;
+    std::string fillText;
+    for (const TexelFormat f : limits::kTexelFormats) {
+        const std::string name(limits::name(f));
+        fetch[name] = numberOrNull(rates.fetch(f));
+        fill[name] = numberOrNull(rates.fill(f));
+        const char* sep = fetchText.empty() ? "" : ", ";
+        fetchText += sep + name + " " + fixed(rates.fetch(f), 3);
+        fillText += sep + name + " " + fixed(rates.fill(f), 3);
+    }
+    std::printf(
+        "\nlimit reference %dx%d: fetch %s taps/ns; fill %s px/ns (median of %d, %.0f ms)\n",
+        size.width, size.height, fetchText.c_str(), fillText.c_str(), repetitions, ms);
+    return {{"size", sizeJson(size)},
+            {"fetch_taps_per_ns", fetch},
+            {"fill_px_per_ns", fill},
+            {"fetch_taps_per_pixel", LimitReference::kTaps},
+            {"repetitions", repetitions},
+            {"measure_ms", ms}};
+}
+
+/// The full-screen passes of the last frame set against `rates`: a table, and the
+/// JSON's "fullscreen" list. `measured`: each pass's median GPU ms.
+nlohmann::json reportLimits(const Renderer& r, const std::map<std::string, double>& measured,
+                            const limits::Rates& rates) {
+    nlohmann::json out = nlohmann::json::array();
+    std::printf("  %-24s %10s %10s %11s %8s\n", "full-screen pass", "taps/px", "limit ms",
+                "measured ms", "ratio");
+    for (auto& [name, draws] : r.fullscreenWork()) {
+        if (draws.empty()) {
+            continue;
+        }
+        const auto m = measured.find(name);
+        const limits::PassLimit p = limits::passLimit(
+            name, draws, rates, m == measured.end() ? limits::kUnknown : m->second);
+        std::printf("  %-24s %10.1f %10s %11s %8s\n", p.name.c_str(), p.tapsPerPixel,
+                    fixed(p.limitMs, 3).c_str(), fixed(p.measuredMs, 3).c_str(),
+                    fixed(p.ratio, 2).c_str());
+        nlohmann::json drawsJson = nlohmann::json::array();
+        for (const FullscreenWork& w : p.draws) {
+            const double tapsPerPixel = limits::tapsPerPixel(w);
+            const double limit = limits::limitMs(w, rates);
+            if (p.draws.size() > 1) {
+                std::printf("    %-22s %10.1f %10s\n", w.what.c_str(), tapsPerPixel,
+                            fixed(limit, 3).c_str());
+            }
+            nlohmann::json taps = nlohmann::json::object();
+            for (const auto& [format, n] : w.taps) {
+                taps[std::string(limits::name(format))] = n;
+            }
+            drawsJson.push_back({{"what", w.what},
+                                 {"pixels", w.pixels},
+                                 {"target", std::string(limits::name(w.target))},
+                                 {"taps", taps},
+                                 {"taps_per_pixel", tapsPerPixel},
+                                 {"limit_ms", numberOrNull(limit)}});
+        }
+        out.push_back({{"name", p.name},
+                       {"taps_per_pixel", p.tapsPerPixel},
+                       {"limit_ms", numberOrNull(p.limitMs)},
+                       {"measured_ms", numberOrNull(p.measuredMs)},
+                       {"ratio", numberOrNull(p.ratio)},
+                       {"draws", drawsJson}});
+    }
+    if (out.empty()) {
+        std::printf("  (no full-screen pass reports its work)\n");
+    }
+    return out;
+}
+
 /// One measured configuration: a preset, extra --set values, a label.
 struct BenchRun {
     const Preset* preset = nullptr;
     std::vector<std::string> sets;
     std::string label;
 };
-
-std::vector<std::string> splitOn(const std::string& s, char sep) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t pos = s.find(sep, start);
-        out.push_back(s.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
-        if (pos == std::string::npos) {
-            return out;
-        }
-        start = pos + 1;
-    }
-}
 
 std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const Options& o) {
     std::vector<BenchRun> runs;
@@ -147,6 +257,116 @@ std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const Option
     return runs;
 }
 
+/// Start-up times, and the first frame's once it has been drawn.
+struct Startup {
+    Clock::time_point start;
+    nlohmann::json ms;
+    double excludedMs = 0.0; ///< time since `start` not spent on start-up (the limit reference)
+    bool firstFrameDone = false;
+};
+
+/// Runs `run` at `size`: warm-up, then the measured frames; prints its block and
+/// returns its JSON entry. `rates`: the limit reference at this size, if measured.
+nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Options& o,
+                          Startup& startup, const limits::Rates* rates) {
+    const int frames = o.frames.value_or(120);
+    const Preset& p = *run.preset;
+    r.applyPreset(p);
+    for (const std::string& s : run.sets) {
+        r.params().assign(s);
+    }
+    FrameInput in;
+    in.size = {size.width, size.height};
+    in.dt = 1.0f / 60.0f;
+    in.camera = presetCamera(p);
+    const auto tf = Clock::now();
+    for (int i = 0; i < std::max(o.warmup, 1); ++i) {
+        in.time = static_cast<double>(i) * in.dt;
+        r.render(in);
+        if (!startup.firstFrameDone) {
+            r.finishTimers();
+            startup.ms["first_frame"] = msSince(tf);
+            startup.ms["total_to_first_frame"] = msSince(startup.start) - startup.excludedMs;
+            startup.firstFrameDone = true;
+        }
+    }
+    r.finishTimers();
+    r.takeTimerSamples();
+    std::vector<double> cpu;
+    for (int i = 0; i < frames; ++i) {
+        in.time = static_cast<double>(o.warmup + i) * in.dt;
+        r.render(in);
+        cpu.push_back(r.frameStats().cpuMs);
+    }
+    r.finishTimers();
+    nlohmann::json passes = nlohmann::json::array();
+    std::map<std::string, double> passMedians;
+    double gpuFrame = 0.0;
+    std::printf("\n%s, %dx%d\n  %-24s %10s %10s\n", run.label.c_str(), size.width, size.height,
+                "pass", "median ms", "p95 ms");
+    for (auto& [name, samples] : r.takeTimerSamples()) {
+        if (samples.empty()) {
+            continue;
+        }
+        nlohmann::json s = summary(samples);
+        const double median = s["median"].get<double>();
+        gpuFrame += median;
+        passMedians[name] = median;
+        std::printf("  %-24s %10.3f %10.3f\n", name.c_str(), median, s["p95"].get<double>());
+        passes.push_back({{"name", name}, {"gpu_ms", s}});
+    }
+    nlohmann::json stats = nlohmann::json::object();
+    for (const Effect* e : r.enabledEffects()) {
+        for (const auto& [name, value] : e->stats()) {
+            stats[name] = value;
+            std::printf("  %-24s %10.0f\n", name.c_str(), value);
+        }
+    }
+    nlohmann::json parts = nlohmann::json::array();
+    for (auto& [name, samples] : r.takePartSamples()) {
+        if (samples.empty()) {
+            continue;
+        }
+        const nlohmann::json s = summary(samples);
+        const double median = s["median"].get<double>();
+        std::printf("  %-24s %10.3f %10.3f  (part of a pass)\n", name.c_str(), median,
+                    s["p95"].get<double>());
+        parts.push_back({{"name", name}, {"gpu_ms", s}});
+        // A part that reports the pixels it covered (or the texels it computed)
+        // also gets its cost per pixel (texel).
+        for (const auto& [count, perUnit] :
+             {std::pair<std::string, std::string>{".covered_pixels", ".ns_per_pixel"},
+              {".texels", ".ns_per_texel"}}) {
+            const std::string key = name + count;
+            if (stats.contains(key) && stats[key].get<double>() > 0.0) {
+                const double ns = median * 1e6 / stats[key].get<double>();
+                stats[name + perUnit] = ns;
+                std::printf("  %-24s %10.3f\n", (name + perUnit).c_str(), ns);
+            }
+        }
+    }
+    const nlohmann::json cpuSummary = summary(cpu);
+    const FrameStats& fs = r.frameStats();
+    std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n",
+                "(gpu frame, sum)", gpuFrame, "(cpu frame)", cpuSummary["median"].get<double>(),
+                "(draw calls)", fs.drawCalls, "(instances drawn)", fs.instancesDrawn,
+                "(instances culled)", fs.instancesCulled);
+    nlohmann::json entry = {{"name", run.label},
+                            {"size", sizeJson(size)},
+                            {"passes", passes},
+                            {"parts", parts},
+                            {"gpu_frame_ms", {{"median", gpuFrame}}},
+                            {"cpu_ms", cpuSummary},
+                            {"draw_calls", fs.drawCalls},
+                            {"instances_drawn", fs.instancesDrawn},
+                            {"instances_culled", fs.instancesCulled},
+                            {"stats", stats}};
+    if (rates != nullptr) {
+        entry["fullscreen"] = reportLimits(r, passMedians, *rates);
+    }
+    return entry;
+}
+
 } // namespace
 
 int runBench(const Options& o) {
@@ -163,13 +383,16 @@ int runBench(const Options& o) {
     for (const BenchRun& run : runs) {
         validateSettings(*run.preset, run.sets);
     }
-    const Size2 size = o.size.value_or(Size2{1920, 1080});
+    const std::vector<Size2> sizes =
+        o.benchSizes.empty() ? std::vector<Size2>{{1920, 1080}} : o.benchSizes;
     const int frames = o.frames.value_or(120);
 
     const auto t0 = Clock::now();
     auto ctx = gl::HeadlessContext::create({false});
     const double contextMs = msSince(t0);
-    gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
+    for (const Size2 size : sizes) {
+        gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
+    }
     const auto t1 = Clock::now();
     Renderer r(*ctx, shaderFiles(o.shaderDir));
     const double shadersMs = msSince(t1);
@@ -177,110 +400,51 @@ int runBench(const Options& o) {
     r.prepare(); // the park and its textures
     const double parkMs = msSince(t2);
 
+    nlohmann::json sizesJson = nlohmann::json::array();
+    std::string sizesText;
+    for (const Size2 size : sizes) {
+        sizesJson.push_back(sizeJson(size));
+        sizesText += (sizesText.empty() ? "" : ", ") + sizeText(sizeJson(size));
+    }
     nlohmann::json out = {{"renderer", ctx->info().summary()},
                           {"context", ctx->kind()},
                           {"date", today()},
-                          {"size", {size.width, size.height}},
+                          {"size", sizesJson[0]}, // the first; older readers know only this
+                          {"sizes", sizesJson},
                           {"frames", frames},
                           {"warmup", o.warmup},
-                          {"startup_ms",
-                           {{"context", contextMs}, {"shaders", shadersMs}, {"park", parkMs}}},
                           {"presets", nlohmann::json::array()}};
-    std::printf("parkfx bench: %s, %dx%d, %d warm-up + %d frames per preset\n",
-                ctx->info().summary().c_str(), size.width, size.height, o.warmup, frames);
+    std::printf("parkfx bench: %s, %s, %d warm-up + %d frames per preset\n",
+                ctx->info().summary().c_str(), sizesText.c_str(), o.warmup, frames);
 
-    FrameInput in;
-    in.size = {size.width, size.height};
-    in.dt = 1.0f / 60.0f;
-    bool first = true;
-    for (const BenchRun& run : runs) {
-        const Preset& p = *run.preset;
-        r.applyPreset(p);
-        for (const std::string& s : run.sets) {
-            r.params().assign(s);
-        }
-        in.camera = presetCamera(p);
-        const auto tf = Clock::now();
-        for (int i = 0; i < std::max(o.warmup, 1); ++i) {
-            in.time = static_cast<double>(i) * in.dt;
-            r.render(in);
-            if (first && i == 0) {
-                r.finishTimers();
-                out["startup_ms"]["first_frame"] = msSince(tf);
-                out["startup_ms"]["total_to_first_frame"] = msSince(t0);
-                first = false;
-            }
-        }
-        r.finishTimers();
-        r.takeTimerSamples();
-        std::vector<double> cpu;
-        for (int i = 0; i < frames; ++i) {
-            in.time = static_cast<double>(o.warmup + i) * in.dt;
-            r.render(in);
-            cpu.push_back(r.frameStats().cpuMs);
-        }
-        r.finishTimers();
-        nlohmann::json passes = nlohmann::json::array();
-        double gpuFrame = 0.0;
-        std::printf("\n%s\n  %-24s %10s %10s\n", run.label.c_str(), "pass", "median ms",
-                    "p95 ms");
-        for (auto& [name, samples] : r.takeTimerSamples()) {
-            if (samples.empty()) {
-                continue;
-            }
-            nlohmann::json s = summary(samples);
-            gpuFrame += s["median"].get<double>();
-            std::printf("  %-24s %10.3f %10.3f\n", name.c_str(), s["median"].get<double>(),
-                        s["p95"].get<double>());
-            passes.push_back({{"name", name}, {"gpu_ms", s}});
-        }
-        nlohmann::json stats = nlohmann::json::object();
-        for (const Effect* e : r.enabledEffects()) {
-            for (const auto& [name, value] : e->stats()) {
-                stats[name] = value;
-                std::printf("  %-24s %10.0f\n", name.c_str(), value);
-            }
-        }
-        nlohmann::json parts = nlohmann::json::array();
-        for (auto& [name, samples] : r.takePartSamples()) {
-            if (samples.empty()) {
-                continue;
-            }
-            const nlohmann::json s = summary(samples);
-            const double median = s["median"].get<double>();
-            std::printf("  %-24s %10.3f %10.3f  (part of a pass)\n", name.c_str(), median,
-                        s["p95"].get<double>());
-            parts.push_back({{"name", name}, {"gpu_ms", s}});
-            // A part that reports the pixels it covered (or the texels it computed)
-            // also gets its cost per pixel (texel).
-            for (const auto& [count, perUnit] :
-                 {std::pair<std::string, std::string>{".covered_pixels", ".ns_per_pixel"},
-                  {".texels", ".ns_per_texel"}}) {
-                const std::string key = name + count;
-                if (stats.contains(key) && stats[key].get<double>() > 0.0) {
-                    const double ns = median * 1e6 / stats[key].get<double>();
-                    stats[name + perUnit] = ns;
-                    std::printf("  %-24s %10.3f\n", (name + perUnit).c_str(), ns);
-                }
-            }
-        }
-        const nlohmann::json cpuSummary = summary(cpu);
-        std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n", "(gpu frame, sum)", gpuFrame,
-                    "(cpu frame)", cpuSummary["median"].get<double>(), "(draw calls)",
-                    r.frameStats().drawCalls);
-        out["presets"].push_back({{"name", run.label},
-                                  {"passes", passes},
-                                  {"parts", parts},
-                                  {"gpu_frame_ms", {{"median", gpuFrame}}},
-                                  {"cpu_ms", cpuSummary},
-                                  {"draw_calls", r.frameStats().drawCalls},
-                                  {"stats", stats}});
+    Startup startup{t0, {{"context", contextMs}, {"shaders", shadersMs}, {"park", parkMs}}};
+    std::optional<LimitReference> reference;
+    if (o.benchLimits) {
+        out["limits"] = nlohmann::json::array();
     }
-    const auto& startup = out["startup_ms"];
+    for (const Size2 size : sizes) {
+        std::optional<limits::Rates> rates;
+        if (o.benchLimits) {
+            const auto tl = Clock::now();
+            if (!reference) {
+                reference.emplace(r.shaders(), ctx->info());
+            }
+            rates = reference->measure({size.width, size.height});
+            const double ms = msSince(tl);
+            startup.excludedMs += ms;
+            out["limits"].push_back(reportRates(*rates, size, reference->repetitions(), ms));
+        }
+        for (const BenchRun& run : runs) {
+            out["presets"].push_back(
+                measureRun(r, run, size, o, startup, rates ? &*rates : nullptr));
+        }
+    }
+    out["startup_ms"] = startup.ms;
+    const nlohmann::json& startupMs = startup.ms;
     std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "
                 "%.1f ms, first frame %.1f ms\n",
-                startup["context"].get<double>(), startup["shaders"].get<double>(),
-                startup["park"].get<double>(), startup.value("first_frame", 0.0));
+                startupMs["context"].get<double>(), startupMs["shaders"].get<double>(),
+                startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0));
     if (!o.benchJson.empty()) {
         ensureParentDirectory(o.benchJson);
         std::ofstream f(o.benchJson);

@@ -7,8 +7,9 @@
 namespace pfx::cli {
 namespace {
 
-void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::string>& sets) {
-    app.add_option("--size", size, "image size WxH, e.g. 800x600");
+void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::string>& sets,
+               const std::string& sizeHelp = "image size WxH, e.g. 800x600") {
+    app.add_option("--size", size, sizeHelp);
     app.add_option("--set", sets, "set a parameter: --set key=value (repeatable)")
         ->take_all();
     app.add_option("--shaders", o.shaderDir,
@@ -16,6 +17,34 @@ void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::st
 }
 
 } // namespace
+
+std::vector<std::string> splitOn(const std::string& s, char sep) {
+    std::vector<std::string> out;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t pos = s.find(sep, start);
+        out.push_back(s.substr(start, pos == std::string::npos ? std::string::npos : pos - start));
+        if (pos == std::string::npos) {
+            return out;
+        }
+        start = pos + 1;
+    }
+}
+
+std::vector<Size2> parseSizeList(const std::string& text, const std::string& what) {
+    std::vector<Size2> sizes;
+    for (const std::string& item : splitOn(text, ',')) {
+        const Size2 s = parseSize(item, what);
+        for (const Size2& earlier : sizes) {
+            if (earlier.width == s.width && earlier.height == s.height) {
+                throw UsageError(what + " '" + text + "' lists " + std::to_string(s.width) + "x" +
+                                 std::to_string(s.height) + " twice; give each size once");
+            }
+        }
+        sizes.push_back(s);
+    }
+    return sizes;
+}
 
 std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     Options o;
@@ -67,7 +96,8 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
 
     std::string benchPreset;
     bench->add_option("--preset", benchPreset, "one preset (default: every preset)");
-    addCommon(*bench, o, size, sets);
+    addCommon(*bench, o, size, sets,
+              "frame size WxH, or several: WxH,WxH,... (every run at each; default 1920x1080)");
     bench->add_option("--frames", frames, "measured frames per preset")
         ->check(CLI::Range(1, 100000));
     bench->add_option("--warmup", o.warmup, "frames before measuring")->check(CLI::Range(0, 10000));
@@ -77,6 +107,9 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
                       "ssao.block_x+ssao.block_y=1,2,4,8");
     bench->add_option("--compare", o.compare, "compare two bench JSON files: OLD NEW")
         ->expected(2);
+    bench->add_flag("!--no-limits", o.benchLimits,
+                    "skip the limit reference (fetch and fill rates, each full-screen pass's "
+                    "least time)");
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -118,7 +151,10 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         } else {
             o.command = Command::View;
         }
-        if (!size.empty()) {
+        if (!size.empty() && o.command == Command::Bench) {
+            o.benchSizes = parseSizeList(size, "--size");
+            o.size = o.benchSizes.front();
+        } else if (!size.empty()) {
             o.size = parseSize(size, "--size");
         }
         if (!camera.empty()) {

@@ -7,7 +7,8 @@
 ///                 [--camera x,y,z,yaw,pitch] [--dump-targets DIR] -o FILE.png
 ///   parkfx gallery [--size WxH] -o DIR
 ///   parkfx list [--params] [--json]
-///   parkfx bench [--preset NAME] [--size WxH] [--frames N] [--warmup N] [--json FILE]
+///   parkfx bench [--preset NAME] [--size WxH[,WxH...]] [--frames N] [--warmup N]
+///                [--json FILE] [--sweep KEY=V1,V2,...] [--no-limits]
 ///   parkfx bench --compare OLD.json NEW.json
 
 #include "core/Camera.h"
@@ -25,7 +26,7 @@ enum class Command { View, Render, Gallery, List, Bench };
 struct Options {
     Command command = Command::View;
     std::string preset = "park";
-    std::optional<Size2> size;
+    std::optional<Size2> size; ///< bench: the first of benchSizes
     std::vector<std::string> sets; ///< key=value, in order
     std::optional<int> frames;
     std::optional<CameraPose> camera;
@@ -39,6 +40,8 @@ struct Options {
     bool listJson = false;
     // bench
     bool benchAllPresets = true;
+    std::vector<Size2> benchSizes; ///< --size W1xH1,W2xH2,...: every run at each, in order
+    bool benchLimits = true;       ///< measure the limit reference at each size (--no-limits: not)
     int warmup = 10;
     std::string benchJson;
     std::vector<std::string> compare;
@@ -54,6 +57,13 @@ struct Exit {
     std::string text;
     bool error = false; ///< print to stderr
 };
+
+/// `s` cut at every `sep` (empty pieces kept: "a,,b" is three).
+std::vector<std::string> splitOn(const std::string& s, char sep);
+
+/// "W1xH1,W2xH2,...": each size as parseSize() takes it (the message names a bad
+/// one), each at most once; throws UsageError.
+std::vector<Size2> parseSizeList(const std::string& text, const std::string& what);
 
 /// Parses argv (without the program name); never throws.
 std::variant<Options, Exit> parse(const std::vector<std::string>& args);

@@ -61,6 +61,9 @@ void RenderSettings::describe(ParamBuilder& b) {
     b.number("exposure", exposure, 0.05f, 8.0f, "scale of the linear colour before sRGB encoding");
     b.flag("wireframe", wireframe,
            "draw the scene's triangles as lines (shows the tessellation the vertex fisheye needs)");
+    b.flag("culling", culling,
+           "leave out the objects outside each view (camera, cube faces, shadow maps): a "
+           "speed-up only, the image is the same");
 }
 
 } // namespace pfx

@@ -55,6 +55,7 @@ struct LightSettings {
 struct RenderSettings {
     float exposure = 1.0f;
     bool wireframe = false;
+    bool culling = true;
 
     void describe(ParamBuilder& b);
 };

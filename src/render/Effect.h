@@ -67,12 +67,29 @@ private:
     std::size_t m_count = 0;
 };
 
+/// Texel formats a full-screen pass reads or writes, as the benchmark's limit
+/// reference measures them (fetch rate per read format, fill rate per target format).
+enum class TexelFormat { Rgba8, Rgba16F, Rg16F, Rg32F, R32F, R8, Depth };
+
+/// One full-screen draw of a pass, as the benchmark's limit reference counts it:
+/// the fragments it shades, the format it writes, and the texture taps each fragment
+/// makes per format it reads (the shader's fetches for the current parameters).
+struct FullscreenWork {
+    std::string what;  ///< "x blur", "ao"
+    double pixels = 0; ///< fragments shaded
+    TexelFormat target = TexelFormat::Rgba8;
+    std::vector<std::pair<TexelFormat, double>> taps; ///< per fragment
+};
+
 /// One pass of the frame: run when enabled(), timed by its own GPU timer.
 struct PassDesc {
     std::string name;
     Stage stage = Stage::Main;
     std::function<bool()> enabled;
     std::function<void(FrameContext&)> run;
+    /// Full-screen passes: what their last run did, for the limit reference
+    /// (empty function: not a full-screen pass). `size` is the frame's size.
+    std::function<std::vector<FullscreenWork>(glm::ivec2 size)> work = {};
 };
 
 /// How a named render target is shown (buffers panel, --dump-targets).

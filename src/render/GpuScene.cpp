@@ -8,7 +8,9 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <tuple>
 
@@ -54,19 +56,53 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
     m_indices = gl::Buffer::fromSpan<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices);
 
     // Instances sorted by material, then mesh: one batch per run of equal keys.
+    // Within a batch, by cell of the ground (rows of 8 m cells), so the instances
+    // one view sees lie in few runs (drawn by one call each when culling).
     std::vector<int> order(scene.instances.size());
     std::iota(order.begin(), order.end(), 0);
     const auto key = [&](int i) {
         const Instance& in = scene.instances[static_cast<std::size_t>(i)];
         return std::make_tuple(in.tags, in.index, in.material, in.mesh, !in.castsShadow);
     };
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key(a) < key(b); });
+    const auto cell = [&](int i) {
+        const glm::vec3 p = scene.instances[static_cast<std::size_t>(i)].model[3];
+        constexpr float kCell = 8.0f;
+        return std::make_pair(std::floor(p.z / kCell), std::floor(p.x / kCell));
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return key(a) != key(b) ? key(a) < key(b) : cell(a) < cell(b);
+    });
+    // Each mesh's bounding sphere in its own space (centre of its box).
+    std::vector<Sphere> meshBounds;
+    meshBounds.reserve(scene.meshes.size());
+    for (const MeshData& mesh : scene.meshes) {
+        glm::vec3 lo(std::numeric_limits<float>::max());
+        glm::vec3 hi(-std::numeric_limits<float>::max());
+        for (const Vertex& v : mesh.vertices) {
+            lo = glm::min(lo, v.position);
+            hi = glm::max(hi, v.position);
+        }
+        Sphere s;
+        if (!mesh.vertices.empty()) {
+            s.centre = 0.5f * (lo + hi);
+            for (const Vertex& v : mesh.vertices) {
+                s.radius = std::max(s.radius, glm::length(v.position - s.centre));
+            }
+        }
+        meshBounds.push_back(s);
+    }
     std::vector<InstanceData> data;
     data.reserve(order.size());
+    m_bounds.reserve(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) {
         const Instance& in = scene.instances[static_cast<std::size_t>(order[k])];
         const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(in.model)));
         data.push_back({in.model, {glm::vec4(n[0], 0), glm::vec4(n[1], 0), glm::vec4(n[2], 0)}});
+        const Sphere& local = meshBounds[static_cast<std::size_t>(in.mesh)];
+        const float scale = std::max({glm::length(glm::vec3(in.model[0])),
+                                      glm::length(glm::vec3(in.model[1])),
+                                      glm::length(glm::vec3(in.model[2]))});
+        m_bounds.push_back({glm::vec3(in.model * glm::vec4(local.centre, 1.0f)), local.radius * scale});
         if (k == 0 || key(order[k]) != key(order[k - 1])) {
             m_batches.push_back({in.mesh, in.material, static_cast<int>(k), 0, in.tags, in.index,
                                  in.castsShadow});
@@ -128,8 +164,8 @@ void GpuScene::bindMaterial(int index) const {
                           sizeof(MaterialBlock));
 }
 
-int GpuScene::draw(const DrawFilter& filter) const {
-    int calls = 0;
+DrawCount GpuScene::draw(const DrawFilter& filter) const {
+    DrawCount count;
     int boundMaterial = -1;
     m_vao.bind();
     m_instances.bindAs(GL_ARRAY_BUFFER);
@@ -141,15 +177,39 @@ int GpuScene::draw(const DrawFilter& filter) const {
             bindMaterial(b.material);
             boundMaterial = b.material;
         }
-        pointInstances(b.firstInstance);
         const MeshRange& r = m_meshes[static_cast<std::size_t>(b.mesh)];
-        glDrawElementsInstancedBaseVertex(
-            GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
-            reinterpret_cast<const void*>(static_cast<std::size_t>(r.firstIndex) * 4u),
-            b.instanceCount, r.baseVertex);
-        ++calls;
+        const auto drawRun = [&](int first, int instances) {
+            pointInstances(first);
+            glDrawElementsInstancedBaseVertex(
+                GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
+                reinterpret_cast<const void*>(static_cast<std::size_t>(r.firstIndex) * 4u),
+                instances, r.baseVertex);
+            ++count.calls;
+            count.instances += instances;
+        };
+        if (filter.frustum == nullptr) {
+            drawRun(b.firstInstance, b.instanceCount);
+            continue;
+        }
+        int runStart = -1;
+        const int end = b.firstInstance + b.instanceCount;
+        for (int i = b.firstInstance; i < end; ++i) {
+            const bool visible = filter.frustum->intersects(m_bounds[static_cast<std::size_t>(i)]);
+            if (visible && runStart < 0) {
+                runStart = i;
+            } else if (!visible) {
+                ++count.culled;
+                if (runStart >= 0) {
+                    drawRun(runStart, i - runStart);
+                    runStart = -1;
+                }
+            }
+        }
+        if (runStart >= 0) {
+            drawRun(runStart, end - runStart);
+        }
     }
-    return calls;
+    return count;
 }
 
 } // namespace pfx

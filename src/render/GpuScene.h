@@ -8,9 +8,11 @@
 #include "gl/Debug.h"
 #include "gl/Texture.h"
 #include "gl/VertexArray.h"
+#include "scene/Frustum.h"
 #include "scene/Scene.h"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pfx {
@@ -23,10 +25,32 @@ struct DrawFilter {
     bool shadowCastersOnly = false;
     bool materials = true; ///< bind each batch's material range (off for depth-only passes)
     int index = -1;        ///< only instances with this Instance::index (-1: any)
+    /// Instances whose bounding spheres lie wholly outside it are not drawn (null: all).
+    const Frustum* frustum = nullptr;
+
+    /// Culls with `f` (kept alive by the caller) when it holds one.
+    DrawFilter& within(const std::optional<Frustum>& f) {
+        frustum = f ? &*f : nullptr;
+        return *this;
+    }
 
     bool accepts(std::uint32_t tags, bool castsShadow, int instanceIndex) const {
         return (tags & exclude) == 0 && (only == 0 || (tags & only) != 0) &&
                (!shadowCastersOnly || castsShadow) && (index < 0 || index == instanceIndex);
+    }
+};
+
+/// What one GpuScene::draw did.
+struct DrawCount {
+    int calls = 0;
+    int instances = 0; ///< instances drawn
+    int culled = 0;    ///< instances the filter accepted but the frustum left out
+
+    DrawCount& operator+=(const DrawCount& o) {
+        calls += o.calls;
+        instances += o.instances;
+        culled += o.culled;
+        return *this;
     }
 };
 
@@ -47,8 +71,9 @@ public:
 
     GpuScene(const Scene& scene, const gl::GlInfo& info);
 
-    /// Draws the accepted batches with the program in use; returns the draw calls made.
-    int draw(const DrawFilter& filter) const;
+    /// Draws the accepted batches with the program in use. With a frustum, each
+    /// batch's instances (spatially sorted) are drawn as runs of visible ones.
+    DrawCount draw(const DrawFilter& filter) const;
     /// Binds material `index`'s range to the Material block.
     void bindMaterial(int index) const;
 
@@ -68,6 +93,7 @@ private:
     const Scene& m_scene;
     std::vector<MeshRange> m_meshes;
     std::vector<Batch> m_batches;
+    std::vector<Sphere> m_bounds; ///< world bounding sphere per instance, in batch order
     gl::Buffer m_vertices;
     gl::Buffer m_indices;
     gl::Buffer m_instances;

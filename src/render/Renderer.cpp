@@ -95,7 +95,32 @@ gl::ProgramDesc Renderer::sceneProgramDesc(const std::vector<std::string>& defin
     return {"phong", "scene/scene.vert", "scene/phong.frag", defines, sceneSamplers(), {}};
 }
 
-void FrameContext::drawScene(const DrawFilter& filter) { drawCalls += gpuScene.draw(filter); }
+void FrameContext::drawScene(const DrawFilter& filter) { draws += gpuScene.draw(filter); }
+
+std::optional<Frustum> FrameContext::cullVolume(const SceneView& view) const {
+    if (!renderer.settings().render.culling) {
+        return std::nullopt;
+    }
+    if (view.projection.w != 0.0f) {
+        // A lens, not a frustum: the cone of the largest angle the viewport shows, as
+        // the lens's clip distance cuts it (common/projection.glsl).
+        const float a = std::max(view.projection.z, 1e-6f);
+        const glm::vec2 size = glm::max(glm::vec2(view.size), glm::vec2(1.0f));
+        const float corner = glm::length(size) / std::min(size.x, size.y);
+        const float thetaMax =
+            std::min(2.0f * std::asin(std::min(1.0f, corner / a)), glm::radians(175.0f));
+        const glm::vec3 axis = -glm::vec3(view.view[0][2], view.view[1][2], view.view[2][2]);
+        return Frustum::cone(view.eye, glm::normalize(axis), thetaMax, view.projection.y);
+    }
+    return Frustum::fromViewProj(view.proj * view.view);
+}
+
+std::optional<Frustum> FrameContext::cullVolume(const glm::mat4& viewProj) const {
+    if (!renderer.settings().render.culling) {
+        return std::nullopt;
+    }
+    return Frustum::fromViewProj(viewProj);
+}
 
 void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
 
@@ -108,19 +133,19 @@ void FrameContext::drawSky() {
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
     glEnable(GL_CULL_FACE);
-    ++drawCalls;
+    ++draws.calls;
 }
 
 void FrameContext::drawFullscreen() {
     renderer.emptyVao().bind();
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++drawCalls;
+    ++draws.calls;
 }
 
 void FrameContext::drawQuad() {
     renderer.emptyVao().bind();
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    ++drawCalls;
+    ++draws.calls;
 }
 
 Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders)
@@ -150,7 +175,13 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
              },
              [this](FrameContext& c) { gbufferPass(c); }});
     addPass({"present", Stage::Present, [] { return true; },
-             [this](FrameContext& c) { presentPass(c); }});
+             [this](FrameContext& c) { presentPass(c); },
+             [](glm::ivec2 size) {
+                 // One tap of the linear colour, sRGB-encoded into the 8-bit output.
+                 return std::vector<FullscreenWork>{{"encode", static_cast<double>(size.x) * size.y,
+                                                     TexelFormat::Rgba8,
+                                                     {{TexelFormat::Rgba16F, 1.0}}}};
+             }});
     m_targetDescs.push_back({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
                              TargetChannels::Rgb, true, "linear HDR scene colour (RGBA16F)"});
     m_targetDescs.push_back({"scene.depth", [this] { return &m_targets.depth; }, {0.9f, 1.0f},
@@ -397,7 +428,7 @@ void Renderer::render(const FrameInput& input) {
     m_surfaces.bind(kUnitSurfaces);
 
     FrameContext ctx{*this,     input,     m_frameData, camera, *m_scene,
-                     *m_gpuScene, m_targets, m_shaders,   0};
+                     *m_gpuScene, m_targets, m_shaders,   {}};
     for (std::size_t i = 0; i < m_passes.size(); ++i) {
         Pass& pass = m_passes[i];
         PassStats& stats = m_passStats[i];
@@ -426,7 +457,9 @@ void Renderer::render(const FrameInput& input) {
             timer->poll();
         }
     }
-    m_frameStats.drawCalls = ctx.drawCalls;
+    m_frameStats.drawCalls = ctx.draws.calls;
+    m_frameStats.instancesDrawn = ctx.draws.instances;
+    m_frameStats.instancesCulled = ctx.draws.culled;
     m_frameStats.cpuMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++m_frameStats.frameIndex;
@@ -464,7 +497,8 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     ctx.shading = &shading;
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
-    ctx.drawScene(filter);
+    const std::optional<Frustum> cull = ctx.cullVolume(view);
+    ctx.drawScene(filter.within(cull));
     for (Effect* e : m_enabled) {
         e->drawInScene(ctx, view);
     }
@@ -522,7 +556,8 @@ void Renderer::gbufferPass(FrameContext& ctx) {
         }
     }
     m_gbufferProgram->use();
-    ctx.drawScene(filter);
+    const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
+    ctx.drawScene(filter.within(cull));
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_CLIP_DISTANCE0);
 }
@@ -589,6 +624,17 @@ Image Renderer::readOutput() const {
     gl::Framebuffer::bindDefault();
     flipRows(img);
     return img;
+}
+
+std::vector<std::pair<std::string, std::vector<FullscreenWork>>> Renderer::fullscreenWork() const {
+    std::vector<std::pair<std::string, std::vector<FullscreenWork>>> out;
+    for (std::size_t i = 0; i < m_passes.size(); ++i) {
+        const PassDesc& d = m_passes[i].desc;
+        if (d.work && m_passStats[i].ranLastFrame) {
+            out.emplace_back(d.name, d.work(m_targets.size));
+        }
+    }
+    return out;
 }
 
 std::vector<std::pair<std::string, std::vector<double>>> Renderer::takeTimerSamples() {

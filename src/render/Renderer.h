@@ -89,13 +89,18 @@ struct FrameContext {
     const GpuScene& gpuScene;
     SharedTargets& targets;
     gl::ShaderLibrary& shaders;
-    int drawCalls = 0;
+    DrawCount draws;
     /// While a lit scene is drawn: the shading defines of that view (effects drawing
     /// into it pick matching variants of their own programs).
     const SceneShading* shading = nullptr;
 
     /// Draws the scene's batches accepted by `filter` with the program in use.
     void drawScene(const DrawFilter& filter);
+    /// The volume to cull a view with: its frustum, or for the fisheye lens (no
+    /// frustum) the sphere of the far plane; nothing when render.culling is off.
+    std::optional<Frustum> cullVolume(const SceneView& view) const;
+    /// The same for a light's view-projection (a shadow map).
+    std::optional<Frustum> cullVolume(const glm::mat4& viewProj) const;
     /// The lit scene (park, effects' objects, sky) for `view` into the bound framebuffer.
     void drawLitScene(const SceneView& view);
     /// The sky dome with the sky program (into whatever framebuffer is bound).
@@ -117,6 +122,8 @@ struct PassStats {
 struct FrameStats {
     double cpuMs = 0.0;
     int drawCalls = 0;
+    int instancesDrawn = 0; ///< scene instances drawn, every view of the frame
+    int instancesCulled = 0; ///< left out by culling
     std::uint64_t frameIndex = 0;
 };
 
@@ -150,6 +157,8 @@ public:
     std::vector<std::pair<std::string, std::vector<double>>> takeTimerSamples();
     /// The same for every effect's part timers (not to be added to the passes' sum).
     std::vector<std::pair<std::string, std::vector<double>>> takePartSamples();
+    /// The full-screen passes that ran last frame and what they did (the limit reference).
+    std::vector<std::pair<std::string, std::vector<FullscreenWork>>> fullscreenWork() const;
     /// Copies output() to the window's framebuffer (the viewer).
     void blitOutputToDefault(glm::ivec2 windowSize) const;
     /// Waits for the GPU and all outstanding timer queries (the benchmark's end).

@@ -6,6 +6,7 @@
 
 #include "../support/Process.h"
 #include "core/Image.h"
+#include "render/LimitMath.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,8 +18,10 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -397,6 +400,143 @@ TEST_F(Cli, BenchCompareWithAMissingFileIsAUsageError) {
     const RunResult r = runParkfx({"bench", "--compare", missing, file});
     EXPECT_EQ(r.exitCode, 2) << r;
     EXPECT_TRUE(mentions(r, missing));
+}
+
+// --- bench at several sizes, with the limit reference ---------------------------------
+
+RunResult benchSizes(const std::string& sizes, const std::string& json,
+                     std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"bench", "--preset", "park", "--size", sizes, "--frames",
+                                     "2",     "--warmup", "1",    "--json", json};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runParkfx(args);
+}
+
+bool positiveNumber(const nlohmann::json& j) {
+    return j.is_number() && j.get<double>() > 0.0;
+}
+
+TEST_F(Cli, BenchAtSeveralSizesWritesOneEntryPerSizeWithTheLimits) {
+    const std::string file = path("sizes.json");
+    const RunResult r = benchSizes("64x48,96x64", file);
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "park, 64x48"));
+    EXPECT_TRUE(mentions(r, "park, 96x64"));
+    EXPECT_TRUE(mentions(r, "limit reference 64x48: fetch RGBA8"));
+    EXPECT_TRUE(mentions(r, "limit reference 96x64: fetch RGBA8"));
+    EXPECT_TRUE(mentions(r, "full-screen pass"));
+    const nlohmann::json j = nlohmann::json::parse(readFile(file));
+    const nlohmann::json sizes = nlohmann::json::parse("[[64, 48], [96, 64]]");
+    EXPECT_EQ(j["sizes"], sizes) << j.dump(2);
+    ASSERT_TRUE(j["presets"].is_array() && j["presets"].size() == 2u) << j.dump(2);
+    ASSERT_TRUE(j["limits"].is_array() && j["limits"].size() == 2u) << j.dump(2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const nlohmann::json& entry = j["presets"][i];
+        EXPECT_EQ(entry.value("name", ""), "park");
+        EXPECT_EQ(entry["size"], sizes[i]) << entry.dump(2);
+        EXPECT_FALSE(entry["passes"].empty()) << entry.dump(2);
+        const nlohmann::json& limits = j["limits"][i];
+        EXPECT_EQ(limits["size"], sizes[i]) << limits.dump(2);
+        for (const pfx::TexelFormat f : pfx::limits::kTexelFormats) {
+            const std::string format(pfx::limits::name(f));
+            EXPECT_TRUE(positiveNumber(limits["fetch_taps_per_ns"][format]))
+                << format << ": " << limits.dump(2);
+            EXPECT_TRUE(positiveNumber(limits["fill_px_per_ns"][format]))
+                << format << ": " << limits.dump(2);
+        }
+        // Full-screen passes report their work as the renderer's passes fill it in:
+        // each that does is set against the reference.
+        ASSERT_TRUE(entry["fullscreen"].is_array()) << entry.dump(2);
+        for (const nlohmann::json& pass : entry["fullscreen"]) {
+            EXPECT_TRUE(pass["name"].is_string()) << pass.dump(2);
+            EXPECT_TRUE(pass["taps_per_pixel"].is_number()) << pass.dump(2);
+            ASSERT_TRUE(positiveNumber(pass["limit_ms"])) << pass.dump(2);
+            ASSERT_TRUE(positiveNumber(pass["measured_ms"])) << pass.dump(2);
+            EXPECT_NEAR(pass["ratio"].get<double>(),
+                        pass["measured_ms"].get<double>() / pass["limit_ms"].get<double>(), 1e-9);
+        }
+    }
+}
+
+TEST_F(Cli, BenchWithoutLimitsMeasuresNoReference) {
+    const std::string file = path("nolimits.json");
+    const RunResult r = benchSizes("64x48", file, {"--no-limits"});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_FALSE(mentions(r, "limit reference"));
+    const nlohmann::json j = nlohmann::json::parse(readFile(file));
+    EXPECT_FALSE(j.contains("limits")) << j.dump(2);
+    ASSERT_EQ(j["presets"].size(), 1u);
+    EXPECT_FALSE(j["presets"][0].contains("fullscreen")) << j.dump(2);
+}
+
+TEST_F(Cli, BenchSizeListWithAZeroSizeNamesIt) {
+    const RunResult r = benchSizes("64x48,0x0", path("x.json"));
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "--size '0x0'"));
+    EXPECT_FALSE(fs::exists(path("x.json")));
+}
+
+TEST_F(Cli, BenchSizeListWithANonSizeNamesIt) {
+    const RunResult r = benchSizes("64x48,abc", path("x.json"));
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "--size 'abc'"));
+    EXPECT_TRUE(mentions(r, "WxH"));
+}
+
+/// The rows of a --compare table: (preset, size, ratio).
+std::vector<std::tuple<std::string, std::string, std::string>> compareRows(const std::string& out) {
+    std::vector<std::tuple<std::string, std::string, std::string>> rows;
+    std::istringstream lines(out);
+    static const std::regex kRow(R"(^(\S+)\s+(\S+)\s+.*\s([0-9.]+)\s*$)");
+    bool table = false;
+    for (std::string line; std::getline(lines, line);) {
+        std::smatch m;
+        if (line.rfind("preset", 0) == 0) {
+            table = true;
+        } else if (table && std::regex_match(line, m, kRow)) {
+            rows.emplace_back(m[1], m[2], m[3]);
+        }
+    }
+    return rows;
+}
+
+TEST_F(Cli, BenchCompareMatchesEntriesByNameAndSize) {
+    const std::string file = path("sizes.json");
+    const RunResult b = benchSizes("64x48,96x64", file, {"--no-limits"});
+    ASSERT_EQ(b.exitCode, 0) << b;
+    // Compared with itself every row is 1.00: an entry matched by name alone would
+    // be set against the other size's.
+    const RunResult r = runParkfx({"bench", "--compare", file, file});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const auto rows = compareRows(r.output);
+    std::set<std::string> sizes;
+    for (const auto& [preset, size, ratio] : rows) {
+        EXPECT_EQ(ratio, "1.00") << preset << " " << size << "\n" << r;
+        sizes.insert(size);
+    }
+    EXPECT_EQ(sizes, (std::set<std::string>{"64x48", "96x64"})) << r;
+}
+
+TEST_F(Cli, BenchCompareReadsAnOlderSingleSizeFile) {
+    const std::string file = path("sizes.json");
+    const RunResult b = benchSizes("64x48,96x64", file, {"--no-limits"});
+    ASSERT_EQ(b.exitCode, 0) << b;
+    // An older file: one top-level size, entries without their own, no "sizes".
+    nlohmann::json old = nlohmann::json::parse(readFile(file));
+    old.erase("sizes");
+    old["presets"].erase(1);
+    old["presets"][0].erase("size");
+    ASSERT_EQ(old["size"], nlohmann::json::parse("[64, 48]"));
+    const std::string oldFile = path("old.json");
+    writeFile(oldFile, old.dump(2));
+    const RunResult r = runParkfx({"bench", "--compare", oldFile, file});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const auto rows = compareRows(r.output);
+    ASSERT_FALSE(rows.empty()) << r;
+    for (const auto& [preset, size, ratio] : rows) {
+        EXPECT_EQ(size, "64x48") << r; // the 96x64 entry has no counterpart
+        EXPECT_EQ(ratio, "1.00") << r;
+    }
 }
 
 TEST_F(Cli, GalleryWritesOnePngPerPreset) {

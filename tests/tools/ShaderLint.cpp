@@ -8,6 +8,7 @@
 #include "gl/ShaderSource.h"
 #include "render/Effect.h"
 #include "render/Embedded.h"
+#include "render/LimitReference.h"
 #include "render/Renderer.h"
 
 #include <sys/stat.h>
@@ -90,9 +91,13 @@ std::vector<StageReport> lintProgram(const std::string& validator,
     return reports;
 }
 
-/// Every program variant: the base renderer's and every registered effect's, once each.
+/// Every program variant: the base renderer's, the benchmark's limit reference's and
+/// every registered effect's, once each.
 std::vector<pfx::gl::ProgramDesc> allVariants() {
     std::vector<pfx::gl::ProgramDesc> all = pfx::Renderer::programVariants();
+    for (pfx::gl::ProgramDesc& d : pfx::LimitReference::programVariants()) {
+        all.push_back(std::move(d));
+    }
     for (const pfx::EffectInfo& e : pfx::effectRegistry()) {
         if (e.programVariants) {
             for (pfx::gl::ProgramDesc& d : e.programVariants()) {

@@ -103,7 +103,16 @@ void DepthOfField::init(EffectSetup& setup) {
     setup.addPass({"dof.distance", Stage::GBuffer, on,
                    [this](FrameContext& ctx) { distancePass(ctx); }});
     setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }});
-    setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); }});
+    setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); },
+                   [this](glm::ivec2 size) {
+                       // The centre and the 32 offsets: distance and colour each (an upper
+                       // bound for the colour: rejected samples skip it); the focus once.
+                       const TexelFormat distance =
+                           m_params.precision == kFloat ? TexelFormat::R32F : TexelFormat::Rgba8;
+                       return std::vector<FullscreenWork>{
+                           {"blur", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
+                            {{distance, 33.0}, {TexelFormat::Rgba16F, 33.0}, {TexelFormat::R32F, 1.0}}}};
+                   }});
     setup.addTarget({"dof.distance", [this] { return &m_distance; }, {0.0f, 1.0f},
                      TargetChannels::R, false,
                      "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin) or float "
@@ -150,7 +159,8 @@ void DepthOfField::distancePass(FrameContext& ctx) {
     p.set(kDistanceRange, glm::vec2(m_range.dmin, m_range.dmax));
     DrawFilter all;
     all.materials = false;
-    ctx.drawScene(all);
+    const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
+    ctx.drawScene(all.within(cull));
     glDisable(GL_CLIP_DISTANCE0);
 }
 

@@ -136,10 +136,10 @@ void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), layout.glassCenter);
     if (m_params.checkCube) {
         m_checkCube.draw(glm::scale(at, glm::vec3(1.4f * layout.glassRadius)));
-        ++ctx.drawCalls;
+        ++ctx.draws.calls;
     } else if (m_model) {
         m_model->draw(at);
-        ++ctx.drawCalls;
+        ++ctx.draws.calls;
     } else {
         DrawFilter only;
         only.only = kTagGlass;

@@ -115,7 +115,13 @@ void Hatching::init(EffectSetup& setup) {
     m_outline = &setup.shaders.get(outlineProgram());
     setup.addPass({"hatching.outline", Stage::Post,
                    [this] { return m_params.enabled && m_params.outline; },
-                   [this](FrameContext& ctx) { outlinePass(ctx); }});
+                   [this](FrameContext& ctx) { outlinePass(ctx); },
+                   [](glm::ivec2 size) {
+                       // Distance and normal at the pixel and its four neighbours; the image.
+                       return std::vector<FullscreenWork>{
+                           {"outline", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
+                            {{TexelFormat::Rg32F, 5.0}, {TexelFormat::Rgba16F, 6.0}}}};
+                   }});
     setup.addTarget({"hatching.tones_light", [this] { return &m_tonesA; }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true, "tones 1, 2, 3 (lightest) in r, g, b"});
     setup.addTarget({"hatching.tones_dark", [this] { return &m_tonesB; }, {0.0f, 1.0f},

@@ -280,7 +280,9 @@ void Shadows::spotPass(FrameContext& ctx) {
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
     }
-    ctx.drawScene(casterFilter(moments));
+    DrawFilter casters = casterFilter(moments);
+    const std::optional<Frustum> cull = ctx.cullVolume(viewProj);
+    ctx.drawScene(casters.within(cull));
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (moments) {
         if (m_params.vsmBlur > 0) {
@@ -319,7 +321,7 @@ void Shadows::sunPass(FrameContext& ctx) {
                          static_cast<float>(std::max(ctx.targets.size.y, 1));
     m_cascades.clear();
     const gl::Program& p = moments ? *m_momentsProgram : *m_depthProgram;
-    const DrawFilter casters = casterFilter(moments);
+    DrawFilter casters = casterFilter(moments);
     for (int i = 0; i < count; ++i) {
         const float from = i == 0 ? cam.nearPlane : m_splits[static_cast<std::size_t>(i - 1)];
         const shadow::Cascade c =
@@ -339,7 +341,8 @@ void Shadows::sunPass(FrameContext& ctx) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
         }
-        ctx.drawScene(casters);
+        const std::optional<Frustum> cull = ctx.cullVolume(c.viewProj);
+        ctx.drawScene(casters.within(cull));
         glDisable(GL_POLYGON_OFFSET_FILL);
         if (moments && m_params.vsmBlur > 0) {
             blurMoments(ctx, m_sunMoments, i, side);

@@ -104,12 +104,21 @@ void Ssao::init(EffectSetup& setup) {
     m_blurProgram = &setup.shaders.get(blurProgram());
     m_compositeProgram = &setup.shaders.get(compositeProgram());
     setup.addPass({"ssao.ao", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
-                   [this](FrameContext& ctx) { aoPass(ctx); }});
+                   [this](FrameContext& ctx) { aoPass(ctx); },
+                   [this](glm::ivec2 size) { return aoWork(size); }});
     setup.addPass({"ssao.blur", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
-                   [this](FrameContext& ctx) { blurPass(ctx); }});
+                   [this](FrameContext& ctx) { blurPass(ctx); },
+                   [this](glm::ivec2 size) { return blurWork(size); }});
     setup.addPass({"ssao.composite", Stage::Main,
                    [this] { return m_params.enabled && m_params.view != kLit; },
-                   [this](FrameContext& ctx) { compositePass(ctx); }});
+                   [this](FrameContext& ctx) { compositePass(ctx); },
+                   [](glm::ivec2 size) {
+                       // AO, the diffuse colour (sRGB 8-bit) and the depth at the pixel.
+                       return std::vector<FullscreenWork>{
+                           {"composite", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
+                            {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rgba8, 1.0},
+                             {TexelFormat::Rg32F, 1.0}}}};
+                   }});
     setup.addTarget({"ssao.raw", [this] { return &m_raw; }, {0.0f, 1.0f}, TargetChannels::R,
                      false, "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
     setup.addTarget({"ssao.ao", [this] { return m_final; }, {0.0f, 1.0f}, TargetChannels::R,
@@ -142,6 +151,35 @@ void Ssao::ensureTargets(glm::ivec2 size) {
     m_blurYFbo.attachColor(0, m_blurY);
     m_blurYFbo.setDrawBuffers(1);
     m_blurYFbo.check();
+}
+
+std::vector<FullscreenWork> Ssao::aoWork(glm::ivec2 size) const {
+    // One fragment per block. Depth: the representative's, then one tap per ray
+    // step (the height-field methods; an upper bound, as a ray stops at its first
+    // hit) or per ray (view space); normal and tangent once.
+    const glm::ivec2 grid = ssao::blockGridSize(size, m_params.block());
+    const double perRay = m_params.method == kViewSpace ? 1.0 : m_params.steps;
+    return {{"ao", static_cast<double>(grid.x) * grid.y, TexelFormat::Rg16F,
+             {{TexelFormat::Rg32F, 1.0 + m_params.rays * perRay}, {TexelFormat::Rgba16F, 2.0}}}};
+}
+
+std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
+    const double pixels = static_cast<double>(size.x) * size.y;
+    const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
+    if (!smooth) { // the upsampling alone
+        return {{"upsample", pixels, TexelFormat::Rg16F,
+                 {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rg32F, 1.0}, {TexelFormat::Rgba16F, 1.0}}}};
+    }
+    // Per direction: 2r + 1 AO taps, the centre's depth and normal, and with the
+    // bilateral weights the normal of every tap.
+    const double taps = 2.0 * m_params.blurRadius + 1.0;
+    const double normals = 1.0 + (m_params.blur == kBlurBilateral ? taps : 0.0);
+    const auto direction = [&](const char* what) {
+        return FullscreenWork{what, pixels, TexelFormat::Rg16F,
+                              {{TexelFormat::Rg16F, taps}, {TexelFormat::Rg32F, 1.0},
+                               {TexelFormat::Rgba16F, normals}}};
+    };
+    return {direction("x"), direction("y")};
 }
 
 void Ssao::aoPass(FrameContext& ctx) {

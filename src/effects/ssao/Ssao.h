@@ -58,6 +58,8 @@ public:
 
 private:
     void ensureTargets(glm::ivec2 size);
+    std::vector<FullscreenWork> aoWork(glm::ivec2 size) const;
+    std::vector<FullscreenWork> blurWork(glm::ivec2 size) const;
     void aoPass(FrameContext& ctx);
     void blurPass(FrameContext& ctx);
     void compositePass(FrameContext& ctx);

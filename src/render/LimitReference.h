@@ -1,0 +1,99 @@
+#pragma once
+/// The benchmark's limit reference: synthetic full-screen passes that measure,
+/// at a size, this GPU's texture-fetch rate for every read format and its fill
+/// rate for every target format (render/LimitMath.h turns them into each
+/// full-screen pass's least time).
+///
+/// Fetch (shaders/bench/fetch.frag): a source texture of the format at the size,
+/// of known content (sourceTexel), nearest filtering; each pixel makes kTaps
+/// taps with texture() on the kTapSide x kTapSide block round it (the
+/// neighbourhood a blur reads, so the texture cache behaves as it does there)
+/// and writes their mean into an RGBA8 target (so no tap can be dropped). The
+/// depth source is DEPTH_COMPONENT24 read as a plain sampler2D (no compare mode).
+/// rate = kTaps * pixels / (time - the RGBA8 fill time).
+/// Fill (shaders/bench/fill.frag): a constant into a target of each format; the
+/// depth target is depth-only, written with the depth test always passing.
+///
+/// Every rate is the median of several GpuTimer spans; measure() waits for the
+/// GPU, so it belongs outside a frame loop (the bench runs it once per size).
+
+#include "gl/Debug.h"
+#include "gl/Framebuffer.h"
+#include "gl/Program.h"
+#include "gl/ShaderLibrary.h"
+#include "gl/Texture.h"
+#include "gl/VertexArray.h"
+#include "render/LimitMath.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <functional>
+#include <vector>
+
+namespace pfx {
+
+class LimitReference {
+public:
+    static constexpr int kTapSide = 4;
+    static constexpr int kTaps = kTapSide * kTapSide;
+    /// The first tap offset in x and y: the block runs kTapFirst .. kTapFirst + kTapSide - 1.
+    static constexpr int kTapFirst = -(kTapSide - 1) / 2;
+    /// What the fill pass writes (colour targets); the depth target gets the
+    /// full-screen triangle's depth, 0.5.
+    static constexpr glm::vec4 kFillValue{0.25f, 0.5f, 0.75f, 1.0f};
+
+    LimitReference(gl::ShaderLibrary& shaders, const gl::GlInfo& info);
+
+    /// Timed spans per rate (fewer on a software renderer, where each is slow).
+    int repetitions() const { return m_repetitions; }
+
+    /// Measures every rate at `size` (waits for the GPU).
+    limits::Rates measure(glm::ivec2 size);
+
+    /// One untimed fetch pass over format `f`'s source at `size` into fetchTarget().
+    void drawFetch(TexelFormat f, glm::ivec2 size);
+    /// One untimed fill pass into a target of format `f` at `size` (fillTarget()).
+    void drawFill(TexelFormat f, glm::ivec2 size);
+    /// The fetch pass's output (RGBA8).
+    const gl::Texture2D& fetchTarget() const { return m_fetchTarget.texture; }
+    /// The last fill pass's target.
+    const gl::Texture2D& fillTarget() const { return m_fillTarget.texture; }
+
+    /// Texel `p` of format `f`'s source as the fetch pass samples it (the
+    /// channels the format lacks read 0, 0, 1).
+    static glm::vec4 sourceTexel(TexelFormat f, glm::ivec2 p);
+    /// The fetch pass's tap offsets in pixels, as shaders/bench/fetch.frag makes them.
+    static std::vector<glm::ivec2> tapOffsets();
+    /// Every program it uses (for the shader lint).
+    static std::vector<gl::ProgramDesc> programVariants();
+    /// The internal format it uses for `f`.
+    static GLenum internalFormat(TexelFormat f);
+
+private:
+    struct Target {
+        gl::Texture2D texture;
+        gl::Framebuffer fbo;
+    };
+
+    static void ensureTarget(Target& t, TexelFormat f, glm::ivec2 size);
+    void ensureSource(TexelFormat f, glm::ivec2 size);
+    /// Median GPU time of `draw`, ms, after one untimed warm-up draw.
+    double timeMs(const std::function<void()>& draw);
+    void fetch();
+    void fill(TexelFormat f);
+    void drawTriangle() const;
+
+    const gl::Program* m_fetchProgram = nullptr;
+    const gl::Program* m_fillProgram = nullptr;
+    gl::VertexArray m_emptyVao;
+    int m_repetitions = 0;
+    bool m_flushAfterBegin = false;
+
+    gl::Texture2D m_source;
+    TexelFormat m_sourceFormat = TexelFormat::Rgba8;
+    Target m_fetchTarget;
+    Target m_fillTarget;
+};
+
+} // namespace pfx
