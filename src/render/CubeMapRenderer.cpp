@@ -40,9 +40,9 @@ SceneView CubeMapRenderer::faceSceneView(int face, glm::vec3 center, int size, f
     return v;
 }
 
-void CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
+bool CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
     if (size == m_size && mipmaps == m_mipmaps && m_color.id() != 0) {
-        return;
+        return false;
     }
     m_size = size;
     m_mipmaps = mipmaps;
@@ -57,6 +57,7 @@ void CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
         fb.setDrawBuffers(1);
         fb.check();
     }
+    return true;
 }
 
 void CubeMapRenderer::render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,

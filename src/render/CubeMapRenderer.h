@@ -28,8 +28,8 @@ public:
                                    float farPlane, std::uint32_t exclude);
 
     /// Allocates faces of `size` x `size` (RGBA16F, linear colour) when the size or
-    /// the mipmap choice changed; cheap otherwise.
-    void ensure(int size, bool mipmaps, const char* name);
+    /// the mipmap choice changed (then true: the faces hold nothing yet); cheap otherwise.
+    bool ensure(int size, bool mipmaps, const char* name);
 
     /// Draws the lit scene seen from `center` onto every face, then the mip chain.
     void render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,

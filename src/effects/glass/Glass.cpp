@@ -61,6 +61,10 @@ void Glass::Params::describe(ParamBuilder& b) {
     b.choice("cube_size", cubeSize, {"64", "128", "256", "512", "1024"},
              "face size of the environment cube map");
     b.flag("mipmaps", mipmaps, "build the environment map's mip chain after each update");
+    b.integer("update_every", updateEvery, 1, 60,
+              "render the environment map every N frames (1: every frame, the brief); a new "
+              "size renders it at once",
+              "frames");
     b.text("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)");
     b.flag("check_cube", checkCube,
            "the brief's check: a cube textured with the environment map (looked up from its "
@@ -110,7 +114,10 @@ void Glass::loadModelIfChanged(const ParkLayout& layout) {
 
 void Glass::renderEnvironment(FrameContext& ctx) {
     loadModelIfChanged(ctx.scene.layout);
-    m_cube.ensure(m_params.cubeSide(), m_params.mipmaps, "glass environment");
+    const bool fresh = m_cube.ensure(m_params.cubeSide(), m_params.mipmaps, "glass environment");
+    if (!m_cubeCadence.due(m_params.updateEvery, fresh)) {
+        return; // the map of a recent frame: the park moves little (the paint)
+    }
     m_cube.render(ctx, ctx.scene.layout.glassCenter, 0.05f, ctx.camera.projection.y, kTagGlass);
 }
 

@@ -4,6 +4,7 @@
 /// chromatically refracted rays looked up in it, mixed by a Fresnel weight.
 
 #include "render/CubeMapRenderer.h"
+#include "render/UpdateCadence.h"
 #include "render/Effect.h"
 #include "render/GpuMesh.h"
 
@@ -26,6 +27,7 @@ public:
         bool mipmaps = true;
         std::string model;                  ///< an OBJ file replacing the torus knot
         bool checkCube = false;             ///< the brief's check: an environment-textured cube
+        int updateEvery = 1;                ///< frames between cube-map updates (1: every frame)
 
         void describe(ParamBuilder& b);
         int cubeSide() const;
@@ -49,6 +51,7 @@ private:
 
     Params m_params;
     CubeMapRenderer m_cube;
+    UpdateCadence m_cubeCadence;
     const gl::Program* m_brief = nullptr;
     const gl::Program* m_improved = nullptr;
     const gl::Program* m_checkProgram = nullptr;

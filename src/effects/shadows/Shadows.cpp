@@ -95,6 +95,10 @@ void Shadows::Params::describe(ParamBuilder& b) {
              "slope-scaled depth bias of the casters (polygon offset factor)");
     b.number("normal_offset", normalOffset, 0.0f, 10.0f,
              "receivers look up the map this far out along their normal", "texels");
+    b.integer("spot_update_every", spotUpdateEvery, 1, 60,
+              "render the spot lamp's shadow map every N frames (1: every frame); a change "
+              "of its settings renders it at once (the cascades follow the camera: every frame)",
+              "frames");
 }
 
 int Shadows::Params::spotSide() const { return kMapSides[static_cast<std::size_t>(spotSize)]; }
@@ -159,10 +163,10 @@ bool Shadows::sunActive() const {
     return m_params.enabled && m_params.sunMode != kSunOff && m_settings->light.sun;
 }
 
-void Shadows::ensureSpot(bool moments) {
+bool Shadows::ensureSpot(bool moments) {
     const int side = m_params.spotSide();
     if (side == m_spotAllocated && moments == m_spotHasMoments) {
-        return;
+        return false;
     }
     m_spotAllocated = side;
     m_spotHasMoments = moments;
@@ -179,6 +183,7 @@ void Shadows::ensureSpot(bool moments) {
     }
     m_spotFbo.check();
     m_filterApplied = -1;
+    return true;
 }
 
 void Shadows::ensureSun(bool moments) {
@@ -257,15 +262,9 @@ void Shadows::blurMoments(FrameContext& ctx, const gl::Texture& moments, int lay
     glEnable(GL_DEPTH_TEST);
 }
 
-void Shadows::spotPass(FrameContext& ctx) {
-    const bool moments = m_params.spotMode == kSpotVsm;
-    ensureSpot(moments);
-    const LightSettings& ls = m_settings->light;
+void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool moments, int side) {
     const ParkLayout& layout = ctx.scene.layout;
-    const int side = m_params.spotSide();
-    const float far = ls.spotRange;
-    const glm::mat4 viewProj = shadow::spotViewProjection(layout.spotPosition, layout.spotDirection,
-                                                          ls.spotAngle, kSpotNear, far);
+    const float far = m_settings->light.spotRange;
     m_spotFbo.bindWithViewport({side, side});
     const float farMoments[4] = {1.0f, 1.0f, 0.0f, 0.0f};
     if (moments) {
@@ -296,6 +295,26 @@ void Shadows::spotPass(FrameContext& ctx) {
         if (m_params.vsmFilter == kVsmMipmap) {
             m_spotMoments.generateMipmaps();
         }
+    }
+}
+
+void Shadows::spotPass(FrameContext& ctx) {
+    const bool moments = m_params.spotMode == kSpotVsm;
+    const bool fresh = ensureSpot(moments);
+    const LightSettings& ls = m_settings->light;
+    const ParkLayout& layout = ctx.scene.layout;
+    const int side = m_params.spotSide();
+    const float far = ls.spotRange;
+    const glm::mat4 viewProj = shadow::spotViewProjection(layout.spotPosition, layout.spotDirection,
+                                                          ls.spotAngle, kSpotNear, far);
+    // Everything the map's texels depend on: a change makes it again at once.
+    const SpotMapKey key = {static_cast<float>(m_params.spotMode), static_cast<float>(side),
+                            static_cast<float>(m_params.vsmBlur),
+                            static_cast<float>(m_params.vsmFilter), m_params.biasConstant,
+                            m_params.biasSlope, ls.spotAngle, far};
+    if (m_spotCadence.due(m_params.spotUpdateEvery, fresh || key != m_spotKey)) {
+        m_spotKey = key;
+        drawSpotMap(ctx, viewProj, moments, side);
     }
     const float fov = glm::radians(std::min(2.0f * ls.spotAngle + 4.0f, 170.0f));
     m_block.spotMatrix = viewProj;

@@ -10,6 +10,7 @@
 #include "gl/Buffer.h"
 #include "gl/Framebuffer.h"
 #include "render/Effect.h"
+#include "render/UpdateCadence.h"
 
 #include <array>
 #include <vector>
@@ -57,6 +58,7 @@ public:
         float biasConstant = 1.5f;
         float biasSlope = 2.0f;
         float normalOffset = 1.0f;  ///< texels
+        int spotUpdateEvery = 1;    ///< frames between spot shadow-map updates
 
         void describe(ParamBuilder& b);
         int spotSide() const;
@@ -83,7 +85,9 @@ private:
     void sunPass(FrameContext& ctx);
     void blurMoments(FrameContext& ctx, const gl::Texture& moments, int layer, int size);
     void applyMomentFilter(gl::Texture& moments);
-    void ensureSpot(bool moments);
+    /// True when it made new targets (they hold nothing yet).
+    bool ensureSpot(bool moments);
+    void drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool moments, int side);
     void ensureSun(bool moments);
 
     Params m_params;
@@ -98,6 +102,10 @@ private:
     gl::Texture2D m_spotDepth;   ///< depth: the map (hard, PCF) or the moments pass's depth
     gl::Texture2D m_spotMoments; ///< RG32F
     gl::Framebuffer m_spotFbo;
+    /// What the spot map's texels depend on (spotPass): a change makes it again.
+    using SpotMapKey = std::array<float, 8>;
+    SpotMapKey m_spotKey{};
+    UpdateCadence m_spotCadence;
     int m_spotAllocated = 0;
     bool m_spotHasMoments = false;
     // The sun's cascades.
