@@ -191,23 +191,30 @@ DrawCount GpuScene::draw(const DrawFilter& filter) const {
             drawRun(b.firstInstance, b.instanceCount);
             continue;
         }
+        // Runs of visible instances; a gap of a few culled ones is drawn rather
+        // than split (a draw call costs more than a few small instances).
+        constexpr int kMaxGap = 4;
+        const int drawnBefore = count.instances;
         int runStart = -1;
+        int last = -1;
         const int end = b.firstInstance + b.instanceCount;
         for (int i = b.firstInstance; i < end; ++i) {
-            const bool visible = filter.frustum->intersects(m_bounds[static_cast<std::size_t>(i)]);
-            if (visible && runStart < 0) {
-                runStart = i;
-            } else if (!visible) {
-                ++count.culled;
-                if (runStart >= 0) {
-                    drawRun(runStart, i - runStart);
-                    runStart = -1;
-                }
+            if (!filter.frustum->intersects(m_bounds[static_cast<std::size_t>(i)])) {
+                continue;
             }
+            if (runStart >= 0 && i - last - 1 > kMaxGap) {
+                drawRun(runStart, last + 1 - runStart);
+                runStart = -1;
+            }
+            if (runStart < 0) {
+                runStart = i;
+            }
+            last = i;
         }
         if (runStart >= 0) {
-            drawRun(runStart, end - runStart);
+            drawRun(runStart, last + 1 - runStart);
         }
+        count.culled += b.instanceCount - (count.instances - drawnBefore);
     }
     return count;
 }

@@ -24,6 +24,9 @@ Frame renderWith(const std::string& preset, const CameraPose& camera, bool culli
     auto r = makeRenderer();
     r->applyPreset(findPreset(preset));
     r->params().set("scene.texture_size", "128");
+    if (preset == "fisheye") {
+        r->params().set("fisheye.fov", "100"); // a lens narrow enough to leave some out
+    }
     r->params().set("render.culling", culling ? "true" : "false");
     Frame f;
     f.image = renderImage(*r, kSize, camera);
