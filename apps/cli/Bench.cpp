@@ -347,10 +347,11 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     }
     const nlohmann::json cpuSummary = summary(cpu);
     const FrameStats& fs = r.frameStats();
-    std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n",
+    std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n"
+                "  %-24s %10lld\n",
                 "(gpu frame, sum)", gpuFrame, "(cpu frame)", cpuSummary["median"].get<double>(),
                 "(draw calls)", fs.drawCalls, "(instances drawn)", fs.instancesDrawn,
-                "(instances culled)", fs.instancesCulled);
+                "(instances culled)", fs.instancesCulled, "(scene triangles)", fs.triangles);
     nlohmann::json entry = {{"name", run.label},
                             {"size", sizeJson(size)},
                             {"passes", passes},
@@ -360,6 +361,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
                             {"draw_calls", fs.drawCalls},
                             {"instances_drawn", fs.instancesDrawn},
                             {"instances_culled", fs.instancesCulled},
+                            {"triangles", fs.triangles},
                             {"stats", stats}};
     if (rates != nullptr) {
         entry["fullscreen"] = reportLimits(r, passMedians, *rates);

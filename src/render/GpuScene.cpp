@@ -62,7 +62,8 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
     std::iota(order.begin(), order.end(), 0);
     const auto key = [&](int i) {
         const Instance& in = scene.instances[static_cast<std::size_t>(i)];
-        return std::make_tuple(in.tags, in.index, in.material, in.mesh, !in.castsShadow);
+        return std::make_tuple(in.tags, in.index, in.material, in.mesh, !in.castsShadow,
+                               in.coarseMesh);
     };
     const auto cell = [&](int i) {
         const glm::vec3 p = scene.instances[static_cast<std::size_t>(i)].model[3];
@@ -105,7 +106,7 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
         m_bounds.push_back({glm::vec3(in.model * glm::vec4(local.centre, 1.0f)), local.radius * scale});
         if (k == 0 || key(order[k]) != key(order[k - 1])) {
             m_batches.push_back({in.mesh, in.material, static_cast<int>(k), 0, in.tags, in.index,
-                                 in.castsShadow});
+                                 in.castsShadow, in.coarseMesh});
         }
         ++m_batches.back().instanceCount;
     }
@@ -177,7 +178,8 @@ DrawCount GpuScene::draw(const DrawFilter& filter) const {
             bindMaterial(b.material);
             boundMaterial = b.material;
         }
-        const MeshRange& r = m_meshes[static_cast<std::size_t>(b.mesh)];
+        const int mesh = b.coarseMesh >= 0 && !filter.fineMeshes ? b.coarseMesh : b.mesh;
+        const MeshRange& r = m_meshes[static_cast<std::size_t>(mesh)];
         const auto drawRun = [&](int first, int instances) {
             pointInstances(first);
             glDrawElementsInstancedBaseVertex(
@@ -186,6 +188,7 @@ DrawCount GpuScene::draw(const DrawFilter& filter) const {
                 instances, r.baseVertex);
             ++count.calls;
             count.instances += instances;
+            count.triangles += static_cast<long long>(r.indexCount / 3) * instances;
         };
         if (filter.frustum == nullptr) {
             drawRun(b.firstInstance, b.instanceCount);

@@ -25,6 +25,8 @@ struct DrawFilter {
     bool shadowCastersOnly = false;
     bool materials = true; ///< bind each batch's material range (off for depth-only passes)
     int index = -1;        ///< only instances with this Instance::index (-1: any)
+    /// The fine tessellation the fisheye lens needs (else an instance's coarse mesh).
+    bool fineMeshes = false;
     /// Instances whose bounding spheres lie wholly outside it are not drawn (null: all).
     const Frustum* frustum = nullptr;
 
@@ -45,11 +47,13 @@ struct DrawCount {
     int calls = 0;
     int instances = 0; ///< instances drawn
     int culled = 0;    ///< instances the filter accepted but the frustum left out
+    long long triangles = 0;
 
     DrawCount& operator+=(const DrawCount& o) {
         calls += o.calls;
         instances += o.instances;
         culled += o.culled;
+        triangles += o.triangles;
         return *this;
     }
 };
@@ -67,6 +71,7 @@ public:
         std::uint32_t tags = 0;
         int index = 0;
         bool castsShadow = true;
+        int coarseMesh = -1;
     };
 
     GpuScene(const Scene& scene, const gl::GlInfo& info);

@@ -101,7 +101,7 @@ std::optional<Frustum> FrameContext::cullVolume(const SceneView& view) const {
     if (!renderer.settings().render.culling) {
         return std::nullopt;
     }
-    if (view.projection.w != 0.0f) {
+    if (view.lens()) {
         // A lens, not a frustum: the cone of the largest angle the viewport shows, as
         // the lens's clip distance cuts it (common/projection.glsl).
         const float a = std::max(view.projection.z, 1e-6f);
@@ -460,6 +460,7 @@ void Renderer::render(const FrameInput& input) {
     m_frameStats.drawCalls = ctx.draws.calls;
     m_frameStats.instancesDrawn = ctx.draws.instances;
     m_frameStats.instancesCulled = ctx.draws.culled;
+    m_frameStats.triangles = ctx.draws.triangles;
     m_frameStats.cpuMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ++m_frameStats.frameIndex;
@@ -497,6 +498,7 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     ctx.shading = &shading;
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
+    filter.fineMeshes = view.lens();
     const std::optional<Frustum> cull = ctx.cullVolume(view);
     ctx.drawScene(filter.within(cull));
     for (Effect* e : m_enabled) {
@@ -556,6 +558,7 @@ void Renderer::gbufferPass(FrameContext& ctx) {
         }
     }
     m_gbufferProgram->use();
+    filter.fineMeshes = ctx.camera.lens();
     const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
     ctx.drawScene(filter.within(cull));
     glDisable(GL_FRAMEBUFFER_SRGB);

@@ -53,6 +53,9 @@ struct SceneView {
     glm::ivec2 size{0};
     glm::vec4 projection{0.0f};      ///< near, far, fisheye a, mode: as FrameBlock::projection
     std::uint32_t exclude = kTagNone; ///< tags left out (the glass object in its own cube map)
+
+    /// Seen through the fisheye lens (no frustum; fine meshes needed).
+    bool lens() const { return projection.w != 0.0f; }
 };
 
 /// The G-buffer of the camera view, filled when an enabled effect needs it.
@@ -124,6 +127,7 @@ struct FrameStats {
     int drawCalls = 0;
     int instancesDrawn = 0; ///< scene instances drawn, every view of the frame
     int instancesCulled = 0; ///< left out by culling
+    long long triangles = 0; ///< scene triangles drawn, every view of the frame
     std::uint64_t frameIndex = 0;
 };
 

@@ -264,9 +264,13 @@ Scene buildPark(const ParkOptions& options) {
     b.lampCap = s.addMesh("lamp-cap", cone(0.3f, 0.22f, 16, 2));
 
     // --- Lawn and paths.
-    const int lawn = s.addMesh("lawn", grid({2 * kParkHalfSize, 2 * kParkHalfSize}, {200, 200}));
+    // The ground is finely tessellated for the fisheye lens's per-vertex
+    // projection; other views draw a coarse copy (lit per pixel: the same image).
+    const glm::vec2 lawnSize{2 * kParkHalfSize, 2 * kParkHalfSize};
+    const int lawn = s.addMesh("lawn", grid(lawnSize, {200, 200}));
     s.add(lawn, m.grass, glm::mat4(1.0f), kTagGround);
     s.instances.back().castsShadow = false;
+    s.instances.back().coarseMesh = s.addMesh("lawn-coarse", grid(lawnSize, {20, 20}));
     const int avenue = s.addMesh(
         "avenue", grid({2 * kAvenueHalfWidth, kAvenueLength}, {6, int(kAvenueLength / 0.5f)}));
     for (int i = 0; i < 4; ++i) {
@@ -436,6 +440,7 @@ Scene buildPark(const ParkOptions& options) {
         const int meadow = s.addMesh("meadow", grid({600.0f, 600.0f}, {120, 120}));
         s.add(meadow, m.grass, at(0, -0.05f, 0), kTagGround);
         s.instances.back().castsShadow = false;
+        s.instances.back().coarseMesh = s.addMesh("meadow-coarse", grid({600.0f, 600.0f}, {12, 12}));
         Rng woods(options.seed * 7919u + 13u);
         for (int placed = 0; placed < 140;) {
             const float a = woods.range(0.0f, 2.0f * kPi);

@@ -47,6 +47,9 @@ struct Instance {
     std::uint32_t tags = kTagNone;
     int index = 0;            ///< e.g. which relief wall
     bool castsShadow = true;
+    /// A coarser tessellation of the same surface (-1: none) for views without the
+    /// fisheye lens; the fine one is there for the lens's per-vertex projection.
+    int coarseMesh = -1;
 };
 
 /// The reserved places of the park, fixed for every seed.

@@ -68,6 +68,22 @@ TEST_F(CullingTest, EveryViewIsCulledAndNoneLosesAnything) {
     }
 }
 
+TEST_F(CullingTest, OnlyTheLensDrawsTheFinelyTessellatedGround) {
+    const auto triangles = [&](bool lens) {
+        auto r = makeRenderer();
+        r->applyPreset(findPreset("park"));
+        r->params().set("scene.texture_size", "128");
+        r->params().set("render.culling", "false");
+        r->params().set("fisheye.enabled", lens ? "true" : "false");
+        renderImage(*r, kSize, kInwards);
+        return r->frameStats().triangles;
+    };
+    // The lawn (200 x 200 cells) and the meadow (120 x 120) against their coarse
+    // copies (20 x 20, 12 x 12): two triangles a cell.
+    const long long fineMinusCoarse = 2LL * (200 * 200 + 120 * 120 - 20 * 20 - 12 * 12);
+    EXPECT_EQ(triangles(true) - triangles(false), fineMinusCoarse);
+}
+
 TEST_F(CullingTest, LookingInDrawsMoreThanLookingOut) {
     const Frame in = renderWith("park", kInwards, true);
     const Frame out = renderWith("park", kOutwards, true);

@@ -159,6 +159,7 @@ void DepthOfField::distancePass(FrameContext& ctx) {
     p.set(kDistanceRange, glm::vec2(m_range.dmin, m_range.dmax));
     DrawFilter all;
     all.materials = false;
+    all.fineMeshes = ctx.camera.lens();
     const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
     ctx.drawScene(all.within(cull));
     glDisable(GL_CLIP_DISTANCE0);
