@@ -16,6 +16,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,10 +71,16 @@ public:
     GLint location(int slot) const { return m_locations.at(static_cast<std::size_t>(slot)); }
 
     const ProgramDesc& desc() const { return m_desc; }
+    /// Which build of the library this is (ShaderLibrary numbers every build, first
+    /// and hot reload alike): uniforms set once, such as constant arrays, are set
+    /// again when it changes. GL names can be reused, so the id cannot tell.
+    std::uint64_t generation() const { return m_generation; }
+    void setGeneration(std::uint64_t g) { m_generation = g; }
 
 private:
     Program(GLuint id, ProgramDesc desc) : Object(id), m_desc(std::move(desc)) {}
     ProgramDesc m_desc;
+    std::uint64_t m_generation = 0;
     std::vector<GLint> m_locations;
 };
 

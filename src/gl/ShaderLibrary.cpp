@@ -11,6 +11,7 @@ const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
         auto program = std::make_unique<Program>(Program::build(desc, *m_files));
+        program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }
     return *it->second;
@@ -24,6 +25,7 @@ ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFi
     for (auto& [key, program] : m_programs) {
         try {
             *program = Program::build(program->desc(), *m_files);
+            program->setGeneration(++m_builds);
             ++result.rebuilt;
         } catch (const ShaderError& e) {
             result.errors.emplace_back(e.what());

@@ -37,6 +37,7 @@ public:
 private:
     std::shared_ptr<const ShaderFiles> m_files;
     std::map<std::string, std::unique_ptr<Program>> m_programs;
+    std::uint64_t m_builds = 0; ///< numbers each build (Program::generation)
     std::vector<std::string> m_lastErrors;
 };
 

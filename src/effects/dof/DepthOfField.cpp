@@ -206,10 +206,10 @@ void DepthOfField::blurPass(FrameContext& ctx) {
     const gl::Program& p = *m_blurProgram[static_cast<std::size_t>(m_params.precision)];
     p.use();
     p.set(kBlurRange, glm::vec2(m_range.dmin, m_range.dmax));
-    GLuint& uploaded = m_offsetsUploadedTo[static_cast<std::size_t>(m_params.precision)];
-    if (uploaded != p.id()) { // constant, but a rebuilt program starts without them
+    std::uint64_t& uploaded = m_offsetsUploadedTo[static_cast<std::size_t>(m_params.precision)];
+    if (uploaded != p.generation()) { // constant, but a rebuilt program starts without them
         p.setArray(kBlurOffsets, dof::kOffsets.data(), static_cast<int>(dof::kOffsets.size()));
-        uploaded = p.id();
+        uploaded = p.generation();
     }
     p.set(kBlurScale, m_params.s);
     p.set(kBlurReject, m_params.reject ? 1 : 0);

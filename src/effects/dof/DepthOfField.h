@@ -53,7 +53,8 @@ private:
     std::array<const gl::Program*, 2> m_distanceProgram{};
     std::array<const gl::Program*, 2> m_focusProgram{};
     std::array<const gl::Program*, 2> m_blurProgram{};
-    std::array<GLuint, 2> m_offsetsUploadedTo{}; ///< the blur programs holding the offsets
+    /// The builds of the blur programs that hold the offsets (Program::generation).
+    std::array<std::uint64_t, 2> m_offsetsUploadedTo{};
     gl::Texture2D m_distance;
     gl::Renderbuffer m_depth;
     gl::Framebuffer m_distanceFbo;

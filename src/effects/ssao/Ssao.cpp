@@ -207,9 +207,9 @@ void Ssao::aoPass(FrameContext& ctx) {
     p.set(kAoDepthScale, m_params.depthScale * static_cast<float>(ctx.targets.size.y) / 600.0f);
     p.set(kAoBias, m_params.method == kViewSpace ? m_params.bias * 0.01f : m_params.bias);
     p.set(kAoMethod, m_params.method);
-    if (m_kernelUploadedTo != p.id()) { // new kernel, or the program was rebuilt
+    if (m_kernelUploadedTo != p.generation()) { // new kernel, or the program was rebuilt
         p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
-        m_kernelUploadedTo = p.id();
+        m_kernelUploadedTo = p.generation();
     }
     g.depth.bind(kUnitGDepth);
     g.normal.bind(kUnitGNormal);

@@ -1,0 +1,22 @@
+#!/bin/sh
+# The benchmark runs docs/performance.md reports, into one directory:
+#   scripts/bench-suite.sh OUTDIR [PARKFX]
+# every preset at 800x600, 1920x1080 and 3840x2160 with the limit reference;
+# every preset with culling off and on at 1920x1080; the relief walls' step
+# counts. Each run writes a readable table (.txt) and its JSON.
+set -eu
+out=${1:?usage: scripts/bench-suite.sh OUTDIR [PARKFX]}
+parkfx=${2:-build/release/parkfx}
+mkdir -p "$out"
+run() {
+    name=$1
+    shift
+    echo "parkfx bench $* -> $out/$name.json"
+    "$parkfx" bench "$@" --json "$out/$name.json" >"$out/$name.txt" 2>&1
+}
+run sizes --size 800x600,1920x1080,3840x2160 --frames 100 --warmup 20
+run culling --size 1920x1080 --frames 100 --warmup 20 --no-limits --sweep render.culling=false,true
+run relief --preset relief --size 1920x1080 --frames 60 --warmup 10 --no-limits \
+    --sweep relief.linear_steps=4,8,16,32,64
+"$parkfx" render --preset park --size 1920x1080 -o "$out/park.png" >/dev/null
+echo "tables in $out/*.txt"
