@@ -28,6 +28,14 @@ Framebuffer Framebuffer::create(std::string name) {
     return Framebuffer(id, std::move(name));
 }
 
+Framebuffer Framebuffer::forColor(std::string name, const Texture2D& texture) {
+    Framebuffer fb = create(std::move(name));
+    fb.attachColor(0, texture);
+    fb.setDrawBuffers(1);
+    fb.check();
+    return fb;
+}
+
 void Framebuffer::attachColor(int index, const Texture2D& texture, int level) {
     bind();
     glFramebufferTexture2D(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + index),

@@ -31,6 +31,8 @@ public:
     Framebuffer() = default;
     /// Creates a framebuffer with no attachments; `name` appears in errors.
     static Framebuffer create(std::string name);
+    /// A framebuffer drawing into `texture` alone (colour 0, level 0), checked.
+    static Framebuffer forColor(std::string name, const Texture2D& texture);
 
     void attachColor(int index, const Texture2D& texture, int level = 0);
     void detachColor(int index);

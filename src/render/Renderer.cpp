@@ -207,8 +207,7 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
         e->init(setup);
     }
     // Build the base programs now so a broken shader is reported at start-up.
-    m_sceneProgram = &m_shaders.get(sceneProgramDesc());
-    m_sceneVariants[SceneShading{}.key()] = m_sceneProgram;
+    m_sceneProgram = &m_sceneVariants.get(m_shaders, nullptr, sceneProgramDesc);
     m_gbufferProgram = &m_shaders.get(gbufferProgramDesc());
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
@@ -566,18 +565,7 @@ void Renderer::gbufferPass(FrameContext& ctx) {
 }
 
 const gl::Program& Renderer::sceneProgramFor(const SceneShading& shading) {
-    const std::size_t key = shading.key();
-    const auto it = m_sceneVariants.find(key);
-    if (it != m_sceneVariants.end()) {
-        return *it->second;
-    }
-    std::vector<std::string> defines;
-    for (std::size_t i = 0; i < shading.count(); ++i) {
-        defines.emplace_back(shading.at(i));
-    }
-    const gl::Program* p = &m_shaders.get(sceneProgramDesc(defines));
-    m_sceneVariants.emplace(key, p);
-    return *p;
+    return m_sceneVariants.get(m_shaders, &shading, sceneProgramDesc);
 }
 
 const gl::Program& Renderer::activeSkyProgram() const {

@@ -16,6 +16,7 @@
 #include "gl/GpuTimer.h"
 #include "gl/ShaderLibrary.h"
 #include "render/BaseSettings.h"
+#include "render/ShadingVariants.h"
 #include "render/Effect.h"
 #include "render/GpuMesh.h"
 #include "render/GpuScene.h"
@@ -268,7 +269,7 @@ private:
     // The base programs, resolved once (references stay valid across reloads).
     const gl::Program* m_sceneProgram = nullptr;
     const gl::Program* m_gbufferProgram = nullptr;
-    std::unordered_map<std::size_t, const gl::Program*> m_sceneVariants;
+    ShadingVariants m_sceneVariants;
     const gl::Program* m_skyProgram = nullptr;
     const gl::Program* m_presentProgram = nullptr;
     const gl::Program* m_viewProgram = nullptr;

@@ -94,10 +94,7 @@ void DepthOfField::init(EffectSetup& setup) {
     for (int i = 0; i < 2; ++i) {
         m_focus[i] = gl::Texture2D({1, 1}, GL_R32F);
         m_focus[i].setFilter(GL_NEAREST, GL_NEAREST);
-        m_focusFbo[i] = gl::Framebuffer::create("DoF focus " + std::to_string(i));
-        m_focusFbo[i].attachColor(0, m_focus[i]);
-        m_focusFbo[i].setDrawBuffers(1);
-        m_focusFbo[i].check();
+        m_focusFbo[i] = gl::Framebuffer::forColor("DoF focus " + std::to_string(i), m_focus[i]);
     }
     const auto on = [this] { return m_params.enabled; };
     setup.addPass({"dof.distance", Stage::GBuffer, on,
@@ -136,10 +133,7 @@ void DepthOfField::ensureTargets(glm::ivec2 size) {
     m_distanceFbo.setDrawBuffers(1);
     m_distanceFbo.check();
     m_output = gl::Texture2D(size, GL_RGBA16F);
-    m_outputFbo = gl::Framebuffer::create("DoF output");
-    m_outputFbo.attachColor(0, m_output);
-    m_outputFbo.setDrawBuffers(1);
-    m_outputFbo.check();
+    m_outputFbo = gl::Framebuffer::forColor("DoF output", m_output);
 }
 
 void DepthOfField::distancePass(FrameContext& ctx) {

@@ -186,17 +186,7 @@ const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
     // The brief's camera light needs none of the scene's shading: one program.
     const gl::Program* program = m_cameraLight;
     if (m_params.light == kSceneLights) {
-        const std::size_t key = shading.key();
-        auto it = m_sceneLight.find(key);
-        if (it == m_sceneLight.end()) {
-            std::vector<std::string> defines;
-            for (std::size_t i = 0; i < shading.count(); ++i) {
-                defines.emplace_back(shading.at(i));
-            }
-            defines.emplace_back("SCENE_LIGHT");
-            it = m_sceneLight.emplace(key, &m_shaders->get(hatchingProgram(defines))).first;
-        }
-        program = it->second;
+        program = &m_sceneLight.get(*m_shaders, &shading, hatchingProgram, "SCENE_LIGHT");
     }
     const gl::Program& p = *program;
     p.use();
@@ -224,10 +214,7 @@ void Hatching::bindShading(const SceneView& /*view*/) const {
 void Hatching::outlinePass(FrameContext& ctx) {
     if (m_output.size() != ctx.targets.size || m_output.id() == 0) {
         m_output = gl::Texture2D(ctx.targets.size, GL_RGBA16F);
-        m_outputFbo = gl::Framebuffer::create("hatching outline");
-        m_outputFbo.attachColor(0, m_output);
-        m_outputFbo.setDrawBuffers(1);
-        m_outputFbo.check();
+        m_outputFbo = gl::Framebuffer::forColor("hatching outline", m_output);
     }
     m_outputFbo.bindWithViewport(ctx.targets.size);
     glDisable(GL_DEPTH_TEST);

@@ -8,6 +8,7 @@
 #include "gl/Framebuffer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
+#include "render/ShadingVariants.h"
 
 #include <string>
 #include <unordered_map>
@@ -65,7 +66,7 @@ private:
     bool m_software = false;
     float m_anisotropy = 0.0f;
     const gl::Program* m_cameraLight = nullptr; ///< light = camera (the brief)
-    std::unordered_map<std::size_t, const gl::Program*> m_sceneLight; ///< light = scene, per shading
+    ShadingVariants m_sceneLight; ///< light = scene, one per scene shading
     const gl::Program* m_paper = nullptr;
     const gl::Program* m_outline = nullptr;
     gl::Texture2D m_tonesA; ///< tones 0, 1, 2 (lightest)

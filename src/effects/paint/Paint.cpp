@@ -109,7 +109,7 @@ void Paint::init(EffectSetup& setup) {
     m_shaders = &setup.shaders;
     m_maxTextureSize = setup.glInfo.maxTextureSize;
     m_step = &setup.shaders.get(stepProgram());
-    m_wallPrograms[SceneShading{}.key()] = &setup.shaders.get(wallProgramDesc({}));
+    m_wallPrograms.get(setup.shaders, nullptr, wallProgramDesc); // the plain one, built now
     m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_BORDER);
     m_nearest.setBorderColor(glm::vec4(0.0f));
     m_trilinear = gl::Sampler::create(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
@@ -149,10 +149,7 @@ void Paint::ensureResources() {
         m_size = {grey.width, grey.height};
         for (std::size_t i = 0; i < 2; ++i) {
             m_state[i] = gl::Texture2D(m_size, GL_R32F, gl::kFullMipChain);
-            m_stateFbo[i] = gl::Framebuffer::create("paint state " + std::to_string(i));
-            m_stateFbo[i].attachColor(0, m_state[i]);
-            m_stateFbo[i].setDrawBuffers(1);
-            m_stateFbo[i].check();
+            m_stateFbo[i] = gl::Framebuffer::forColor("paint state " + std::to_string(i), m_state[i]);
         }
         m_builtImage = m_params.image;
         m_resetRequested = true;
@@ -215,18 +212,7 @@ void Paint::simulate(FrameContext& ctx) {
 }
 
 const gl::Program& Paint::wallProgram(const SceneShading* shading) {
-    const std::size_t key = shading != nullptr ? shading->key() : SceneShading{}.key();
-    const auto it = m_wallPrograms.find(key);
-    if (it != m_wallPrograms.end()) {
-        return *it->second;
-    }
-    std::vector<std::string> defines;
-    for (std::size_t i = 0; shading != nullptr && i < shading->count(); ++i) {
-        defines.emplace_back(shading->at(i));
-    }
-    const gl::Program* p = &m_shaders->get(wallProgramDesc(defines));
-    m_wallPrograms.emplace(key, p);
-    return *p;
+    return m_wallPrograms.get(*m_shaders, shading, wallProgramDesc);
 }
 
 void Paint::useWall(FrameContext& ctx, const gl::Program& p) const {

@@ -7,6 +7,7 @@
 #include "gl/GpuTimer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
+#include "render/ShadingVariants.h"
 
 #include <array>
 #include <memory>
@@ -72,7 +73,7 @@ private:
     int m_maxTextureSize = 0;
     const gl::Program* m_step = nullptr;
     const gl::Program* m_gbufferWall = nullptr;
-    std::unordered_map<std::size_t, const gl::Program*> m_wallPrograms;
+    ShadingVariants m_wallPrograms;
 
     std::vector<float> m_original; ///< the image, bottom row first, 0..1
     glm::ivec2 m_size{0};

@@ -91,7 +91,7 @@ std::vector<gl::ProgramDesc> Relief::programVariants() {
 
 void Relief::init(EffectSetup& setup) {
     m_shaders = &setup.shaders;
-    m_programs[SceneShading{}.key()] = &setup.shaders.get(reliefProgram({}));
+    m_programs.get(setup.shaders, nullptr, reliefProgram); // the plain one, built now
     m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
     m_timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part);
     setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
@@ -138,18 +138,7 @@ void Relief::ensureMaps() {
 }
 
 const gl::Program& Relief::programFor(const SceneShading* shading) {
-    const std::size_t key = shading != nullptr ? shading->key() : SceneShading{}.key();
-    const auto it = m_programs.find(key);
-    if (it != m_programs.end()) {
-        return *it->second;
-    }
-    std::vector<std::string> defines;
-    for (std::size_t i = 0; shading != nullptr && i < shading->count(); ++i) {
-        defines.emplace_back(shading->at(i));
-    }
-    const gl::Program* p = &m_shaders->get(reliefProgram(defines));
-    m_programs.emplace(key, p);
-    return *p;
+    return m_programs.get(*m_shaders, shading, reliefProgram);
 }
 
 void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const {

@@ -8,6 +8,7 @@
 #include "gl/GpuTimer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
+#include "render/ShadingVariants.h"
 #include "scene/Scene.h"
 
 #include <array>
@@ -74,7 +75,7 @@ private:
 
     Params m_params;
     gl::ShaderLibrary* m_shaders = nullptr;
-    std::unordered_map<std::size_t, const gl::Program*> m_programs;
+    ShadingVariants m_programs;
     const gl::Program* m_gbufferProgram = nullptr;
     gl::Texture2DArray m_color;
     gl::Texture2DArray m_relief;

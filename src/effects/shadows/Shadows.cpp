@@ -226,10 +226,7 @@ void Shadows::blurMoments(FrameContext& ctx, const gl::Texture& moments, int lay
     if (m_blurTemp.size() != glm::ivec2(size)) {
         m_blurTemp = gl::Texture2D({size, size}, GL_RG32F);
         m_blurTemp.setFilter(GL_NEAREST, GL_NEAREST);
-        m_blurTempFbo = gl::Framebuffer::create("VSM blur");
-        m_blurTempFbo.attachColor(0, m_blurTemp);
-        m_blurTempFbo.setDrawBuffers(1);
-        m_blurTempFbo.check();
+        m_blurTempFbo = gl::Framebuffer::forColor("VSM blur", m_blurTemp);
         m_blurBackFbo = gl::Framebuffer::create("VSM blur back");
     }
     const bool array = moments.target() == GL_TEXTURE_2D_ARRAY;
@@ -262,6 +259,14 @@ void Shadows::blurMoments(FrameContext& ctx, const gl::Texture& moments, int lay
     glEnable(GL_DEPTH_TEST);
 }
 
+void Shadows::syncMomentFilter() {
+    if (m_filterApplied != m_params.vsmFilter) {
+        applyMomentFilter(m_spotMoments);
+        applyMomentFilter(m_sunMoments);
+        m_filterApplied = m_params.vsmFilter;
+    }
+}
+
 void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool moments, int side) {
     const ParkLayout& layout = ctx.scene.layout;
     const float far = m_settings->light.spotRange;
@@ -287,11 +292,7 @@ void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool mom
         if (m_params.vsmBlur > 0) {
             blurMoments(ctx, m_spotMoments, 0, side);
         }
-        if (m_filterApplied != m_params.vsmFilter) {
-            applyMomentFilter(m_spotMoments);
-            applyMomentFilter(m_sunMoments);
-            m_filterApplied = m_params.vsmFilter;
-        }
+        syncMomentFilter();
         if (m_params.vsmFilter == kVsmMipmap) {
             m_spotMoments.generateMipmaps();
         }
@@ -373,11 +374,7 @@ void Shadows::sunPass(FrameContext& ctx) {
         m_block.sunSplits[i] = m_splits[static_cast<std::size_t>(i)];
     }
     if (moments) {
-        if (m_filterApplied != m_params.vsmFilter) {
-            applyMomentFilter(m_spotMoments);
-            applyMomentFilter(m_sunMoments);
-            m_filterApplied = m_params.vsmFilter;
-        }
+        syncMomentFilter();
         if (m_params.vsmFilter == kVsmMipmap) {
             m_sunMoments.generateMipmaps();
         }

@@ -87,6 +87,8 @@ private:
     void applyMomentFilter(gl::Texture& moments);
     /// True when it made new targets (they hold nothing yet).
     bool ensureSpot(bool moments);
+    /// Both moment maps' sampling as vsm_filter asks (when it changed).
+    void syncMomentFilter();
     void drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool moments, int side);
     void ensureSun(bool moments);
 

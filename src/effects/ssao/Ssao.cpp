@@ -135,22 +135,13 @@ void Ssao::ensureTargets(glm::ivec2 size) {
     const glm::ivec2 grid = ssao::blockGridSize(size, block);
     m_raw = gl::Texture2D(grid, GL_RG16F);
     m_raw.setFilter(GL_NEAREST, GL_NEAREST);
-    m_rawFbo = gl::Framebuffer::create("SSAO blocks");
-    m_rawFbo.attachColor(0, m_raw);
-    m_rawFbo.setDrawBuffers(1);
-    m_rawFbo.check();
+    m_rawFbo = gl::Framebuffer::forColor("SSAO blocks", m_raw);
     m_blurX = gl::Texture2D(size, GL_RG16F);
     m_blurX.setFilter(GL_NEAREST, GL_NEAREST);
-    m_blurXFbo = gl::Framebuffer::create("SSAO blur X");
-    m_blurXFbo.attachColor(0, m_blurX);
-    m_blurXFbo.setDrawBuffers(1);
-    m_blurXFbo.check();
+    m_blurXFbo = gl::Framebuffer::forColor("SSAO blur X", m_blurX);
     m_blurY = gl::Texture2D(size, GL_RG16F);
     m_blurY.setFilter(GL_NEAREST, GL_NEAREST);
-    m_blurYFbo = gl::Framebuffer::create("SSAO blur Y");
-    m_blurYFbo.attachColor(0, m_blurY);
-    m_blurYFbo.setDrawBuffers(1);
-    m_blurYFbo.check();
+    m_blurYFbo = gl::Framebuffer::forColor("SSAO blur Y", m_blurY);
 }
 
 std::vector<FullscreenWork> Ssao::aoWork(glm::ivec2 size) const {
