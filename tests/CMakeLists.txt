@@ -13,14 +13,9 @@ add_executable(parkfx_gl_tests ${PARKFX_GL_TESTS})
 target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_gl_tests PRIVATE
     PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-# Mesa's on-disk shader cache is shared by the test processes CTest runs side
-# by side; with it, HatchingTest.AFarViewKeepsTheToneAndTheStrokes rendered a
-# different tone now and then while another hatching test compiled the same
-# programs at the same moment (never with the cache off, never alone). Each GL
-# test process compiles its own shaders.
 gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    PROPERTIES LABELS gl TIMEOUT 120 ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+    PROPERTIES LABELS gl TIMEOUT 120)
 
 # --- CLI, lint and smoke tests ---
 # The shader lint: every program variant through glslangValidator (strict GLSL 3.30), no GL.
@@ -46,7 +41,7 @@ if(PARKFX_BUILD_VIEWER)
 endif()
 
 # The real parkfx binary run with good and bad command lines.
-add_executable(parkfx_cli_tests cli/CliTest.cpp support/Process.cpp)
+add_executable(parkfx_cli_tests cli/CliTest.cpp cli/BadInputTest.cpp support/Process.cpp)
 target_link_libraries(parkfx_cli_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_cli_tests PRIVATE PARKFX_BINARY="$<TARGET_FILE:parkfx>")
 add_dependencies(parkfx_cli_tests parkfx)

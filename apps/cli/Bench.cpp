@@ -347,16 +347,23 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     }
     const nlohmann::json cpuSummary = summary(cpu);
     const FrameStats& fs = r.frameStats();
-    std::printf("  %-24s %10.3f\n  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n"
+    if (passes.empty()) {
+        std::printf("  (no GPU times: this driver has no timer queries)\n");
+    }
+    if (!passes.empty()) {
+        std::printf("  %-24s %10.3f\n", "(gpu frame, sum)", gpuFrame);
+    }
+    std::printf("  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n"
                 "  %-24s %10lld\n",
-                "(gpu frame, sum)", gpuFrame, "(cpu frame)", cpuSummary["median"].get<double>(),
+                "(cpu frame)", cpuSummary["median"].get<double>(),
                 "(draw calls)", fs.drawCalls, "(instances drawn)", fs.instancesDrawn,
                 "(instances culled)", fs.instancesCulled, "(scene triangles)", fs.triangles);
     nlohmann::json entry = {{"name", run.label},
                             {"size", sizeJson(size)},
                             {"passes", passes},
                             {"parts", parts},
-                            {"gpu_frame_ms", {{"median", gpuFrame}}},
+                            {"gpu_frame_ms",
+                             {{"median", passes.empty() ? nlohmann::json() : nlohmann::json(gpuFrame)}}},
                             {"cpu_ms", cpuSummary},
                             {"draw_calls", fs.drawCalls},
                             {"instances_drawn", fs.instancesDrawn},
@@ -384,6 +391,9 @@ int runBench(const Options& o) {
     const std::vector<BenchRun> runs = benchRuns(presets, o);
     for (const BenchRun& run : runs) {
         validateSettings(*run.preset, run.sets);
+    }
+    if (!o.benchJson.empty()) {
+        checkWritable(o.benchJson, "--json file"); // before minutes of measuring, not after
     }
     const std::vector<Size2> sizes =
         o.benchSizes.empty() ? std::vector<Size2>{{1920, 1080}} : o.benchSizes;
@@ -419,14 +429,23 @@ int runBench(const Options& o) {
     std::printf("parkfx bench: %s, %s, %d warm-up + %d frames per preset\n",
                 ctx->info().summary().c_str(), sizesText.c_str(), o.warmup, frames);
 
+    const std::vector<std::string> notes = gl::driverNotes(ctx->info());
+    out["notes"] = notes;
+    for (const std::string& note : notes) {
+        std::printf("note: %s\n", note.c_str());
+    }
+    const bool measureLimits = o.benchLimits && ctx->info().hasTimerQuery;
+    if (o.benchLimits && !measureLimits) {
+        std::printf("note: no limit reference: it is timed with timer queries\n");
+    }
     Startup startup{t0, {{"context", contextMs}, {"shaders", shadersMs}, {"park", parkMs}}};
     std::optional<LimitReference> reference;
-    if (o.benchLimits) {
+    if (measureLimits) {
         out["limits"] = nlohmann::json::array();
     }
     for (const Size2 size : sizes) {
         std::optional<limits::Rates> rates;
-        if (o.benchLimits) {
+        if (measureLimits) {
             const auto tl = Clock::now();
             if (!reference) {
                 reference.emplace(r.shaders(), ctx->info());

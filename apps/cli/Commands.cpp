@@ -56,6 +56,13 @@ void reportGlErrors(gl::Context& ctx) {
     }
 }
 
+/// What this driver lacks, on stderr (the image is still written).
+void printDriverNotes(const gl::Context& ctx) {
+    for (const std::string& note : gl::driverNotes(ctx.info())) {
+        std::cerr << "parkfx: note: " << note << "\n";
+    }
+}
+
 } // namespace
 
 void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
@@ -79,6 +86,7 @@ int runRender(const Options& o) {
     checkWritable(o.output, "output file");
     auto files = shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
+    printDriverNotes(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     Renderer r(*ctx, files);
@@ -102,6 +110,7 @@ int runGallery(const Options& o) {
     }
     auto files = shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({true});
+    printDriverNotes(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     Renderer r(*ctx, files);

@@ -208,6 +208,10 @@ void timingPanel(const Renderer& renderer) {
         ImGui::EndTable();
     }
     ImGui::TextDisabled("%s", renderer.context().info().summary().c_str());
+    // What this driver lacks (no timer queries: the table above stays "-").
+    for (const std::string& note : gl::driverNotes(renderer.context().info())) {
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "note: %s", note.c_str());
+    }
 }
 
 void buffersPanel(Renderer& renderer, UiState& ui) {

@@ -10,8 +10,39 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <utility>
 
 namespace pfx {
+namespace {
+
+/// The width and height a PNG's IHDR declares, read from its first 24 bytes; {0, 0} if
+/// `f` is not a PNG. stb refuses images over 2^30 bytes with "too large" but reports the
+/// last format it tried ("unknown image type"), so huge PNGs are named by their size here.
+std::pair<long long, long long> pngSize(std::FILE* f) {
+    unsigned char head[24] = {};
+    const std::size_t got = std::fread(head, 1, sizeof(head), f);
+    std::rewind(f);
+    static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (got < sizeof(head) || std::memcmp(head, kSignature, 8) != 0 ||
+        std::memcmp(head + 12, "IHDR", 4) != 0) {
+        return {0, 0};
+    }
+    const auto big = [&](int at) {
+        return (static_cast<long long>(head[at]) << 24) | (head[at + 1] << 16) |
+               (head[at + 2] << 8) | head[at + 3];
+    };
+    return {big(16), big(20)};
+}
+
+void checkImageSize(long long w, long long h, const std::string& what, const std::string& name) {
+    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
+        throw UsageError(what + " '" + name + "' is " + std::to_string(w) + "x" +
+                         std::to_string(h) + "; images up to " + std::to_string(kMaxImageSide) +
+                         "x" + std::to_string(kMaxImageSide) + " are accepted");
+    }
+}
+
+} // namespace
 
 Image loadImage(const std::filesystem::path& path, int channels, const std::string& what) {
     const std::string name = path.string();
@@ -36,16 +67,20 @@ Image loadImage(const std::filesystem::path& path, int channels, const std::stri
     int w = 0;
     int h = 0;
     int n = 0;
-    if (stbi_info_from_file(f, &w, &h, &n) == 0) {
+    try {
+        const auto [pw, ph] = pngSize(f);
+        if (pw != 0 || ph != 0) {
+            checkImageSize(pw, ph, what, name);
+        }
+        if (stbi_info_from_file(f, &w, &h, &n) == 0) {
+            throw UsageError(what + " '" + name +
+                             "' is not a readable image (PNG, JPEG, BMP or TGA): " +
+                             stbi_failure_reason());
+        }
+        checkImageSize(w, h, what, name);
+    } catch (const UsageError&) {
         std::fclose(f);
-        throw UsageError(what + " '" + name + "' is not a readable image (PNG, JPEG, BMP or TGA): " +
-                         stbi_failure_reason());
-    }
-    if (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide) {
-        std::fclose(f);
-        throw UsageError(what + " '" + name + "' is " + std::to_string(w) + "x" +
-                         std::to_string(h) + "; images up to " + std::to_string(kMaxImageSide) +
-                         "x" + std::to_string(kMaxImageSide) + " are accepted");
+        throw;
     }
     std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_file(f, &w, &h, &n, channels),
                                                    stbi_image_free);

@@ -7,11 +7,29 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace pfx::gl {
 
+/// Makes a context look like a smaller or older driver, so the fallbacks can be
+/// tested on any machine: PARKFX_GL_EMULATE="no-debug,no-timer,max-size=512,memory=256"
+/// in the environment (docs/robustness.md). Nothing here can raise a real limit.
+struct DriverEmulation {
+    bool noDebugOutput = false; ///< "no-debug": as if KHR_debug (GL 4.3) were missing
+    bool noTimerQuery = false;  ///< "no-timer": as if timer queries were missing
+    bool noAnisotropy = false;  ///< "no-anisotropy": as if anisotropic filtering were missing
+    int maxTargetSize = 0;      ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
+    long long memoryMiB = 0;    ///< "memory=N": N MiB of GPU memory
+};
+/// Parses the comma-separated list; throws UsageError naming the bad item and what is allowed.
+DriverEmulation parseDriverEmulation(std::string_view text);
+/// Applies `e` to facts read from the driver (only ever removing features or lowering limits).
+void applyEmulation(GlInfo& info, const DriverEmulation& e);
+
 struct ContextOptions {
     bool debug = true; ///< ask for a debug context and install the message callback
+    /// Read PARKFX_GL_EMULATE from the environment (a bad value is a UsageError).
+    bool readEnvironment = true;
 };
 
 class Context {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <string_view>
 
 namespace pfx::gl {
 namespace {
@@ -17,6 +19,40 @@ void GLAPIENTRY debugCallback(GLenum source, GLenum type, GLuint id, GLenum seve
 std::string glString(GLenum name) {
     const auto* s = reinterpret_cast<const char*>(glGetString(name));
     return s != nullptr ? s : "";
+}
+
+/// MemAvailable of /proc/meminfo in MiB, 0 where it cannot be read.
+long long freeSystemMiB() {
+    std::ifstream in("/proc/meminfo");
+    std::string key;
+    long long kib = 0;
+    std::string unit;
+    while (in >> key >> kib >> unit) {
+        if (key == "MemAvailable:") {
+            return kib / 1024;
+        }
+    }
+    return 0;
+}
+
+void queryMemory(GlInfo& info) {
+    // Both queries are only asked where the extension is listed: no GL error otherwise.
+    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+        constexpr GLenum kDedicatedKiB = 0x9047; // GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
+        GLint kib = 0;
+        glGetIntegerv(kDedicatedKiB, &kib);
+        info.memoryMiB = kib / 1024;
+        info.memorySource = "GL_NVX_gpu_memory_info";
+    } else if (epoxy_has_gl_extension("GL_ATI_meminfo")) {
+        constexpr GLenum kTextureFreeKiB = 0x87FC; // TEXTURE_FREE_MEMORY_ATI
+        GLint kib[4] = {0, 0, 0, 0};
+        glGetIntegerv(kTextureFreeKiB, kib);
+        info.memoryMiB = kib[0] / 1024;
+        info.memorySource = "GL_ATI_meminfo";
+    } else if (info.softwareRenderer()) {
+        info.memoryMiB = freeSystemMiB();
+        info.memorySource = "free system memory";
+    }
 }
 
 } // namespace
@@ -54,7 +90,25 @@ GlInfo queryGlInfo() {
     info.hasTimerQuery = v >= 33 || epoxy_has_gl_extension("GL_ARB_timer_query");
     info.hasAnisotropy = v >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
                          epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+    queryMemory(info);
     return info;
+}
+
+std::vector<std::string> driverNotes(const GlInfo& info) {
+    std::vector<std::string> notes;
+    if (!info.hasDebugOutput) {
+        notes.emplace_back("no GL debug output (KHR_debug): GL errors are found by glGetError "
+                           "at the end of a run instead, without their message text");
+    }
+    if (!info.hasTimerQuery) {
+        notes.emplace_back("no timer queries: GPU times per pass are not measured (CPU times "
+                           "and the image are unchanged)");
+    }
+    if (!info.hasAnisotropy) {
+        notes.emplace_back("no anisotropic filtering: textures seen at grazing angles use "
+                           "trilinear filtering only");
+    }
+    return notes;
 }
 
 void requireGl33(const GlInfo& info, const std::string& contextKind) {
@@ -71,6 +125,19 @@ void checkTargetSize(const GlInfo& info, glm::ivec2 size, const std::string& wha
         throw UsageError(what + " " + std::to_string(size.x) + "x" + std::to_string(size.y) +
                          " exceeds this GPU's limit of " + std::to_string(limit) + "x" +
                          std::to_string(limit) + " (" + info.renderer + ")");
+    }
+    if (info.memoryMiB > 0) {
+        constexpr long long kMiB = 1024 * 1024;
+        const long long needMiB =
+            (static_cast<long long>(size.x) * size.y * kFrameBytesPerPixel + kMiB - 1) / kMiB;
+        if (needMiB > info.memoryMiB / 2) {
+            throw UsageError(what + " " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                             " needs about " + std::to_string(needMiB) +
+                             " MiB of render targets; this GPU allows " +
+                             std::to_string(info.memoryMiB / 2) + " MiB (half of " +
+                             std::to_string(info.memoryMiB) + " MiB, " + info.memorySource +
+                             ", " + info.renderer + ")");
+        }
     }
 }
 

@@ -11,6 +11,7 @@
 
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace pfx::gl {
 
@@ -27,6 +28,11 @@ struct GlInfo {
     bool hasDebugOutput = false;
     bool hasTimerQuery = false;
     bool hasAnisotropy = false;
+    /// Memory the render targets may use, in MiB; 0 where the driver does not say.
+    /// NVIDIA (NVX_gpu_memory_info): dedicated memory; AMD (ATI_meminfo): free texture
+    /// memory; software renderers: the free system memory.
+    long long memoryMiB = 0;
+    std::string memorySource; ///< where memoryMiB came from, for messages
 
     /// Largest width/height a render target may have here.
     int maxTargetSize() const;
@@ -36,12 +42,22 @@ struct GlInfo {
     std::string summary() const;
 };
 
+/// One line per optional feature this driver lacks and what parkfx does without it
+/// (render and bench print them, the viewer shows them); empty when all are there.
+std::vector<std::string> driverNotes(const GlInfo& info);
+
 /// Reads GlInfo from the current context.
 GlInfo queryGlInfo();
 /// Throws RuntimeError naming what is missing when the context is below 3.3 core.
 void requireGl33(const GlInfo& info, const std::string& contextKind);
 
-/// Checks a requested target size against the GL limits; throws UsageError naming both.
+/// An upper bound of the bytes per pixel of every full-size target of the frame with every
+/// technique on (the G-buffer, HDR colour, depth, SSAO, DoF and post-processing chains).
+inline constexpr long long kFrameBytesPerPixel = 96;
+
+/// Checks a requested target size against the GL limits and, where the driver tells its
+/// memory, against half of it (the scene's textures, shadow and cube maps and the driver
+/// take the rest); throws UsageError naming the size, the limit and where it came from.
 void checkTargetSize(const GlInfo& info, glm::ivec2 size, const std::string& what);
 
 class DebugOutput {

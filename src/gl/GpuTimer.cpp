@@ -106,21 +106,40 @@ std::vector<GLuint64> QueryRing::take() {
     return out;
 }
 
-GpuTimer::GpuTimer(Kind kind) : m_ring(kind == Kind::Pass ? GL_TIME_ELAPSED : GL_TIMESTAMP) {}
+GpuTimer::GpuTimer(Kind kind, bool available) {
+    if (available) {
+        m_ring.emplace(kind == Kind::Pass ? GL_TIME_ELAPSED : GL_TIMESTAMP);
+    }
+}
 
-void GpuTimer::begin() { m_ring.begin(); }
-void GpuTimer::end() { m_ring.end(); }
-int GpuTimer::poll() { return m_ring.poll(); }
-void GpuTimer::finish() { m_ring.finish(); }
+void GpuTimer::begin() {
+    if (m_ring) {
+        m_ring->begin();
+    }
+}
+void GpuTimer::end() {
+    if (m_ring) {
+        m_ring->end();
+    }
+}
+int GpuTimer::poll() { return m_ring ? m_ring->poll() : 0; }
+void GpuTimer::finish() {
+    if (m_ring) {
+        m_ring->finish();
+    }
+}
 
 std::optional<double> GpuTimer::lastMs() const {
-    const auto ns = m_ring.last();
+    const auto ns = m_ring ? m_ring->last() : std::nullopt;
     return ns ? std::optional<double>(static_cast<double>(*ns) * 1e-6) : std::nullopt;
 }
 
 std::vector<double> GpuTimer::takeSamples() {
     std::vector<double> out;
-    for (GLuint64 ns : m_ring.take()) {
+    if (!m_ring) {
+        return out;
+    }
+    for (GLuint64 ns : m_ring->take()) {
         out.push_back(static_cast<double>(ns) * 1e-6);
     }
     return out;

@@ -69,7 +69,10 @@ public:
         Part, ///< time stamps: may run inside a Pass timer's span
     };
 
-    explicit GpuTimer(Kind kind = Kind::Pass);
+    /// `available` false (the driver has no timer queries): no queries are made, every
+    /// call does nothing and no result ever arrives.
+    explicit GpuTimer(Kind kind = Kind::Pass, bool available = true);
+    bool available() const { return m_ring.has_value(); }
 
     /// Only one Pass timer may be between begin() and end() at a time (GL rule).
     void begin();
@@ -85,7 +88,7 @@ public:
     std::vector<double> takeSamples();
 
 private:
-    QueryRing m_ring;
+    std::optional<QueryRing> m_ring;
 };
 
 } // namespace pfx::gl

@@ -231,7 +231,7 @@ void Renderer::addPass(PassDesc desc) {
                                       [](Stage s, const Pass& p) { return s < p.desc.stage; });
     const auto index = pos - m_passes.begin();
     PassStats stats{desc.name, stage, false, std::nullopt};
-    m_passes.insert(pos, Pass{std::move(desc), std::make_unique<gl::GpuTimer>()});
+    m_passes.insert(pos, Pass{std::move(desc), std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Pass, m_context.info().hasTimerQuery)});
     m_passStats.insert(m_passStats.begin() + index, std::move(stats));
 }
 

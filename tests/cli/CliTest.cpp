@@ -82,49 +82,15 @@ protected:
         return runParkfx(args);
     }
 
-    /// Renders with a preset file holding `json`; returns the result and the file's path.
-    RunResult renderPresetFile(const std::string& json, std::string& file) {
-        file = path("preset.json");
-        writeFile(file, json);
-        return render({"--preset", file});
-    }
-
     fs::path dir;
 };
 
-// --- bad usage: exit 2 with a message naming the problem ---------------------------------
-
-TEST_F(Cli, UnknownSubcommandIsAUsageError) {
-    const RunResult r = runParkfx({"frobnicate"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "frobnicate"));
-}
-
-TEST_F(Cli, UnknownPresetListsTheKnownPresets) {
-    const RunResult r = render({"--preset", "nosuchpreset"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "unknown preset 'nosuchpreset'"));
-    EXPECT_TRUE(mentions(r, "park"));
-    EXPECT_FALSE(fs::exists(path("out.png")));
-}
-
-TEST_F(Cli, UnknownParameterIsNamed) {
-    const RunResult r = render({"--set", "nosuch.param=1"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "unknown parameter 'nosuch.param'"));
-}
+// --- bad usage (the rest of the bad-input matrix is BadInputTest.cpp) -------------------
 
 TEST_F(Cli, TypoedParameterGetsADidYouMeanSuggestion) {
     const RunResult r = render({"--set", "camera.fow=60"});
     EXPECT_EQ(r.exitCode, 2) << r;
     EXPECT_TRUE(mentions(r, "did you mean 'camera.fov'"));
-}
-
-TEST_F(Cli, ParameterOfTheWrongTypeIsNotANumber) {
-    const RunResult r = render({"--set", "camera.fov=abc"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "camera.fov"));
-    EXPECT_TRUE(mentions(r, "not a number"));
 }
 
 TEST_F(Cli, ParameterOutOfRangeNamesTheAllowedRange) {
@@ -147,105 +113,7 @@ TEST_F(Cli, ParameterOutOfRangeNamesTheAllowedRange) {
     EXPECT_TRUE(mentions(r, allowed));
 }
 
-TEST_F(Cli, NanParameterIsRejected) {
-    const RunResult r = render({"--set", "camera.fov=nan"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "camera.fov"));
-    EXPECT_TRUE(mentions(r, "'nan'"));
-}
-
-TEST_F(Cli, SetWithoutEqualsSignIsRejected) {
-    const RunResult r = render({"--set", "camera.fov"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "key=value"));
-    EXPECT_TRUE(mentions(r, "camera.fov"));
-}
-
-TEST_F(Cli, SizeZeroByZeroIsRejected) {
-    const RunResult r = render({}, "0x0");
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "--size '0x0'"));
-}
-
-TEST_F(Cli, SizeOneByOneRenders) {
-    const RunResult r = render({}, "1x1");
-    ASSERT_EQ(r.exitCode, 0) << r;
-    const pfx::Image image = pfx::loadImage(path("out.png"), 4, "render output");
-    EXPECT_EQ(image.width, 1);
-    EXPECT_EQ(image.height, 1);
-}
-
-TEST_F(Cli, HugeSizeIsRejected) {
-    const RunResult r = render({}, "100000x100000");
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "--size '100000x100000'"));
-    EXPECT_TRUE(mentions(r, "too large"));
-}
-
-TEST_F(Cli, SizeThatIsNotWxHIsRejected) {
-    const RunResult r = render({}, "abc");
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "--size 'abc'"));
-}
-
-// --- bad preset files: exit 2, naming the file --------------------------------------------
-
-TEST_F(Cli, MalformedJsonPresetNamesTheFile) {
-    std::string file;
-    const RunResult r = renderPresetFile("{name: \"x\"}\n", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, file));
-    EXPECT_TRUE(mentions(r, "JSON"));
-}
-
-TEST_F(Cli, TruncatedJsonPresetNamesTheFile) {
-    std::string file;
-    const RunResult r = renderPresetFile("{\"name\": \"x\", \"params\": {\"camera.fov\": 4", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, file));
-    EXPECT_TRUE(mentions(r, "JSON"));
-}
-
-TEST_F(Cli, EmptyPresetFileNamesTheFile) {
-    std::string file;
-    const RunResult r = renderPresetFile("", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, file));
-}
-
-TEST_F(Cli, JsonArrayPresetNamesTheFile) {
-    std::string file;
-    const RunResult r = renderPresetFile("[{\"name\": \"x\"}]\n", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, file));
-    EXPECT_TRUE(mentions(r, "object"));
-}
-
-TEST_F(Cli, PresetWithAnUnknownKeyNamesTheFileAndKey) {
-    std::string file;
-    const RunResult r = renderPresetFile("{\"name\": \"x\", \"bogus\": 1}\n", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, file));
-    EXPECT_TRUE(mentions(r, "'bogus'"));
-}
-
-TEST_F(Cli, PresetWithAnUnknownParameterNamesTheFileAndParameter) {
-    std::string file;
-    const RunResult r =
-        renderPresetFile("{\"name\": \"x\", \"params\": {\"nosuch.param\": 1}}\n", file);
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "'nosuch.param'"));
-    EXPECT_TRUE(mentions(r, file));
-}
-
 // --- shaders from a directory --------------------------------------------------------------
-
-TEST_F(Cli, MissingShaderDirectoryIsAUsageError) {
-    const std::string missing = path("no-such-shaders");
-    const RunResult r = render({"--shaders", missing});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, missing));
-}
 
 TEST_F(Cli, BrokenShaderIsARuntimeErrorNamingFileAndLine) {
     const fs::path shaders = dir / "shaders";
@@ -263,22 +131,6 @@ TEST_F(Cli, BrokenShaderIsARuntimeErrorNamingFileAndLine) {
     EXPECT_EQ(r.exitCode, 1) << r;
     EXPECT_TRUE(mentions(r, "scene/phong.frag:" + std::to_string(brokenLine) + ":"));
     EXPECT_TRUE(mentions(r, "parkfxUndeclaredIdentifier"));
-}
-
-// --- output that cannot be written: exit 2 -------------------------------------------------
-
-TEST_F(Cli, OutputUnderProcCannotBeWritten) {
-    const RunResult r = runParkfx({"render", "--size", "64x48", "-o", "/proc/parkfx/x.png"});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, "/proc/parkfx"));
-}
-
-TEST_F(Cli, OutputUnderARegularFileCannotBeWritten) {
-    writeFile(path("plain-file"), "not a directory\n");
-    const std::string out = path("plain-file") + "/x.png";
-    const RunResult r = runParkfx({"render", "--size", "64x48", "-o", out});
-    EXPECT_EQ(r.exitCode, 2) << r;
-    EXPECT_TRUE(mentions(r, path("plain-file")));
 }
 
 // --- successful commands -------------------------------------------------------------------

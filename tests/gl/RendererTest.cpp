@@ -171,7 +171,8 @@ TEST_F(RendererTest, TimersReportEveryPass) {
     renderImage(*r, kSmall, *findPreset("park").camera, 3);
     r->finishTimers();
     const auto all = r->takeTimerSamples();
-    for (const auto& [name, samples] : all) {
+    for (const auto& [passName, samples] : all) {
+        const std::string& name = passName; // a lambda may not capture a structured binding
         const auto& stats = r->passStats();
         const auto it = std::find_if(stats.begin(), stats.end(),
                                      [&](const PassStats& p) { return p.name == name; });

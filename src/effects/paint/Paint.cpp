@@ -113,7 +113,7 @@ void Paint::init(EffectSetup& setup) {
     m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_BORDER);
     m_nearest.setBorderColor(glm::vec4(0.0f));
     m_trilinear = gl::Sampler::create(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
-    m_stepTimer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part);
+    m_stepTimer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part, setup.glInfo.hasTimerQuery);
     setup.addPass({"paint.simulate", Stage::Simulation, [this] { return m_params.enabled; },
                    [this](FrameContext& ctx) { simulate(ctx); }});
     setup.addTarget({"paint.state", [this] { return &state(); }, {0.0f, 1.0f}, TargetChannels::R,
