@@ -1,7 +1,7 @@
 # The command line (headless subcommands) and the viewer, linked into one
 # binary: parkfx.
 
-add_library(parkfx_cli STATIC cli/CliOptions.cpp cli/Commands.cpp cli/Bench.cpp)
+add_library(parkfx_cli STATIC cli/CliOptions.cpp cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
 target_include_directories(parkfx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_cli PUBLIC parkfx_engine CLI11::CLI11 PRIVATE parkfx_warnings)
 

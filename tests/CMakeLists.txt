@@ -48,3 +48,8 @@ add_dependencies(parkfx_cli_tests parkfx)
 gtest_discover_tests(parkfx_cli_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     PROPERTIES LABELS cli TIMEOUT 120)
+
+# The soak run, short (three laps of 100 frames of the `all` preset at 64x48): GL objects and
+# resident memory must hold steady (the 10,000-frame run is `parkfx soak`, docs/robustness.md).
+add_test(NAME soak COMMAND parkfx soak --frames 300 --size 64x48)
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300)

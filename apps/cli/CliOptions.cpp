@@ -64,6 +64,9 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     CLI::App* gallery = app.add_subcommand("gallery", "render every preset headless, one PNG each");
     CLI::App* list = app.add_subcommand("list", "list presets (and parameters)");
     CLI::App* bench = app.add_subcommand("bench", "measure per-pass GPU and CPU time");
+    CLI::App* soak = app.add_subcommand(
+        "soak", "many frames with parameters changing and targets resized: fails if GL objects "
+                "or memory grow");
 
     // The viewer's options are accepted with and without the `view` word.
     for (CLI::App* a : {&app, view}) {
@@ -111,6 +114,13 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
                     "skip the limit reference (fetch and fill rates, each full-screen pass's "
                     "least time)");
 
+    std::string soakPreset = "all";
+    soak->add_option("--preset", soakPreset, "preset name or .json file (default: all)");
+    addCommon(*soak, o, size, sets, "base frame size WxH (default 64x48)");
+    soak->add_option("--frames", frames, "frames in all (default 10000)")
+        ->check(CLI::Range(200, 10000000));
+    soak->add_option("--json", o.benchJson, "write the checkpoints as JSON");
+
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
         app.parse(reversed);
@@ -123,7 +133,7 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     } catch (const CLI::ParseError& e) {
         std::string msg = e.what();
         CLI::App* failed = &app;
-        for (CLI::App* sub : {render, gallery, list, bench, view}) {
+        for (CLI::App* sub : {render, gallery, list, bench, soak, view}) {
             if (sub->parsed()) {
                 failed = sub;
             }
@@ -148,6 +158,9 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
                 o.preset = benchPreset;
                 o.benchAllPresets = false;
             }
+        } else if (soak->parsed()) {
+            o.command = Command::Soak;
+            o.preset = soakPreset;
         } else {
             o.command = Command::View;
         }

@@ -10,6 +10,7 @@
 ///   parkfx bench [--preset NAME] [--size WxH[,WxH...]] [--frames N] [--warmup N]
 ///                [--json FILE] [--sweep KEY=V1,V2,...] [--no-limits]
 ///   parkfx bench --compare OLD.json NEW.json
+///   parkfx soak [--preset NAME] [--size WxH] [--frames N] [--json FILE]
 
 #include "core/Camera.h"
 #include "core/Params.h"
@@ -21,7 +22,7 @@
 
 namespace pfx::cli {
 
-enum class Command { View, Render, Gallery, List, Bench };
+enum class Command { View, Render, Gallery, List, Bench, Soak };
 
 struct Options {
     Command command = Command::View;
@@ -43,7 +44,7 @@ struct Options {
     std::vector<Size2> benchSizes; ///< --size W1xH1,W2xH2,...: every run at each, in order
     bool benchLimits = true;       ///< measure the limit reference at each size (--no-limits: not)
     int warmup = 10;
-    std::string benchJson;
+    std::string benchJson; ///< bench and soak: write the results here
     std::vector<std::string> compare;
     std::string sweep; ///< "key[+key]=v1,v2,...": one run per value (scalar parameters)
     // view (testing aids)

@@ -22,13 +22,6 @@ namespace {
 
 constexpr Size2 kDefaultSize{800, 600};
 
-void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
-    r.applyPreset(preset);
-    for (const std::string& s : sets) {
-        r.params().assign(s);
-    }
-}
-
 CameraPose cameraFor(const Options& o, const Preset& preset) {
     return o.camera ? *o.camera : presetCamera(preset);
 }
@@ -45,6 +38,21 @@ void renderFrames(Renderer& r, const Options& o, const Preset& preset, Size2 siz
     }
 }
 
+} // namespace
+
+void printDriverNotes(const gl::Context& ctx) {
+    for (const std::string& note : gl::driverNotes(ctx.info())) {
+        std::cerr << "parkfx: note: " << note << "\n";
+    }
+}
+
+void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
+    r.applyPreset(preset);
+    for (const std::string& s : sets) {
+        r.params().assign(s);
+    }
+}
+
 void reportGlErrors(gl::Context& ctx) {
     ctx.debug().checkErrors();
     if (ctx.debug().errorCount() > 0) {
@@ -55,15 +63,6 @@ void reportGlErrors(gl::Context& ctx) {
         throw RuntimeError(msg);
     }
 }
-
-/// What this driver lacks, on stderr (the image is still written).
-void printDriverNotes(const gl::Context& ctx) {
-    for (const std::string& note : gl::driverNotes(ctx.info())) {
-        std::cerr << "parkfx: note: " << note << "\n";
-    }
-}
-
-} // namespace
 
 void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
     Settings settings;

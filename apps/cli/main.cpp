@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
         case cli::Command::Gallery: return cli::runGallery(o);
         case cli::Command::List: return cli::runList(o);
         case cli::Command::Bench: return cli::runBench(o);
+        case cli::Command::Soak: return cli::runSoak(o);
         case cli::Command::View: return viewer::run(o);
         }
     } catch (const UsageError& e) {

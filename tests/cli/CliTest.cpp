@@ -30,9 +30,14 @@ namespace fs = std::filesystem;
 
 using RunResult = pfx::test::ProcessResult;
 
-/// Runs parkfx with `args`, stdout and stderr captured together.
-RunResult runParkfx(const std::vector<std::string>& args) {
-    std::vector<std::string> all = {PARKFX_BINARY};
+/// Runs parkfx with `args`, stdout and stderr captured together; `emulate`, if given, is
+/// its PARKFX_GL_EMULATE.
+RunResult runParkfx(const std::vector<std::string>& args, const std::string& emulate = "") {
+    std::vector<std::string> all = {"/usr/bin/env"};
+    if (!emulate.empty()) {
+        all.push_back("PARKFX_GL_EMULATE=" + emulate);
+    }
+    all.push_back(PARKFX_BINARY);
     all.insert(all.end(), args.begin(), args.end());
     return pfx::test::runProcess(all);
 }
@@ -398,6 +403,49 @@ TEST_F(Cli, GalleryWritesOnePngPerPreset) {
     const pfx::Image park = pfx::loadImage(out + "/park.png", 4, "gallery image");
     EXPECT_EQ(park.width, 64);
     EXPECT_EQ(park.height, 48);
+}
+
+// --- a driver without the optional features (PARKFX_GL_EMULATE) ---------------------------
+
+TEST_F(Cli, WithoutDebugOutputOrTimerQueriesTheImageIsTheSameAndANoteSaysWhy) {
+    const RunResult plain = render({"--preset", "park"});
+    ASSERT_EQ(plain.exitCode, 0) << plain;
+    const pfx::Image expected = pfx::loadImage(path("out.png"), 4, "render output");
+    fs::remove(path("out.png"));
+
+    const RunResult r = runParkfx({"render", "--preset", "park", "--size", "64x48", "-o",
+                                   path("out.png")},
+                                  "no-debug,no-timer");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "note: no GL debug output (KHR_debug)"));
+    EXPECT_TRUE(mentions(r, "note: no timer queries"));
+    const pfx::Image image = pfx::loadImage(path("out.png"), 4, "render output");
+    EXPECT_EQ(image.pixels, expected.pixels) << "the missing features changed the image";
+}
+
+TEST_F(Cli, WithoutAnisotropicFilteringTheRenderSaysSo) {
+    const RunResult r = runParkfx({"render", "--preset", "park", "--size", "64x48", "-o",
+                                   path("out.png")},
+                                  "no-anisotropy");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "note: no anisotropic filtering"));
+    EXPECT_TRUE(fs::exists(path("out.png")));
+}
+
+TEST_F(Cli, BenchWithoutTimerQueriesReportsCpuTimesAndNoGpuTimes) {
+    const RunResult r = runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames",
+                                   "2", "--warmup", "1", "--json", path("bench.json")},
+                                  "no-timer");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "no GPU times"));
+    EXPECT_TRUE(mentions(r, "no limit reference"));
+    const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
+    ASSERT_EQ(j["notes"].size(), 1u) << j.dump(2);
+    EXPECT_FALSE(j.contains("limits")) << j.dump(2);
+    const nlohmann::json& park = j["presets"][0];
+    EXPECT_TRUE(park["passes"].empty()) << park.dump(2);
+    EXPECT_TRUE(park["gpu_frame_ms"]["median"].is_null()) << park.dump(2);
+    EXPECT_TRUE(park["cpu_ms"]["median"].is_number()) << park.dump(2);
 }
 
 } // namespace

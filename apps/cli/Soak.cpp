@@ -1,0 +1,273 @@
+// parkfx soak: a long headless run that proves nothing leaks.
+//
+// Frames are rendered in laps of 100. In every frame a few parameters take random values in
+// their ranges and the camera moves; each lap has its own frame size (the targets are
+// resized, once to 0x0, which draws nothing). Once a lap a "heavy" parameter changes as well
+// (the park's seed and counts, the texture, shadow-map and cube-map sizes), which rebuilds
+// what depends on it. At the end of each lap the preset is applied again at the base size
+// and a checkpoint records the live GL objects of every type and the resident memory.
+//
+// The first half of the run fills the caches (programs are built on first use and kept, one
+// per variant; a target first needed by a rare combination of settings is made then and
+// kept); from the checkpoint that ends it on, every count must stay where it was, programs
+// and shaders excepted while the shader library is still growing (a variant seen for the
+// first time), and the resident memory may drift by at most kRssSlackMiB (or 5%). Anything
+// else is a leak: the run fails (exit 1) naming what grew and when. GL errors fail it too.
+
+#include "cli/CliOptions.h"
+#include "cli/Commands.h"
+#include "core/Error.h"
+#include "core/Image.h"
+#include "core/Rng.h"
+#include "gl/Context.h"
+#include "gl/LiveObjects.h"
+#include "render/Presets.h"
+#include "render/Renderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace pfx::cli {
+namespace {
+
+constexpr int kLap = 100;
+constexpr int kChangesPerFrame = 2;
+constexpr Size2 kDefaultSoakSize{64, 48};
+/// Resident memory may move this much from the middle checkpoint to any later one (the
+/// allocator's and the driver's pools breathe; a leak of a target per resize is far more).
+constexpr double kRssSlackMiB = 16.0;
+constexpr double kRssSlackFraction = 0.05;
+
+/// Fixed-size work kept small, so a lap costs little more than its frames' pixels.
+const std::vector<std::string> kSmallWork = {
+    "scene.texture_size=128", "shadows.spot_size=512",  "shadows.cascade_size=512",
+    "glass.cube_size=64",     "fisheye.cube_size=256", "hatching.map_size=128",
+    "paint.noise_size=64",    "relief.map_size=128"};
+
+/// Resident set size of this process in MiB (/proc/self/statm), 0 where unknown.
+double residentMiB() {
+    std::ifstream in("/proc/self/statm");
+    long long pages = 0;
+    long long resident = 0;
+    if (!(in >> pages >> resident)) {
+        return 0.0;
+    }
+    return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
+           (1024.0 * 1024.0);
+}
+
+/// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
+bool heavy(const Param& p) {
+    return p.group == "scene" || p.name.ends_with("_size") || p.name == "noise_cells";
+}
+
+std::string number(double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+}
+
+/// A random value of `p` inside what it allows, as text for Param::set. Size choices take
+/// one of their two smallest values (the work stays small).
+std::string randomValue(const Param& p, Rng& rng) {
+    const auto component = [&] { return number(rng.range(float(p.min), float(p.max))); };
+    switch (p.type) {
+    case ParamType::Bool: return rng.integer(0, 1) != 0 ? "true" : "false";
+    case ParamType::Int:
+        return std::to_string(rng.integer(static_cast<int>(p.min), static_cast<int>(p.max)));
+    case ParamType::Float: return component();
+    case ParamType::Choice: {
+        const int last = static_cast<int>(p.choices.size()) - 1;
+        const int top = p.name.ends_with("_size") ? std::min(last, 1) : last;
+        return p.choices[static_cast<std::size_t>(rng.integer(0, top))];
+    }
+    case ParamType::Vec2: return component() + "," + component();
+    case ParamType::Vec3: return component() + "," + component() + "," + component();
+    case ParamType::Color:
+        return number(rng.uniform()) + "," + number(rng.uniform()) + "," + number(rng.uniform());
+    case ParamType::Text: break;
+    }
+    return p.toString();
+}
+
+struct Checkpoint {
+    int frame = 0;
+    gl::LiveCounts objects;
+    std::size_t programsInLibrary = 0;
+    double rssMiB = 0.0;
+    double msPerFrame = 0.0;
+    int rejected = 0; ///< random combinations the renderer refused (UsageError) so far
+};
+
+nlohmann::json toJson(const Checkpoint& c) {
+    nlohmann::json objects = nlohmann::json::object();
+    for (std::size_t t = 0; t < gl::kObjectTypeCount; ++t) {
+        objects[std::string(gl::objectTypeName(static_cast<gl::ObjectType>(t)))] =
+            c.objects.counts[t];
+    }
+    return {{"frame", c.frame},           {"gl_objects", objects},
+            {"gl_objects_total", c.objects.total()},
+            {"programs_in_library", c.programsInLibrary},
+            {"rss_mib", c.rssMiB},         {"ms_per_frame", c.msPerFrame},
+            {"rejected_settings", c.rejected}};
+}
+
+/// What grew from `base` to `now`, empty if nothing did.
+std::string growth(const Checkpoint& base, const Checkpoint& now) {
+    std::string out;
+    const bool libraryGrew = now.programsInLibrary != base.programsInLibrary;
+    for (std::size_t t = 0; t < gl::kObjectTypeCount; ++t) {
+        const auto type = static_cast<gl::ObjectType>(t);
+        if (libraryGrew && (type == gl::ObjectType::Program || type == gl::ObjectType::Shader)) {
+            continue; // a variant built for the first time
+        }
+        if (now.objects.counts[t] != base.objects.counts[t]) {
+            out += std::string(out.empty() ? "" : "; ") + std::string(gl::objectTypeName(type)) +
+                   " " + std::to_string(base.objects.counts[t]) + " -> " +
+                   std::to_string(now.objects.counts[t]);
+        }
+    }
+    const double slack = std::max(kRssSlackMiB, kRssSlackFraction * base.rssMiB);
+    if (base.rssMiB > 0.0 && now.rssMiB > base.rssMiB + slack) {
+        out += std::string(out.empty() ? "" : "; ") + "resident memory " + number(base.rssMiB) +
+               " -> " + number(now.rssMiB) + " MiB (allowed +" + number(slack) + ")";
+    }
+    return out;
+}
+
+} // namespace
+
+int runSoak(const Options& o) {
+    using Clock = std::chrono::steady_clock;
+    const Preset preset = findPreset(o.preset);
+    std::vector<std::string> base = kSmallWork;
+    base.insert(base.end(), o.sets.begin(), o.sets.end());
+    validateSettings(preset, base);
+    if (!o.benchJson.empty()) {
+        checkWritable(o.benchJson, "--json file");
+    }
+    const int frames = o.frames.value_or(10000);
+    const Size2 size = o.size.value_or(kDefaultSoakSize);
+    const std::vector<glm::ivec2> lapSizes = {
+        {size.width, size.height},         {size.width * 2, size.height * 2},
+        {size.width / 2 + 1, size.height / 2 + 1}, {size.width + 13, size.height + 7},
+        {0, 0},                            {1, 1}};
+
+    auto ctx = gl::HeadlessContext::create({true});
+    printDriverNotes(*ctx);
+    for (const glm::ivec2 s : lapSizes) {
+        gl::checkTargetSize(ctx->info(), s, "soak size");
+    }
+    Renderer r(*ctx, shaderFiles(o.shaderDir));
+    configure(r, preset, base);
+
+    std::vector<const Param*> everyFrame;
+    std::vector<const Param*> oncePerLap;
+    for (const Param& p : r.params().all()) {
+        if (p.type == ParamType::Text) {
+            continue; // file paths: the bad-input tests cover them
+        }
+        (heavy(p) ? oncePerLap : everyFrame).push_back(&p);
+    }
+
+    std::printf("parkfx soak: %s, %d frames in laps of %d from %dx%d, on %s\n",
+                preset.name.c_str(), frames, kLap, size.width, size.height,
+                ctx->info().summary().c_str());
+    std::printf("  %8s %9s %10s %9s %9s %10s\n", "frame", "GL objs", "programs", "RSS MiB",
+                "ms/frame", "rejected");
+
+    Rng rng(0x5041524bu);
+    const CameraPose home = presetCamera(preset);
+    std::vector<Checkpoint> checkpoints;
+    int rejected = 0;
+    FrameInput in;
+    in.dt = 1.0f / 60.0f;
+    auto lapStart = Clock::now();
+    for (int frame = 0; frame < frames; ++frame) {
+        const int lap = frame / kLap;
+        in.size = lapSizes[static_cast<std::size_t>(lap) % lapSizes.size()];
+        in.time = static_cast<double>(frame) * in.dt;
+        in.camera = home;
+        in.camera.yaw += 30.0f * std::sin(0.01f * static_cast<float>(frame));
+        in.camera.position.x += 2.0f * std::cos(0.013f * static_cast<float>(frame));
+        try {
+            if (frame % kLap == 0) {
+                const Param& p = *oncePerLap[rng.next() % oncePerLap.size()];
+                p.set(randomValue(p, rng));
+            }
+            for (int k = 0; k < kChangesPerFrame; ++k) {
+                const Param& p = *everyFrame[rng.next() % everyFrame.size()];
+                p.set(randomValue(p, rng));
+            }
+            r.params().touch();
+            r.render(in);
+        } catch (const UsageError&) {
+            ++rejected; // a combination the renderer refuses (as the viewer shows it)
+        }
+        if ((frame + 1) % kLap != 0) {
+            continue;
+        }
+        // Checkpoint: the preset again, at the base size.
+        const double ms =
+            std::chrono::duration<double, std::milli>(Clock::now() - lapStart).count() / kLap;
+        configure(r, preset, base);
+        in.size = lapSizes.front();
+        in.camera = home;
+        r.render(in);
+        r.render(in);
+        Checkpoint c{frame + 1, gl::liveObjects(), r.shaders().size(), residentMiB(), ms,
+                     rejected};
+        std::printf("  %8d %9ld %10zu %9.1f %9.2f %10d\n", c.frame, c.objects.total(),
+                    c.programsInLibrary, c.rssMiB, c.msPerFrame, c.rejected);
+        std::fflush(stdout);
+        checkpoints.push_back(c);
+        lapStart = Clock::now();
+    }
+    reportGlErrors(*ctx);
+
+    std::string failure;
+    if (checkpoints.size() >= 2) {
+        // The first half fills the caches; from its end on nothing may grow.
+        const std::size_t mid = checkpoints.size() / 2;
+        const Checkpoint& reference = checkpoints[mid - 1];
+        for (std::size_t i = mid; i < checkpoints.size() && failure.empty(); ++i) {
+            const std::string grew = growth(reference, checkpoints[i]);
+            if (!grew.empty()) {
+                failure = "from frame " + std::to_string(reference.frame) + " to frame " +
+                          std::to_string(checkpoints[i].frame) + ": " + grew;
+            }
+        }
+    }
+    if (!o.benchJson.empty()) {
+        nlohmann::json out = {{"renderer", ctx->info().summary()},
+                              {"preset", preset.name},
+                              {"frames", frames},
+                              {"lap", kLap},
+                              {"passed", failure.empty()},
+                              {"checkpoints", nlohmann::json::array()}};
+        for (const Checkpoint& c : checkpoints) {
+            out["checkpoints"].push_back(toJson(c));
+        }
+        std::ofstream f(o.benchJson);
+        f << out.dump(2) << "\n";
+        if (!f) {
+            throw UsageError("cannot write '" + o.benchJson + "'");
+        }
+    }
+    if (!failure.empty()) {
+        throw RuntimeError("soak: something leaks, " + failure);
+    }
+    std::printf("soak passed: GL objects and memory steady over %zu checkpoints\n",
+                checkpoints.size());
+    return kExitOk;
+}
+
+} // namespace pfx::cli
