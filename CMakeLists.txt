@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(PARKFX_BUILD_TESTS "Build the unit and GL tests" ON)
 option(PARKFX_BUILD_VIEWER "Build the GLFW + ImGui viewer" ON)
+option(PARKFX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the sanitize preset)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)

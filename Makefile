@@ -4,7 +4,7 @@
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD := build/release
 
-.PHONY: all build demo test deps gallery clean
+.PHONY: all build demo test deps gallery sanitize fuzz clean
 
 all: build
 
@@ -23,6 +23,16 @@ gallery: build
 
 test: build
 	@ctest --preset release -j $(JOBS)
+
+# docs/robustness.md: ASan + UBSan unit and GL tests (clang), and each fuzz target for
+# FUZZ_SECONDS.
+FUZZ_SECONDS ?= 20
+
+sanitize: deps
+	@JOBS=$(JOBS) scripts/sanitize
+
+fuzz: deps
+	@JOBS=$(JOBS) scripts/fuzz $(FUZZ_SECONDS)
 
 clean:
 	rm -rf build out

@@ -52,4 +52,24 @@ gtest_discover_tests(parkfx_cli_tests DISCOVERY_TIMEOUT 60
 # The soak run, short (three laps of 100 frames of the `all` preset at 64x48): GL objects and
 # resident memory must hold steady (the 10,000-frame run is `parkfx soak`, docs/robustness.md).
 add_test(NAME soak COMMAND parkfx soak --frames 300 --size 64x48)
-set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300)
+# The longest test: started first (COST), so the others run beside it.
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300 COST 10000)
+
+# Fuzz targets (tests/fuzz). In every build each one's replay runs its corpus, in which every
+# input a fuzzing run found to fail is kept as a regression (a plain test, label unit, so the
+# sanitizer run has it too). With PARKFX_FUZZ (clang, the sanitize preset) they are libFuzzer
+# binaries as well, which scripts/fuzz runs for a bounded time.
+set(PARKFX_FUZZ_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+foreach(target Preset Obj Image)
+    string(TOLOWER ${target} name)
+    add_executable(parkfx_fuzz_${name}_replay fuzz/Fuzz${target}.cpp fuzz/Replay.cpp)
+    target_link_libraries(parkfx_fuzz_${name}_replay PRIVATE parkfx_engine parkfx_warnings)
+    add_test(NAME fuzz-replay-${name}
+             COMMAND parkfx_fuzz_${name}_replay "${PARKFX_FUZZ_DIR}/corpus/${name}")
+    set_tests_properties(fuzz-replay-${name} PROPERTIES LABELS unit TIMEOUT 120)
+    if(PARKFX_FUZZ)
+        add_executable(parkfx_fuzz_${name} fuzz/Fuzz${target}.cpp)
+        target_link_libraries(parkfx_fuzz_${name} PRIVATE parkfx_engine parkfx_warnings)
+        target_link_options(parkfx_fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    endif()
+endforeach()

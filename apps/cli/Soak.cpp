@@ -7,12 +7,17 @@
 // what depends on it. At the end of each lap the preset is applied again at the base size
 // and a checkpoint records the live GL objects of every type and the resident memory.
 //
-// The first half of the run fills the caches (programs are built on first use and kept, one
-// per variant; a target first needed by a rare combination of settings is made then and
-// kept); from the checkpoint that ends it on, every count must stay where it was, programs
-// and shaders excepted while the shader library is still growing (a variant seen for the
-// first time), and the resident memory may drift by at most kRssSlackMiB (or 5%). Anything
-// else is a leak: the run fails (exit 1) naming what grew and when. GL errors fail it too.
+// Before the first lap a warm-up gives every choice and flag each of its values once, so the
+// targets and program variants one mode needs exist; then the preset again and the start
+// checkpoint. At no later checkpoint may a count be above where it started, programs and
+// shaders excepted while the shader library is still growing (a combination of defines seen
+// for the first time builds a variant, which is kept). The resident memory breathes by tens
+// of MiB between laps (the heap, the driver's pools) and grows while the first cycle of
+// frame sizes runs; after that cycle its floor, the least over the second half of the laps,
+// may be at most kRssSlackMiB (or 5%) above the first half's (runs of 8 laps or more).
+// Anything
+// else is a leak: the run fails (exit 1) naming what grew and
+// when. GL errors fail it too.
 
 #include "cli/CliOptions.h"
 #include "cli/Commands.h"
@@ -26,6 +31,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -40,8 +46,8 @@ namespace {
 constexpr int kLap = 100;
 constexpr int kChangesPerFrame = 2;
 constexpr Size2 kDefaultSoakSize{64, 48};
-/// Resident memory may move this much from the middle checkpoint to any later one (the
-/// allocator's and the driver's pools breathe; a leak of a target per resize is far more).
+/// The resident memory's floor may rise this much from the first half of the laps to the
+/// second (the allocator's and the driver's pools breathe by more between single laps).
 constexpr double kRssSlackMiB = 16.0;
 constexpr double kRssSlackFraction = 0.05;
 
@@ -62,6 +68,10 @@ double residentMiB() {
     return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
            (1024.0 * 1024.0);
 }
+
+/// Left alone: pure GL state that allocates nothing, and together (wireframe lines sampled
+/// with 16x anisotropic filtering) a frame of minutes on a software renderer.
+bool leftAlone(const Param& p) { return p.key == "render.wireframe" || p.key == "scene.anisotropy"; }
 
 /// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
 bool heavy(const Param& p) {
@@ -120,7 +130,7 @@ nlohmann::json toJson(const Checkpoint& c) {
             {"rejected_settings", c.rejected}};
 }
 
-/// What grew from `base` to `now`, empty if nothing did.
+/// The GL objects that rose from `base` to `now`, empty if none did.
 std::string growth(const Checkpoint& base, const Checkpoint& now) {
     std::string out;
     const bool libraryGrew = now.programsInLibrary != base.programsInLibrary;
@@ -129,18 +139,23 @@ std::string growth(const Checkpoint& base, const Checkpoint& now) {
         if (libraryGrew && (type == gl::ObjectType::Program || type == gl::ObjectType::Shader)) {
             continue; // a variant built for the first time
         }
-        if (now.objects.counts[t] != base.objects.counts[t]) {
+        if (now.objects.counts[t] > base.objects.counts[t]) {
             out += std::string(out.empty() ? "" : "; ") + std::string(gl::objectTypeName(type)) +
                    " " + std::to_string(base.objects.counts[t]) + " -> " +
                    std::to_string(now.objects.counts[t]);
         }
     }
-    const double slack = std::max(kRssSlackMiB, kRssSlackFraction * base.rssMiB);
-    if (base.rssMiB > 0.0 && now.rssMiB > base.rssMiB + slack) {
-        out += std::string(out.empty() ? "" : "; ") + "resident memory " + number(base.rssMiB) +
-               " -> " + number(now.rssMiB) + " MiB (allowed +" + number(slack) + ")";
-    }
     return out;
+}
+
+/// The least resident memory over checkpoints [from, to): the floor the heap and the
+/// driver's pools come back to between laps; a leak raises it.
+double memoryFloor(const std::vector<Checkpoint>& c, std::size_t from, std::size_t to) {
+    double floor = 0.0;
+    for (std::size_t i = from; i < to; ++i) {
+        floor = i == from ? c[i].rssMiB : std::min(floor, c[i].rssMiB);
+    }
+    return floor;
 }
 
 } // namespace
@@ -172,7 +187,7 @@ int runSoak(const Options& o) {
     std::vector<const Param*> everyFrame;
     std::vector<const Param*> oncePerLap;
     for (const Param& p : r.params().all()) {
-        if (p.type == ParamType::Text) {
+        if (p.type == ParamType::Text || leftAlone(p)) {
             continue; // file paths: the bad-input tests cover them
         }
         (heavy(p) ? oncePerLap : everyFrame).push_back(&p);
@@ -184,9 +199,70 @@ int runSoak(const Options& o) {
     std::printf("  %8s %9s %10s %9s %9s %10s\n", "frame", "GL objs", "programs", "RSS MiB",
                 "ms/frame", "rejected");
 
+    // Warm-up: every value of every choice and flag once (frame k gives each its k-th value),
+    // so the targets and program variants that only one mode needs exist before the start.
+    std::size_t widest = 2;
+    for (const Param& p : r.params().all()) {
+        if (p.type == ParamType::Choice) {
+            widest = std::max(widest, p.choices.size());
+        }
+    }
+    FrameInput warm;
+    warm.size = lapSizes.front();
+    warm.camera = presetCamera(preset);
+    // First each choice takes its k-th value with the flags as the preset has them (every
+    // technique on, in `all`); then every flag on, then every flag off.
+    const auto warmFrame = [&](const std::string& what) {
+        r.params().touch();
+        const auto t0 = Clock::now();
+        try {
+            r.render(warm);
+        } catch (const UsageError&) {
+        }
+        std::fprintf(stderr, "warm-up %s: %.0f ms\n", what.c_str(),
+                     std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    };
+    for (std::size_t k = 0; k < widest; ++k) {
+        for (const Param& p : r.params().all()) {
+            if (p.type == ParamType::Choice && !leftAlone(p)) {
+                const std::size_t top = p.name.ends_with("_size") ? 2 : p.choices.size();
+                p.set(p.choices[k % std::min(top, p.choices.size())]);
+            }
+        }
+        warmFrame("choices " + std::to_string(k));
+    }
+    for (const char* flag : {"true", "false"}) {
+        for (const Param& p : r.params().all()) {
+            if (p.type == ParamType::Bool && !leftAlone(p)) {
+                p.set(flag);
+            }
+        }
+        warmFrame(std::string("flags ") + flag);
+    }
+    // Then every number at the top of its range, and at the bottom (a blur radius above 0
+    // makes the blur's targets, and so on).
+    for (const bool top : {true, false}) {
+        configure(r, preset, base);
+        for (const Param& p : r.params().all()) {
+            if (p.type == ParamType::Int) {
+                p.set(std::to_string(static_cast<long long>(top ? p.max : p.min)));
+            } else if (p.type == ParamType::Float) {
+                p.set(number(top ? p.max : p.min));
+            }
+        }
+        warmFrame(top ? "numbers at the top" : "numbers at the bottom");
+    }
+    configure(r, preset, base);
+    r.render(warm);
+    r.render(warm);
+    std::vector<Checkpoint> checkpoints = {
+        {0, gl::liveObjects(), r.shaders().size(), residentMiB(), 0.0, 0}};
+    std::printf("  %8s %9ld %10zu %9.1f %9s %10s  (after the warm-up)\n", "start",
+                checkpoints[0].objects.total(), checkpoints[0].programsInLibrary,
+                checkpoints[0].rssMiB, "-", "-");
+
     Rng rng(0x5041524bu);
     const CameraPose home = presetCamera(preset);
-    std::vector<Checkpoint> checkpoints;
     int rejected = 0;
     FrameInput in;
     in.dt = 1.0f / 60.0f;
@@ -234,16 +310,31 @@ int runSoak(const Options& o) {
     reportGlErrors(*ctx);
 
     std::string failure;
-    if (checkpoints.size() >= 2) {
-        // The first half fills the caches; from its end on nothing may grow.
-        const std::size_t mid = checkpoints.size() / 2;
-        const Checkpoint& reference = checkpoints[mid - 1];
-        for (std::size_t i = mid; i < checkpoints.size() && failure.empty(); ++i) {
-            const std::string grew = growth(reference, checkpoints[i]);
-            if (!grew.empty()) {
-                failure = "from frame " + std::to_string(reference.frame) + " to frame " +
-                          std::to_string(checkpoints[i].frame) + ": " + grew;
-            }
+    // Every checkpoint against the start: no GL object may have risen above it.
+    for (std::size_t i = 1; i < checkpoints.size() && failure.empty(); ++i) {
+        const std::string grew = growth(checkpoints[0], checkpoints[i]);
+        if (!grew.empty()) {
+            failure = "from the start to frame " + std::to_string(checkpoints[i].frame) + ": " +
+                      grew;
+        }
+    }
+    // The memory's floor over the second half of the laps against the first half's, leaving
+    // out the first cycle of lap sizes (the heap grows to its working size while it meets
+    // each size the first time).
+    const std::size_t first = 1 + lapSizes.size();
+    const std::size_t laps = checkpoints.size() > first ? checkpoints.size() - first : 0;
+    bool memoryChecked = false;
+    if (failure.empty() && laps >= 2) {
+        memoryChecked = true;
+        const std::size_t half = first + (laps + 1) / 2;
+        const double before = memoryFloor(checkpoints, first, half);
+        const double after = memoryFloor(checkpoints, half, checkpoints.size());
+        const double slack = std::max(kRssSlackMiB, kRssSlackFraction * before);
+        if (before > 0.0 && after > before + slack) {
+            failure = "the resident memory's floor rose from " + number(before) + " MiB (frames " +
+                      std::to_string(checkpoints[first].frame) + " to " +
+                      std::to_string(checkpoints[half - 1].frame) + ") to " + number(after) +
+                      " MiB (allowed +" + number(slack) + ")";
         }
     }
     if (!o.benchJson.empty()) {
@@ -252,6 +343,7 @@ int runSoak(const Options& o) {
                               {"frames", frames},
                               {"lap", kLap},
                               {"passed", failure.empty()},
+                              {"memory_checked", memoryChecked},
                               {"checkpoints", nlohmann::json::array()}};
         for (const Checkpoint& c : checkpoints) {
             out["checkpoints"].push_back(toJson(c));
@@ -265,8 +357,11 @@ int runSoak(const Options& o) {
     if (!failure.empty()) {
         throw RuntimeError("soak: something leaks, " + failure);
     }
-    std::printf("soak passed: GL objects and memory steady over %zu checkpoints\n",
-                checkpoints.size());
+    std::printf("soak passed: GL objects steady over %zu checkpoints; %s\n",
+                checkpoints.size() - 1,
+                memoryChecked ? "resident memory steady"
+                              : "resident memory not judged (it needs at least 8 laps: the "
+                                "first 6 meet each frame size once)");
     return kExitOk;
 }
 

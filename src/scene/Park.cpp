@@ -487,9 +487,12 @@ Scene buildPark(const ParkOptions& options) {
         if (!b.clear.free(p, r)) {
             continue;
         }
-        s.add(b.sphere, rng.uniform() < 0.5f ? m.foliage : m.hedge,
-              at(p.x, r * 0.45f, p.y) * rotY(rng.range(0.0f, 360.0f)) *
-                  scaled(glm::vec3(r * 1.2f, r * 0.75f, r)));
+        // One draw at a time, in this order: the order in which a call's arguments are
+        // evaluated differs between compilers, and the park must not.
+        const float turn = rng.range(0.0f, 360.0f);
+        const int material = rng.uniform() < 0.5f ? m.foliage : m.hedge;
+        s.add(b.sphere, material,
+              at(p.x, r * 0.45f, p.y) * rotY(turn) * scaled(glm::vec3(r * 1.2f, r * 0.75f, r)));
         b.clear.discs.emplace_back(p.x, p.y, r * 1.3f, 0.0f);
         ++placedBushes;
     }

@@ -4,7 +4,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -143,14 +142,6 @@ void expectMatchesGolden(const Image& img, const std::string& name, double maxMe
     }
     const double mean = sum / static_cast<double>(img.pixels.size());
     const double fraction = differingFraction(img, golden, 24);
-    // PARKFX_GOLDEN_TOLERANCE=k (k >= 1) widens both bounds k times: the sanitizer build
-    // (clang, -O1) rounds the last bit of some CPU-side float math differently, which moves
-    // a few pencil strokes of the generated tonal art maps. The release run compares as set.
-    if (const char* k = std::getenv("PARKFX_GOLDEN_TOLERANCE")) {
-        const double factor = std::max(1.0, std::atof(k));
-        maxMean *= factor;
-        maxFraction *= factor;
-    }
     EXPECT_LE(mean, maxMean) << "differs from " << path.string() << "; see "
                              << saveForInspection(img, "golden-" + name);
     EXPECT_LE(fraction, maxFraction) << "differs from " << path.string() << "; see "

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 namespace pfx {
 namespace {
@@ -28,6 +29,36 @@ bool sameScene(const Scene& a, const Scene& b) {
 TEST(ParkTest, SameSeedSamePark) {
     EXPECT_TRUE(sameScene(buildPark({7, 44, 30}), buildPark({7, 44, 30})));
     EXPECT_FALSE(sameScene(buildPark({7, 44, 30}), buildPark({8, 44, 30})));
+}
+
+/// FNV-1a of every instance's mesh, material and model matrix (rounded to 1/1024, so the
+/// last bit of a sine may differ without changing it).
+std::uint64_t placementHash(const Scene& scene) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&](std::int64_t v) {
+        for (int b = 0; b < 8; ++b) {
+            h = (h ^ static_cast<std::uint64_t>((v >> (8 * b)) & 0xff)) * 1099511628211ull;
+        }
+    };
+    for (const Instance& i : scene.instances) {
+        mix(i.mesh);
+        mix(i.material);
+        for (int c = 0; c < 4; ++c) {
+            for (int r = 0; r < 4; ++r) {
+                mix(static_cast<std::int64_t>(std::lround(i.model[c][r] * 1024.0f)));
+            }
+        }
+    }
+    return h;
+}
+
+TEST(ParkTest, SameSeedSameParkWhateverTheCompiler) {
+    // The placement of the default park, pinned: the GCC release build and the clang
+    // sanitizer build must both make this park (they once did not: two random draws in
+    // one call's arguments, whose order of evaluation the compilers choose differently).
+    // A deliberate change to the park's layout changes this number; print it and update.
+    EXPECT_EQ(placementHash(buildPark({})), 0xf09ac6583b15b89full)
+        << std::hex << "placement hash 0x" << placementHash(buildPark({}));
 }
 
 TEST(ParkTest, ReservedPlacesExist) {
