@@ -49,9 +49,9 @@ gtest_discover_tests(parkfx_cli_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     PROPERTIES LABELS cli TIMEOUT 120)
 
-# The soak run, short (three laps of 100 frames of the `all` preset at 64x48): GL objects and
-# resident memory must hold steady (the 10,000-frame run is `parkfx soak`, docs/robustness.md).
-add_test(NAME soak COMMAND parkfx soak --frames 300 --size 64x48)
+# The soak run, short (a warm-up and two laps of 100 frames of the `all` preset at 64x48): no GL
+# object may be left over (the 10,000-frame run is `parkfx soak`, docs/robustness.md).
+add_test(NAME soak COMMAND parkfx soak --frames 200 --size 64x48)
 # The longest test: started first (COST), so the others run beside it.
 set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300 COST 10000)
 

@@ -188,7 +188,7 @@ int runSoak(const Options& o) {
     std::vector<const Param*> oncePerLap;
     for (const Param& p : r.params().all()) {
         if (p.type == ParamType::Text || leftAlone(p)) {
-            continue; // file paths: the bad-input tests cover them
+            continue; // file paths (the bad-input tests cover them), and see leftAlone()
         }
         (heavy(p) ? oncePerLap : everyFrame).push_back(&p);
     }
@@ -199,7 +199,7 @@ int runSoak(const Options& o) {
     std::printf("  %8s %9s %10s %9s %9s %10s\n", "frame", "GL objs", "programs", "RSS MiB",
                 "ms/frame", "rejected");
 
-    // Warm-up: every value of every choice and flag once (frame k gives each its k-th value),
+    // Warm-up: every value of every choice and flag, and the ends of every number's range,
     // so the targets and program variants that only one mode needs exist before the start.
     std::size_t widest = 2;
     for (const Param& p : r.params().all()) {
