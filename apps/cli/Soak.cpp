@@ -12,9 +12,9 @@
 // checkpoint. At no later checkpoint may a count be above where it started, programs and
 // shaders excepted while the shader library is still growing (a combination of defines seen
 // for the first time builds a variant, which is kept). The resident memory breathes by tens
-// of MiB between laps (the heap, the driver's pools) and grows while the first cycle of
-// frame sizes runs; after that cycle its floor, the least over the second half of the laps,
-// may be at most kRssSlackMiB (or 5%) above the first half's (runs of 8 laps or more).
+// of MiB between laps (the heap, the driver's pools) and grows during the first quarter of
+// the run; its floor, the least over the second half of the laps, may be at most
+// kRssSlackMiB (or 5%) above its floor over the second quarter (runs of 8 laps or more).
 // Anything
 // else is a leak: the run fails (exit 1) naming what grew and
 // when. GL errors fail it too.
@@ -46,8 +46,8 @@ namespace {
 constexpr int kLap = 100;
 constexpr int kChangesPerFrame = 2;
 constexpr Size2 kDefaultSoakSize{64, 48};
-/// The resident memory's floor may rise this much from the first half of the laps to the
-/// second (the allocator's and the driver's pools breathe by more between single laps).
+/// The resident memory's floor may rise this much from the second quarter of the laps to the
+/// second half (the allocator's and the driver's pools breathe by more between single laps).
 constexpr double kRssSlackMiB = 16.0;
 constexpr double kRssSlackFraction = 0.05;
 
@@ -318,21 +318,21 @@ int runSoak(const Options& o) {
                       grew;
         }
     }
-    // The memory's floor over the second half of the laps against the first half's, leaving
-    // out the first cycle of lap sizes (the heap grows to its working size while it meets
-    // each size the first time).
-    const std::size_t first = 1 + lapSizes.size();
-    const std::size_t laps = checkpoints.size() > first ? checkpoints.size() - first : 0;
+    // The memory's floor over the second half of the laps against its floor over the second
+    // quarter: the first quarter is the heap's warm-up (it grows to its working size as the
+    // laps meet each frame size and heavy setting), after that only a leak raises the floor.
+    const std::size_t laps = checkpoints.size() - 1;
     bool memoryChecked = false;
-    if (failure.empty() && laps >= 2) {
+    if (failure.empty() && laps >= 8) {
         memoryChecked = true;
-        const std::size_t half = first + (laps + 1) / 2;
-        const double before = memoryFloor(checkpoints, first, half);
+        const std::size_t quarter = 1 + laps / 4;
+        const std::size_t half = 1 + laps / 2;
+        const double before = memoryFloor(checkpoints, quarter, half);
         const double after = memoryFloor(checkpoints, half, checkpoints.size());
         const double slack = std::max(kRssSlackMiB, kRssSlackFraction * before);
         if (before > 0.0 && after > before + slack) {
             failure = "the resident memory's floor rose from " + number(before) + " MiB (frames " +
-                      std::to_string(checkpoints[first].frame) + " to " +
+                      std::to_string(checkpoints[quarter].frame) + " to " +
                       std::to_string(checkpoints[half - 1].frame) + ") to " + number(after) +
                       " MiB (allowed +" + number(slack) + ")";
         }
@@ -360,8 +360,7 @@ int runSoak(const Options& o) {
     std::printf("soak passed: GL objects steady over %zu checkpoints; %s\n",
                 checkpoints.size() - 1,
                 memoryChecked ? "resident memory steady"
-                              : "resident memory not judged (it needs at least 8 laps: the "
-                                "first 6 meet each frame size once)");
+                              : "resident memory not judged (it needs at least 8 laps)");
     return kExitOk;
 }
 
