@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <string_view>
 
 namespace pfx::gl {
 namespace {

@@ -76,7 +76,7 @@ TEST_F(HotReloadTest, ABrokenShaderKeepsTheLastGoodProgramAndTheFixRecovers) {
 
     struct Fault {
         const char* what;
-        std::string text; ///< the file's new content; empty optional = deleted
+        std::string text; ///< the file's new content (unused when it is removed)
         bool remove;
         std::string named; ///< the error must name this
     };
