@@ -291,8 +291,10 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
         }
     }
     r.finishTimers();
+    r.keepTimerSamples(static_cast<std::size_t>(frames)); // room made before the frames
     r.takeTimerSamples();
     std::vector<double> cpu;
+    cpu.reserve(static_cast<std::size_t>(frames));
     for (int i = 0; i < frames; ++i) {
         in.time = static_cast<double>(o.warmup + i) * in.dt;
         r.render(in);

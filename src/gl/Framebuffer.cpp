@@ -2,6 +2,8 @@
 
 #include "core/Error.h"
 
+#include <array>
+#include <string>
 #include <vector>
 
 namespace pfx::gl {
@@ -89,9 +91,13 @@ void Framebuffer::setDrawBuffers(int count) {
         glReadBuffer(GL_NONE);
         return;
     }
-    std::vector<GLenum> buffers;
+    std::array<GLenum, kMaxDrawBuffers> buffers{};
+    if (count < 0 || count > kMaxDrawBuffers) {
+        throw RuntimeError("internal error: " + std::to_string(count) + " draw buffers (at most " +
+                           std::to_string(kMaxDrawBuffers) + ")");
+    }
     for (int i = 0; i < count; ++i) {
-        buffers.push_back(static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i));
+        buffers[static_cast<std::size_t>(i)] = static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i);
     }
     glDrawBuffers(count, buffers.data());
     glReadBuffer(GL_COLOR_ATTACHMENT0);

@@ -41,8 +41,10 @@ public:
     void attachDepth(const Texture2D& texture, int level = 0);
     void attachDepthLayer(const Texture& texture, int layer, int level = 0);
     void attachDepth(const Renderbuffer& renderbuffer);
+    /// Draw buffers every GL 3.3 driver has (GL_MAX_DRAW_BUFFERS is at least 8).
+    static constexpr int kMaxDrawBuffers = 8;
     /// Routes fragment outputs 0..count-1 to colour attachments 0..count-1
-    /// (count 0: no colour, depth only).
+    /// (count 0: no colour, depth only; at most kMaxDrawBuffers).
     void setDrawBuffers(int count);
 
     /// Throws RuntimeError when the framebuffer is incomplete.

@@ -63,11 +63,24 @@ void QueryRing::collect(int index) {
     }
     m_pending[static_cast<std::size_t>(index)] = false;
     m_last = value;
-    if (m_results.size() >= kMaxKept) {
-        // Nobody is taking the results (the viewer only shows the last): keep the newest.
-        m_results.erase(m_results.begin(), m_results.begin() + kMaxKept / 2);
+    if (m_keep == 0) {
+        return;
+    }
+    if (m_results.size() >= m_keep) {
+        // Nobody took them in time: keep the newest half (in the room made by keep()).
+        m_results.erase(m_results.begin(),
+                        m_results.begin() + static_cast<std::ptrdiff_t>((m_keep + 1) / 2));
     }
     m_results.push_back(value);
+}
+
+void QueryRing::keep(std::size_t count) {
+    m_keep = count;
+    if (m_results.size() > count) {
+        m_results.erase(m_results.begin(),
+                        m_results.begin() + static_cast<std::ptrdiff_t>(m_results.size() - count));
+    }
+    m_results.reserve(count);
 }
 
 int QueryRing::poll() {
@@ -103,6 +116,7 @@ void QueryRing::finish() {
 std::vector<GLuint64> QueryRing::take() {
     std::vector<GLuint64> out;
     out.swap(m_results);
+    m_results.reserve(m_keep);
     return out;
 }
 
@@ -126,6 +140,12 @@ int GpuTimer::poll() { return m_ring ? m_ring->poll() : 0; }
 void GpuTimer::finish() {
     if (m_ring) {
         m_ring->finish();
+    }
+}
+
+void GpuTimer::keepSamples(std::size_t count) {
+    if (m_ring) {
+        m_ring->keep(count);
     }
 }
 

@@ -32,8 +32,6 @@ private:
 class QueryRing {
 public:
     static constexpr int kRing = 4;
-    /// Results kept for take() at most (a benchmark takes them well before).
-    static constexpr std::size_t kMaxKept = std::size_t{1} << 20;
 
     explicit QueryRing(GLenum target);
     /// Only one query of a target may be open at a time (GL rule).
@@ -44,7 +42,11 @@ public:
     /// Waits for every outstanding result.
     void finish();
     std::optional<GLuint64> last() const { return m_last; }
-    /// Every result since the last take, oldest first.
+    /// Keeps up to `count` results for take() (0, the default: only the last one), with the
+    /// room made now, so collecting them allocates nothing in the frame. Beyond `count` the
+    /// oldest half is dropped.
+    void keep(std::size_t count);
+    /// Every result kept since the last take, oldest first.
     std::vector<GLuint64> take();
 
 private:
@@ -57,6 +59,7 @@ private:
     int m_next = 0;
     bool m_open = false;
     std::optional<GLuint64> m_last;
+    std::size_t m_keep = 0;
     std::vector<GLuint64> m_results;
 };
 
@@ -84,7 +87,9 @@ public:
 
     /// Most recent result in milliseconds, if any has arrived.
     std::optional<double> lastMs() const;
-    /// Every result collected since the last takeSamples().
+    /// Keeps up to `count` results for takeSamples() (QueryRing::keep; 0: none, the default).
+    void keepSamples(std::size_t count);
+    /// Every result kept since the last takeSamples().
     std::vector<double> takeSamples();
 
 private:

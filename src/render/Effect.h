@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,12 @@ namespace gl {
 class ShaderLibrary;
 struct GlInfo;
 } // namespace gl
+
+/// A timer of a part of a pass (GpuTimer::Kind::Part) and its name, e.g. "relief".
+struct PartTimer {
+    const char* name = "";
+    gl::GpuTimer* timer = nullptr;
+};
 
 /// Stages of the ordered pass list (DESIGN "Rendering model").
 enum class Stage {
@@ -164,9 +171,9 @@ public:
     virtual const gl::Program* skyProgram() { return nullptr; }
     /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
     virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
-    /// Timers of parts of a pass (GpuTimer::Kind::Part), by name, e.g. "main/relief":
-    /// shown under the passes and reported by the benchmark, not added to the frame's sum.
-    virtual std::vector<std::pair<std::string, gl::GpuTimer*>> partTimers() { return {}; }
+    /// Timers of parts of a pass, shown under the passes and reported by the benchmark,
+    /// not added to the frame's sum. Held by the effect (polled every frame, no allocation).
+    virtual std::span<const PartTimer> partTimers() const { return {}; }
 };
 
 /// A registry entry: how to make the effect and every program variant it may

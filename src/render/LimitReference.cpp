@@ -229,6 +229,7 @@ void LimitReference::drawFill(TexelFormat f, glm::ivec2 size) {
 double LimitReference::timeMs(const std::function<void()>& draw) {
     draw(); // warm-up: a first draw may compile code for the state or touch new memory
     gl::GpuTimer timer;
+    timer.keepSamples(static_cast<std::size_t>(m_repetitions));
     for (int i = 0; i < m_repetitions; ++i) {
         timer.begin();
         if (m_flushAfterBegin) {

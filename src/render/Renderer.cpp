@@ -231,7 +231,10 @@ void Renderer::addPass(PassDesc desc) {
                                       [](Stage s, const Pass& p) { return s < p.desc.stage; });
     const auto index = pos - m_passes.begin();
     PassStats stats{desc.name, stage, false, std::nullopt};
-    m_passes.insert(pos, Pass{std::move(desc), std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Pass, m_context.info().hasTimerQuery)});
+    auto timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Pass,
+                                                m_context.info().hasTimerQuery);
+    timer->keepSamples(m_keptSamples);
+    m_passes.insert(pos, Pass{std::move(desc), std::move(timer)});
     m_passStats.insert(m_passStats.begin() + index, std::move(stats));
 }
 
@@ -452,8 +455,8 @@ void Renderer::render(const FrameInput& input) {
     }
     gl::Framebuffer::bindDefault();
     for (Effect* e : m_enabled) {
-        for (auto& [name, timer] : e->partTimers()) {
-            timer->poll();
+        for (const PartTimer& part : e->partTimers()) {
+            part.timer->poll();
         }
     }
     m_frameStats.drawCalls = ctx.draws.calls;
@@ -637,14 +640,26 @@ std::vector<std::pair<std::string, std::vector<double>>> Renderer::takeTimerSamp
     return out;
 }
 
+void Renderer::keepTimerSamples(std::size_t count) {
+    m_keptSamples = count;
+    for (Pass& p : m_passes) {
+        p.timer->keepSamples(count);
+    }
+    for (auto& e : m_settings->effects) {
+        for (const PartTimer& part : e->partTimers()) {
+            part.timer->keepSamples(count);
+        }
+    }
+}
+
 void Renderer::finishTimers() {
     glFinish();
     for (Pass& p : m_passes) {
         p.timer->finish();
     }
     for (auto& e : m_settings->effects) {
-        for (auto& [name, timer] : e->partTimers()) {
-            timer->finish();
+        for (const PartTimer& part : e->partTimers()) {
+            part.timer->finish();
         }
     }
 }
@@ -652,7 +667,7 @@ void Renderer::finishTimers() {
 std::vector<std::pair<std::string, std::vector<double>>> Renderer::takePartSamples() {
     std::vector<std::pair<std::string, std::vector<double>>> out;
     for (auto& e : m_settings->effects) {
-        for (auto& [name, timer] : e->partTimers()) {
+        for (const auto& [name, timer] : e->partTimers()) {
             timer->poll();
             out.emplace_back(name, timer->takeSamples());
         }
@@ -663,7 +678,7 @@ std::vector<std::pair<std::string, std::vector<double>>> Renderer::takePartSampl
 std::vector<PassStats> Renderer::partStats() const {
     std::vector<PassStats> out;
     for (Effect* e : m_enabled) {
-        for (auto& [name, timer] : e->partTimers()) {
+        for (const auto& [name, timer] : e->partTimers()) {
             out.push_back({name, Stage::Main, true, timer->lastMs()});
         }
     }

@@ -158,7 +158,10 @@ public:
     /// The enabled effects' part timers (a span inside a pass), last results.
     std::vector<PassStats> partStats() const;
     const FrameStats& frameStats() const { return m_frameStats; }
-    /// Every timer result per pass since the last call (the benchmark's samples).
+    /// Keeps up to `count` timer results per pass and part for the take*Samples() calls
+    /// (the benchmark; 0, the default, keeps only the last result, which the stats show).
+    void keepTimerSamples(std::size_t count);
+    /// Every kept timer result per pass since the last call (the benchmark's samples).
     std::vector<std::pair<std::string, std::vector<double>>> takeTimerSamples();
     /// The same for every effect's part timers (not to be added to the passes' sum).
     std::vector<std::pair<std::string, std::vector<double>>> takePartSamples();
@@ -260,6 +263,7 @@ private:
     std::uint32_t m_ownedTags = 0;
 
     std::vector<Pass> m_passes;
+    std::size_t m_keptSamples = 0; ///< keepTimerSamples()
     std::vector<PassStats> m_passStats;
     FrameStats m_frameStats;
 

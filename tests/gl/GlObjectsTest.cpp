@@ -167,6 +167,7 @@ TEST_F(GlObjectsTest, HotReloadKeepsTheLastGoodProgram) {
 
 TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
     gl::GpuTimer timer;
+    timer.keepSamples(8);
     gl::Texture2D t({64, 64}, GL_RGBA8);
     gl::Framebuffer fb = gl::Framebuffer::create("timer target");
     fb.attachColor(0, t);
@@ -184,12 +185,36 @@ TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
     gl::Framebuffer::bindDefault();
 }
 
+TEST_F(GlObjectsTest, GpuTimerKeepsOnlyWhatItWasAskedToKeep) {
+    // By default only the last result (the viewer's stats); with keepSamples(n) at most n,
+    // the newest, so a timer nobody takes from does not grow.
+    gl::GpuTimer last;
+    gl::GpuTimer kept;
+    kept.keepSamples(4);
+    for (int i = 0; i < 9; ++i) {
+        last.begin(); // GL_TIME_ELAPSED spans may not overlap: one after the other
+        last.end();
+        kept.begin();
+        kept.end();
+        last.finish();
+        kept.finish();
+    }
+    EXPECT_TRUE(last.lastMs().has_value());
+    EXPECT_TRUE(last.takeSamples().empty());
+    const auto samples = kept.takeSamples();
+    EXPECT_GE(samples.size(), 1u);
+    EXPECT_LE(samples.size(), 4u);
+    EXPECT_TRUE(kept.takeSamples().empty()) << "taken once";
+}
+
 TEST_F(GlObjectsTest, PartTimerRunsInsideAPassTimer) {
     // A part timer (time stamps) inside an open GL_TIME_ELAPSED query: both
     // give one result per span and the GL reports no error (the debug output
     // would fail the test).
     gl::GpuTimer pass;
     gl::GpuTimer part(gl::GpuTimer::Kind::Part);
+    pass.keepSamples(8);
+    part.keepSamples(8);
     gl::Texture2D t({256, 256}, GL_RGBA8);
     gl::Framebuffer fb = gl::Framebuffer::create("part timer target");
     fb.attachColor(0, t);

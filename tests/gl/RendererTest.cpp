@@ -168,6 +168,7 @@ TEST_F(RendererTest, GlErrorsAreCounted) {
 
 TEST_F(RendererTest, TimersReportEveryPass) {
     auto r = makeRenderer();
+    r->keepTimerSamples(8);
     renderImage(*r, kSmall, *findPreset("park").camera, 3);
     r->finishTimers();
     const auto all = r->takeTimerSamples();

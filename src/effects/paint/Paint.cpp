@@ -114,6 +114,7 @@ void Paint::init(EffectSetup& setup) {
     m_nearest.setBorderColor(glm::vec4(0.0f));
     m_trilinear = gl::Sampler::create(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
     m_stepTimer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part, setup.glInfo.hasTimerQuery);
+    m_partTimers = {PartTimer{"paint.step", m_stepTimer.get()}};
     setup.addPass({"paint.simulate", Stage::Simulation, [this] { return m_params.enabled; },
                    [this](FrameContext& ctx) { simulate(ctx); }});
     setup.addTarget({"paint.state", [this] { return &state(); }, {0.0f, 1.0f}, TargetChannels::R,
@@ -252,11 +253,11 @@ std::vector<std::pair<std::string, double>> Paint::stats() const {
             {"paint.steps", static_cast<double>(m_steps)}};
 }
 
-std::vector<std::pair<std::string, gl::GpuTimer*>> Paint::partTimers() {
+std::span<const PartTimer> Paint::partTimers() const {
     if (!m_stepTimer) {
-        return {};
+        return {}; // before init(): no GL context yet
     }
-    return {{"paint.step", m_stepTimer.get()}};
+    return m_partTimers;
 }
 
 } // namespace pfx

@@ -47,7 +47,7 @@ public:
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
     bool drawInGBuffer(FrameContext& ctx) override;
     std::vector<std::pair<std::string, double>> stats() const override;
-    std::vector<std::pair<std::string, gl::GpuTimer*>> partTimers() override;
+    std::span<const PartTimer> partTimers() const override;
 
     const Params& params() const { return m_params; }
     /// Steps run since the last reset.
@@ -89,6 +89,7 @@ private:
     int m_steps = 0;
     double m_time = 0.0;           ///< simulation time (s)
     std::unique_ptr<gl::GpuTimer> m_stepTimer;
+    std::array<PartTimer, 1> m_partTimers{};
 };
 
 } // namespace pfx

@@ -94,6 +94,7 @@ void Relief::init(EffectSetup& setup) {
     m_programs.get(setup.shaders, nullptr, reliefProgram); // the plain one, built now
     m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
     m_timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part, setup.glInfo.hasTimerQuery);
+    m_partTimers = {PartTimer{"relief", m_timer.get()}};
     setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
                      TargetChannels::A, false,
                      "relief maps, a layer a wall: depth (alpha) shown; rgb holds the normal"});

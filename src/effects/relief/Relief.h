@@ -55,11 +55,11 @@ public:
     bool drawInGBuffer(FrameContext& ctx) override;
     void drawTransparent(FrameContext& ctx, const SceneView& view) override;
     std::vector<std::pair<std::string, double>> stats() const override;
-    std::vector<std::pair<std::string, gl::GpuTimer*>> partTimers() override {
+    std::span<const PartTimer> partTimers() const override {
         if (!m_timer) {
             return {}; // before init(): no GL context yet
         }
-        return {{"relief", m_timer.get()}};
+        return m_partTimers;
     }
 
     const Params& params() const { return m_params; }
@@ -84,6 +84,7 @@ private:
     /// Pixels the opaque walls cover in the camera view, and their GPU time.
     std::unique_ptr<gl::QueryRing> m_samples;
     std::unique_ptr<gl::GpuTimer> m_timer;
+    std::array<PartTimer, 1> m_partTimers{};
 };
 
 } // namespace pfx

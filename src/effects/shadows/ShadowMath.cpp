@@ -26,13 +26,19 @@ float reduceBleeding(float p, float amount) {
 
 std::vector<float> cascadeSplits(float nearPlane, float farPlane, int count, float lambda) {
     std::vector<float> splits;
+    cascadeSplits(nearPlane, farPlane, count, lambda, splits);
+    return splits;
+}
+
+void cascadeSplits(float nearPlane, float farPlane, int count, float lambda,
+                   std::vector<float>& splits) {
+    splits.clear();
     for (int i = 1; i <= count; ++i) {
         const float f = static_cast<float>(i) / static_cast<float>(count);
         const float logSplit = nearPlane * std::pow(farPlane / nearPlane, f);
         const float uniformSplit = nearPlane + (farPlane - nearPlane) * f;
         splits.push_back(lambda * logSplit + (1.0f - lambda) * uniformSplit);
     }
-    return splits;
 }
 
 glm::mat4 spotViewProjection(glm::vec3 position, glm::vec3 direction, float coneDegrees,

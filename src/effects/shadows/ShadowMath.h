@@ -24,6 +24,9 @@ float reduceBleeding(float p, float amount);
 /// The practical split scheme: the far distance of each of `count` cascades
 /// between near and far, lambda blending logarithmic (1) and uniform (0) splits.
 std::vector<float> cascadeSplits(float nearPlane, float farPlane, int count, float lambda);
+/// The same into `splits`, whose room is reused (the frame's form).
+void cascadeSplits(float nearPlane, float farPlane, int count, float lambda,
+                   std::vector<float>& splits);
 
 /// The spot light's view-projection: from `position` along `direction`, a
 /// square frustum just wider than the cone (half-angle `coneDegrees`).

@@ -335,7 +335,7 @@ void Shadows::sunPass(FrameContext& ctx) {
     const int count = m_params.cascades;
     const int side = m_params.cascadeSide();
     const float farShadow = std::min(m_params.sunDistance, cam.farPlane);
-    m_splits = shadow::cascadeSplits(cam.nearPlane, farShadow, count, m_params.lambda);
+    shadow::cascadeSplits(cam.nearPlane, farShadow, count, m_params.lambda, m_splits);
     const glm::vec3 toSun = glm::vec3(ctx.renderer.lights().sunDirection);
     const float aspect = static_cast<float>(ctx.targets.size.x) /
                          static_cast<float>(std::max(ctx.targets.size.y, 1));
