@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <numeric>
 #include <tuple>
@@ -29,10 +30,18 @@ constexpr std::uint32_t kSurfaceSeed = 20160127u;
 } // namespace
 
 gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
+    // The surfaces are pure functions of their seeds and most of the start-up's time: made
+    // on threads of their own, one a surface (made here in turn where no thread can be
+    // started), and uploaded here on the GL thread in order.
+    std::vector<std::future<Image>> made;
+    for (int i = 0; i < kSurfaceCount; ++i) {
+        made.push_back(std::async(std::launch::async | std::launch::deferred, makeSurfaceTexture,
+                                  static_cast<Surface>(i), size,
+                                  kSurfaceSeed + static_cast<std::uint32_t>(i)));
+    }
     gl::Texture2DArray tex({size, size}, kSurfaceCount, GL_SRGB8_ALPHA8, gl::kFullMipChain);
     for (int i = 0; i < kSurfaceCount; ++i) {
-        const Image img = makeSurfaceTexture(static_cast<Surface>(i), size,
-                                             kSurfaceSeed + static_cast<std::uint32_t>(i));
+        const Image img = made[static_cast<std::size_t>(i)].get();
         tex.uploadLayer(i, img.pixels.data());
     }
     tex.generateMipmaps();
