@@ -436,9 +436,11 @@ int runBench(const Options& o) {
     for (const std::string& note : notes) {
         std::printf("note: %s\n", note.c_str());
     }
-    const bool measureLimits = o.benchLimits && ctx->info().hasTimerQuery;
+    const bool measureLimits =
+        o.benchLimits && ctx->info().hasTimerQuery && !ctx->info().drawsNothing();
     if (o.benchLimits && !measureLimits) {
-        std::printf("note: no limit reference: it is timed with timer queries\n");
+        std::printf("note: no limit reference: it is timed with timer queries%s\n",
+                    ctx->info().drawsNothing() ? " of a driver that draws" : "");
     }
     Startup startup{t0, {{"context", contextMs}, {"shaders", shadersMs}, {"park", parkMs}}};
     std::optional<LimitReference> reference;

@@ -46,6 +46,14 @@ void printDriverNotes(const gl::Context& ctx) {
     }
 }
 
+void requireDrawingDriver(const gl::Context& ctx) {
+    if (ctx.info().drawsNothing()) {
+        throw UsageError("the GL driver is Mesa's no-op driver (GALLIUM_NOOP is set): it draws "
+                         "nothing, so there is no image to write; unset GALLIUM_NOOP (parkfx "
+                         "bench measures CPU times with it)");
+    }
+}
+
 void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
     r.applyPreset(preset);
     for (const std::string& s : sets) {
@@ -86,6 +94,7 @@ int runRender(const Options& o) {
     auto files = shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
     printDriverNotes(*ctx);
+    requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     Renderer r(*ctx, files);
@@ -110,6 +119,7 @@ int runGallery(const Options& o) {
     auto files = shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({true});
     printDriverNotes(*ctx);
+    requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     Renderer r(*ctx, files);

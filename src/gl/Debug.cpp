@@ -103,6 +103,10 @@ std::vector<std::string> driverNotes(const GlInfo& info) {
         notes.emplace_back("no timer queries: GPU times per pass are not measured (CPU times "
                            "and the image are unchanged)");
     }
+    if (info.drawsNothing()) {
+        notes.emplace_back("Mesa's no-op driver (GALLIUM_NOOP): nothing is drawn and GPU times "
+                           "are zero; CPU times are parkfx's and the GL front end's");
+    }
     if (!info.hasAnisotropy) {
         notes.emplace_back("no anisotropic filtering: textures seen at grazing angles use "
                            "trilinear filtering only");

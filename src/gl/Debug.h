@@ -38,6 +38,9 @@ struct GlInfo {
     int maxTargetSize() const;
     /// llvmpipe, softpipe, SwiftShader and the like.
     bool softwareRenderer() const;
+    /// Mesa's no-op driver (GALLIUM_NOOP=1): takes every call, draws nothing. Good for the
+    /// CPU cost of a frame (parkfx's and the GL front end's), not for images.
+    bool drawsNothing() const { return renderer == "NOOP"; }
     /// "renderer | version", as the bench reports it.
     std::string summary() const;
 };
