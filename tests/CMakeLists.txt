@@ -18,15 +18,19 @@ gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS gl TIMEOUT 120)
 
 # No allocation per frame: an executable of its own, as it replaces the global operator new
-# to count (the sanitizer build, whose runtime replaces it too, does not build it).
-add_executable(parkfx_alloc_tests alloc/FrameAllocationTest.cpp gl/GlTestSupport.cpp)
-target_link_libraries(parkfx_alloc_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
-target_compile_definitions(parkfx_alloc_tests PRIVATE
-    PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-set_target_properties(parkfx_alloc_tests PROPERTIES ENABLE_EXPORTS ON) # names in its traces
-gtest_discover_tests(parkfx_alloc_tests DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    PROPERTIES LABELS gl TIMEOUT 120)
+# to count (not with AddressSanitizer, whose runtime replaces it too).
+string(FIND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELWITHDEBINFO}" "sanitize=address" PARKFX_ASAN)
+if(PARKFX_ASAN EQUAL -1)
+    add_executable(parkfx_alloc_tests alloc/FrameAllocationTest.cpp gl/GlTestSupport.cpp)
+    target_link_libraries(parkfx_alloc_tests PRIVATE parkfx_engine GTest::gtest_main
+                          parkfx_warnings)
+    target_compile_definitions(parkfx_alloc_tests PRIVATE
+        PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+    set_target_properties(parkfx_alloc_tests PROPERTIES ENABLE_EXPORTS ON) # names in its traces
+    gtest_discover_tests(parkfx_alloc_tests DISCOVERY_TIMEOUT 60
+        WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+        PROPERTIES LABELS gl TIMEOUT 120)
+endif()
 
 # --- CLI, lint and smoke tests ---
 # The shader lint: every program variant through glslangValidator (strict GLSL 3.30), no GL.

@@ -292,7 +292,8 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     }
     r.finishTimers();
     r.keepTimerSamples(static_cast<std::size_t>(frames)); // room made before the frames
-    r.takeTimerSamples();
+    r.takeTimerSamples(); // the warm-up's and an earlier run's results, passes and parts
+    r.takePartSamples();
     std::vector<double> cpu;
     cpu.reserve(static_cast<std::size_t>(frames));
     for (int i = 0; i < frames; ++i) {
@@ -306,8 +307,10 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     double gpuFrame = 0.0;
     std::printf("\n%s, %dx%d\n  %-24s %10s %10s\n", run.label.c_str(), size.width, size.height,
                 "pass", "median ms", "p95 ms");
+    // The no-op driver answers timer queries with zeros: no GPU times, as without queries.
+    const bool timed = !r.context().info().drawsNothing();
     for (auto& [name, samples] : r.takeTimerSamples()) {
-        if (samples.empty()) {
+        if (samples.empty() || !timed) {
             continue;
         }
         nlohmann::json s = summary(samples);
@@ -326,7 +329,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     }
     nlohmann::json parts = nlohmann::json::array();
     for (auto& [name, samples] : r.takePartSamples()) {
-        if (samples.empty()) {
+        if (samples.empty() || !timed) {
             continue;
         }
         const nlohmann::json s = summary(samples);
@@ -350,7 +353,8 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     const nlohmann::json cpuSummary = summary(cpu);
     const FrameStats& fs = r.frameStats();
     if (passes.empty()) {
-        std::printf("  (no GPU times: this driver has no timer queries)\n");
+        std::printf("  (no GPU times: %s)\n", timed ? "this driver has no timer queries"
+                                                    : "this driver draws nothing");
     }
     if (!passes.empty()) {
         std::printf("  %-24s %10.3f\n", "(gpu frame, sum)", gpuFrame);

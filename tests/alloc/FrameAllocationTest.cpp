@@ -5,7 +5,9 @@
 // This executable replaces the global operator new to count. The count is the calling
 // thread's, and only while a Counting scope is open: the GL driver's worker threads and
 // the test framework are not counted. The driver's own allocations on the calling thread
-// (Mesa is C: malloc, not operator new) are not seen either; what is seen is parkfx's C++.
+// are mostly not seen (Mesa is C: malloc, not operator new); what is seen is C++: parkfx's,
+// and LLVM's if llvmpipe compiled a shader variant first needed in a counted frame, which
+// the warm-up frames are there to prevent (a trace into LLVM would say so).
 
 #include "../gl/GlTestSupport.h"
 
@@ -18,10 +20,13 @@
 #include <execinfo.h>
 
 #include <array>
+#include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -43,6 +48,7 @@ AllocationCount& allocationCount() {
     return c;
 }
 
+/// Counts (when armed) and allocates; nullptr when out of memory.
 [[gnu::noinline]] void* countedAllocation(std::size_t size, std::size_t alignment) {
     AllocationCount& c = allocationCount();
     if (c.armed) {
@@ -56,37 +62,65 @@ AllocationCount& allocationCount() {
         c.largest = std::max(c.largest, size);
     }
     const std::size_t n = size == 0 ? 1 : size;
-    void* p = alignment <= alignof(std::max_align_t)
-                  ? std::malloc(n)
-                  : std::aligned_alloc(alignment, (n + alignment - 1) / alignment * alignment);
-    return p;
+    if (alignment <= alignof(std::max_align_t)) {
+        return std::malloc(n);
+    }
+    if (n > std::numeric_limits<std::size_t>::max() - alignment) {
+        return nullptr;
+    }
+    return std::aligned_alloc(alignment, (n + alignment - 1) / alignment * alignment);
+}
+
+/// The throwing forms: the new-handler is called until it frees memory or gives up.
+void* allocateOrThrow(std::size_t size, std::size_t alignment) {
+    for (;;) {
+        if (void* p = countedAllocation(size, alignment)) {
+            return p;
+        }
+        const std::new_handler handler = std::get_new_handler();
+        if (handler == nullptr) {
+            throw std::bad_alloc();
+        }
+        handler();
+    }
+}
+
+void* allocateOrNull(std::size_t size, std::size_t alignment) noexcept {
+    try {
+        return allocateOrThrow(size, alignment);
+    } catch (...) {
+        return nullptr;
+    }
 }
 
 /// Out of line, as is countedAllocation: inlined into the operators, the compiler would match
 /// their malloc and free and warn about the sized forms.
 [[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
 
+std::size_t alignmentOf(std::align_val_t a) { return static_cast<std::size_t>(a); }
+
 } // namespace
 
-void* operator new(std::size_t size) {
-    if (void* p = countedAllocation(size, 0)) {
-        return p;
-    }
-    throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
+// Every replaceable form, so none falls through to the library's uncounted one.
+void* operator new(std::size_t size) { return allocateOrThrow(size, 0); }
+void* operator new[](std::size_t size) { return allocateOrThrow(size, 0); }
 void* operator new(std::size_t size, std::align_val_t a) {
-    if (void* p = countedAllocation(size, static_cast<std::size_t>(a))) {
-        return p;
-    }
-    throw std::bad_alloc();
+    return allocateOrThrow(size, alignmentOf(a));
 }
-void* operator new[](std::size_t size, std::align_val_t a) { return operator new(size, a); }
+void* operator new[](std::size_t size, std::align_val_t a) {
+    return allocateOrThrow(size, alignmentOf(a));
+}
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-    return countedAllocation(size, 0);
+    return allocateOrNull(size, 0);
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-    return countedAllocation(size, 0);
+    return allocateOrNull(size, 0);
+}
+void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return allocateOrNull(size, alignmentOf(a));
+}
+void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
+    return allocateOrNull(size, alignmentOf(a));
 }
 void operator delete(void* p) noexcept { release(p); }
 void operator delete[](void* p) noexcept { release(p); }
@@ -96,6 +130,10 @@ void operator delete(void* p, std::align_val_t) noexcept { release(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
 
 namespace pfx::test {
 namespace {
@@ -107,7 +145,9 @@ public:
         allocationCount() = AllocationCount{};
         allocationCount().armed = true;
     }
-    ~Counting() { allocationCount().armed = false; }
+    ~Counting() { stop(); }
+    /// Stops counting (before the results are looked at, which allocates).
+    void stop() { allocationCount().armed = false; }
     Counting(const Counting&) = delete;
     Counting& operator=(const Counting&) = delete;
     long count() const { return allocationCount().count; }
@@ -149,16 +189,27 @@ constexpr int kCountedFrames = 4;
 
 using FrameAllocationTest = GlTest;
 
-TEST_F(FrameAllocationTest, TheCounterSeesAnAllocation) {
+/// Keeps the compiler from dropping an allocation whose pointer it can see go unused.
+void escape(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+
+TEST_F(FrameAllocationTest, TheCounterSeesEveryFormOfAllocation) {
     // The test below means something only if the replacement counts.
-    long seen = 0;
-    {
-        const Counting counting;
-        auto* s = new std::string(100, 'x'); // longer than the small-string buffer
-        seen = counting.count();
-        delete s;
+    Counting counting;
+    void* plain = ::operator new(100);
+    void* array = ::operator new[](100);
+    void* aligned = ::operator new(100, std::align_val_t{64});
+    void* nothrow = ::operator new(100, std::nothrow);
+    std::vector<int> v(100); // through the standard allocator
+    escape(v.data());
+    counting.stop();
+    EXPECT_EQ(counting.count(), 5);
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(aligned) % 64, 0u);
+    for (void* p : {plain, nothrow}) {
+        escape(p);
+        ::operator delete(p);
     }
-    EXPECT_EQ(seen, 2);
+    ::operator delete[](array);
+    ::operator delete(aligned, std::align_val_t{64});
 }
 
 TEST_F(FrameAllocationTest, AFrameOfEveryPresetAllocatesNothing) {
@@ -179,12 +230,13 @@ TEST_F(FrameAllocationTest, AFrameOfEveryPresetAllocatesNothing) {
         std::size_t largest = 0;
         std::string where;
         {
-            const Counting counting;
+            Counting counting;
             for (int i = 0; i < kCountedFrames; ++i) {
                 in.time = static_cast<double>(kWarmupFrames + i) * in.dt;
                 in.camera.yaw += 7.0f;
                 r->render(in);
             }
+            counting.stop();
             allocations = counting.count();
             largest = counting.largest();
             where = counting.where();

@@ -435,23 +435,27 @@ TEST_F(Cli, WithoutAnisotropicFilteringTheRenderSaysSo) {
 TEST_F(Cli, MesasNoOpDriverMeasuresCpuTimesButWritesNoBlankImage) {
     // GALLIUM_NOOP=1 makes Mesa take every GL call and draw nothing: the benchmark's CPU
     // times are then parkfx's own (docs/performance.md); a render would be blank.
+    const RunResult b = pfx::test::runProcess(
+        {"/usr/bin/env", "GALLIUM_NOOP=1", PARKFX_BINARY, "bench", "--preset", "park", "--size",
+         "64x48", "--frames", "3", "--warmup", "1", "--json", path("bench.json")});
+    ASSERT_EQ(b.exitCode, 0) << b;
+    const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
+    if (j["renderer"].get<std::string>().rfind("NOOP", 0) != 0) {
+        GTEST_SKIP() << "the GL driver is not Mesa's (" << j["renderer"] << ")";
+    }
+    EXPECT_TRUE(mentions(b, "no-op driver (GALLIUM_NOOP): nothing is drawn"));
+    EXPECT_TRUE(mentions(b, "no limit reference")) << "rates of a driver that draws nothing";
+    const nlohmann::json& park = j["presets"][0];
+    EXPECT_GT(park["cpu_ms"]["median"].get<double>(), 0.0);
+    EXPECT_GT(park["draw_calls"].get<int>(), 0);
+    EXPECT_TRUE(park["gpu_frame_ms"]["median"].is_null()) << "zeros are not GPU times";
+
     const RunResult r = pfx::test::runProcess({"/usr/bin/env", "GALLIUM_NOOP=1", PARKFX_BINARY,
                                                "render", "--preset", "park", "--size", "64x48",
                                                "-o", path("out.png")});
     EXPECT_EQ(r.exitCode, 2) << r;
     EXPECT_TRUE(mentions(r, "no-op driver (GALLIUM_NOOP is set): it draws nothing"));
     EXPECT_FALSE(fs::exists(path("out.png")));
-
-    const RunResult b = pfx::test::runProcess(
-        {"/usr/bin/env", "GALLIUM_NOOP=1", PARKFX_BINARY, "bench", "--preset", "park", "--size",
-         "64x48", "--frames", "3", "--warmup", "1", "--json", path("bench.json")});
-    ASSERT_EQ(b.exitCode, 0) << b;
-    EXPECT_TRUE(mentions(b, "no-op driver (GALLIUM_NOOP): nothing is drawn"));
-    EXPECT_TRUE(mentions(b, "no limit reference")) << "rates of a driver that draws nothing";
-    const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
-    EXPECT_EQ(j["renderer"].get<std::string>().rfind("NOOP", 0), 0u) << j["renderer"];
-    EXPECT_GT(j["presets"][0]["cpu_ms"]["median"].get<double>(), 0.0);
-    EXPECT_GT(j["presets"][0]["draw_calls"].get<int>(), 0);
 }
 
 TEST_F(Cli, BenchWithoutTimerQueriesReportsCpuTimesAndNoGpuTimes) {

@@ -201,10 +201,13 @@ TEST_F(GlObjectsTest, GpuTimerKeepsOnlyWhatItWasAskedToKeep) {
     }
     EXPECT_TRUE(last.lastMs().has_value());
     EXPECT_TRUE(last.takeSamples().empty());
-    const auto samples = kept.takeSamples();
-    EXPECT_GE(samples.size(), 1u);
-    EXPECT_LE(samples.size(), 4u);
+    // 9 results into room for 4: at the 5th and the 7th and the 9th the oldest 2 go.
+    EXPECT_EQ(kept.takeSamples().size(), 3u);
     EXPECT_TRUE(kept.takeSamples().empty()) << "taken once";
+    kept.begin();
+    kept.end();
+    kept.finish();
+    EXPECT_EQ(kept.takeSamples().size(), 1u) << "kept again after a take";
 }
 
 TEST_F(GlObjectsTest, PartTimerRunsInsideAPassTimer) {
