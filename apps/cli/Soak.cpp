@@ -15,9 +15,8 @@
 // of MiB between laps (the heap, the driver's pools) and grows during the first quarter of
 // the run; its floor, the least over the second half of the laps, may be at most
 // kRssSlackMiB (or 5%) above its floor over the second quarter (runs of 8 laps or more).
-// Anything
-// else is a leak: the run fails (exit 1) naming what grew and
-// when. GL errors fail it too.
+// Anything else is a leak: the run fails (exit 1) naming what grew and when. GL errors fail
+// it too.
 
 #include "cli/CliOptions.h"
 #include "cli/Commands.h"
@@ -71,7 +70,9 @@ double residentMiB() {
 
 /// Left alone: pure GL state that allocates nothing, and together (wireframe lines sampled
 /// with 16x anisotropic filtering) a frame of minutes on a software renderer.
-bool leftAlone(const Param& p) { return p.key == "render.wireframe" || p.key == "scene.anisotropy"; }
+bool leftAlone(const Param& p) {
+    return p.key == "render.wireframe" || p.key == "scene.anisotropy";
+}
 
 /// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
 bool heavy(const Param& p) {

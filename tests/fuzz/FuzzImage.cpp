@@ -30,5 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         } catch (const pfx::UsageError&) {
         }
     }
+    std::error_code ec;
+    std::filesystem::remove(file, ec); // nothing left behind in the temporary directory
     return 0;
 }
