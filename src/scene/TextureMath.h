@@ -50,6 +50,16 @@ inline Rgb mix(Rgb a, Rgb b, float t) {
 
 inline float fract(float x) { return x - std::floor(x); }
 
+/// The sRGB transfer function (IEC 61966-2-1), as the GL decodes an sRGB texture: encoded
+/// [0, 1] to linear light [0, 1], and back.
+inline float srgbToLinear(float v) {
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+inline float linearToSrgb(float l) {
+    return l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
+}
+
 inline std::uint8_t toByte(float v) {
     return static_cast<std::uint8_t>(saturate(v) * 255.0f + 0.5f);
 }

@@ -16,8 +16,10 @@ namespace {
 
 using noise::hash;
 using noise::hashToUnit;
+using texmath::linearToSrgb;
 using texmath::saturate;
 using texmath::smoothstep;
+using texmath::srgbToLinear;
 
 constexpr int kMinSize = 32;
 constexpr int kMaxSize = 1024;
@@ -47,11 +49,14 @@ struct Stroke {
 };
 
 /// One mip level being drawn: 1 = white paper, 0 = black; kept in float while strokes pile up.
+/// The values are sRGB-encoded (the texture is sRGB); the darkness is counted in linear light,
+/// which is what the GL averages when it filters the texture and what the eye averages over
+/// strokes too fine to see apart, so a level's tone is the same near and far.
 struct Level {
     int side = 0;
     std::vector<float> value;
     std::vector<float> grain; ///< per-pixel paper grain the graphite catches, about [0.8, 1.1]
-    double sum = 0.0;         ///< sum of value
+    double sum = 0.0;         ///< sum of the values in linear light
     /// The mean value over square cells of 1 << cellShift pixels: how light the neighbourhood
     /// is, for spreading the strokes evenly.
     int cellShift = 0;
@@ -170,7 +175,8 @@ Effect effect(const Stroke& s, const Level& level) {
     rasterize(s, level.side, [&](int index, float d) {
         const auto i = static_cast<std::size_t>(index);
         const float dark = std::fmin(0.95f, d * level.grain[i]);
-        const float added = level.value[i] * dark;
+        const float v = level.value[i];
+        const float added = srgbToLinear(v) - srgbToLinear(v * (1.0f - dark));
         e.added += static_cast<double>(added);
         e.onPaper += static_cast<double>(dark);
         e.light += static_cast<double>(added * level.cells[level.cellOf(index)]);
@@ -185,10 +191,11 @@ void draw(const Stroke& s, Level& level) {
     rasterize(s, level.side, [&](int index, float d) {
         const auto i = static_cast<std::size_t>(index);
         const float dark = std::fmin(0.95f, d * level.grain[i]);
-        const float delta = level.value[i] * dark;
+        const float before = level.value[i];
+        const float delta = before * dark;
         level.value[i] -= delta;
         level.cells[level.cellOf(index)] -= delta * perCell;
-        removed += static_cast<double>(delta);
+        removed += static_cast<double>(srgbToLinear(before) - srgbToLinear(level.value[i]));
     });
     level.sum -= removed;
 }
@@ -267,7 +274,7 @@ Image toImage(const std::vector<float>& value, int side) {
     return image;
 }
 
-/// The 2 x 2 box-filtered half of a `side` x `side` float image.
+/// The 2 x 2 box-filtered half of a `side` x `side` float image (of linear values).
 std::vector<float> halve(const std::vector<float>& value, int side) {
     const int half = side / 2;
     std::vector<float> out(static_cast<std::size_t>(half) * static_cast<std::size_t>(half));
@@ -331,13 +338,16 @@ TonalArtMap makeTonalArtMap(int size, std::uint32_t seed) {
                 toImage(level.value, level.side);
         }
         // Below kMinDrawnSide a stroke of a pixel or more would be most of the level: those
-        // levels are box-filtered, which keeps the mean.
+        // levels are box-filtered in linear light, which keeps the mean.
         std::vector<float> small = drawn.back().value;
+        std::transform(small.begin(), small.end(), small.begin(), srgbToLinear);
         for (int l = drawnCount, side = kMinDrawnSide; l < levelCount; ++l) {
             small = halve(small, side);
             side /= 2;
+            std::vector<float> encoded(small.size());
+            std::transform(small.begin(), small.end(), encoded.begin(), linearToSrgb);
             map.levels[static_cast<std::size_t>(l)][static_cast<std::size_t>(tone)] =
-                toImage(small, side);
+                toImage(encoded, side);
         }
     }
     return map;

@@ -30,15 +30,21 @@ inline constexpr int kHatchTones = 6;
 /// pixel of tone t (tone t + 1 is tone t with strokes added). Across levels, a stroke drawn on a
 /// coarse level is drawn on every finer level too, at the same place and length in texture
 /// space and with the same width in pixels. Levels of at least 8 x 8 pixels are drawn; the
-/// smaller ones (4 x 4, 2 x 2, 1 x 1) are box-filtered from the 8 x 8 level.
+/// smaller ones (4 x 4, 2 x 2, 1 x 1) are box-filtered from the 8 x 8 level in linear light.
+///
+/// The values are sRGB-encoded (the GL samples the maps as sRGB textures), and every tone
+/// and level is measured in linear light: the GL filters the texture there and the eye
+/// averages unresolved strokes there, so a tone matched that way looks the same near and far.
 struct TonalArtMap {
     int size = 0;
     std::vector<std::array<Image, kHatchTones>> levels;
 };
 
-/// Mean darkness (1 - mean / 255) each generated tone is drawn to, on every drawn level.
-inline constexpr std::array<float, kHatchTones> kHatchToneDarkness = {0.10f, 0.22f, 0.36f,
-                                                                      0.50f, 0.64f, 0.80f};
+/// Mean darkness in linear light (1 - the mean of the decoded values) each generated tone is
+/// drawn to, on every drawn level.
+/// (The stored values of level 0 average about 0.10, 0.22, 0.36, 0.50, 0.64 and 0.80 of black.)
+inline constexpr std::array<float, kHatchTones> kHatchToneDarkness = {0.16f, 0.34f, 0.535f,
+                                                                      0.695f, 0.83f, 0.94f};
 
 /// Draws a tonal art map of side `size`: a power of two in [32, 1024], else RuntimeError
 /// ("internal error: ..."). Each tone's strokes are added greedily (the best of a few random

@@ -12,6 +12,7 @@
 
 #include "core/Error.h"
 #include "scene/MeshGen.h"
+#include "scene/TextureMath.h"
 #include "scene/TonalArtMaps.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -81,6 +82,18 @@ double meanLuma(const Image& img, glm::ivec2 lo, glm::ivec2 hi) {
     for (int y = lo.y; y < hi.y; ++y) {
         for (int x = lo.x; x < hi.x; ++x) {
             sum += luma(img, x, y);
+        }
+    }
+    return sum / static_cast<double>((hi.x - lo.x) * (hi.y - lo.y));
+}
+
+/// The mean light of a grey window, in linear light [0, 1] (what the eye averages over strokes
+/// too fine to see apart): each pixel's luma decoded from sRGB.
+double meanLight(const Image& img, glm::ivec2 lo, glm::ivec2 hi) {
+    double sum = 0.0;
+    for (int y = lo.y; y < hi.y; ++y) {
+        for (int x = lo.x; x < hi.x; ++x) {
+            sum += pfx::texmath::srgbToLinear(luma(img, x, y) / 255.0f);
         }
     }
     return sum / static_cast<double>((hi.x - lo.x) * (hi.y - lo.y));
@@ -190,15 +203,15 @@ TEST_F(HatchingTest, AFarViewKeepsTheToneAndTheStrokes) {
         // Near, the quad fills the frame: the window stops at the image's edges.
         const glm::ivec2 lo = glm::max(kSize / 2 - glm::ivec2(half), glm::ivec2(0));
         const glm::ivec2 hi = glm::min(kSize / 2 + glm::ivec2(half), kSize);
-        return std::pair<double, double>{meanLuma(img, lo, hi), lumaStdDevIn(img, lo, hi)};
+        return std::pair<double, double>{meanLight(img, lo, hi), lumaStdDevIn(img, lo, hi)};
     };
     const auto [nearMean, nearSpread] = measure("", 3.0f);
     const auto [farMean, farSpread] = measure("", 30.0f);
-    // The drawn levels have level 0's mean of the stored (sRGB) values, but the GL filters
-    // sRGB textures in linear light, where a level of thin anti-aliased strokes is darker
-    // than level 0 of crisp ones: far comes out about 12 of 255 darker than near (160 vs
-    // 148 here; matching the levels in linear light would close it). The bound holds that.
-    EXPECT_NEAR(farMean, nearMean, 16.0) << "the tone changed with distance";
+    // The levels are matched in linear light, where the GL filters them: near and far give
+    // the same light. (Matched in stored sRGB values, the coarse levels' thin anti-aliased
+    // strokes made far about 0.09 darker: 0.30 against 0.39.)
+    EXPECT_NEAR(farMean, nearMean, 0.03) << "the tone changed with distance: near " << nearMean
+                                         << ", far " << farMean;
     // The same level 0 loaded from files, its mipmaps filtered by the GL: at a
     // distance the strokes blur into grey; the drawn levels keep them.
     // (The filtered mipmaps, averaged in linear light, also come out lighter.)

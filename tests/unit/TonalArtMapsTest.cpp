@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Image.h"
+#include "scene/TextureMath.h"
 
 #include <gtest/gtest.h>
 
@@ -35,13 +36,16 @@ const Image& tone(const TonalArtMap& map, std::size_t level, int t) {
     return map.levels[level][static_cast<std::size_t>(t)];
 }
 
-/// 1 - mean / 255: 0 for white paper, 1 for black.
+/// A stored (sRGB-encoded) byte in linear light.
+double linear(std::uint8_t v) { return pfx::texmath::srgbToLinear(static_cast<float>(v) / 255.0f); }
+
+/// 1 - the mean in linear light: 0 for white paper, 1 for black.
 double meanDarkness(const Image& image) {
     double sum = 0.0;
     for (const std::uint8_t p : image.pixels) {
-        sum += p;
+        sum += linear(p);
     }
-    return 1.0 - sum / (255.0 * static_cast<double>(image.pixels.size()));
+    return 1.0 - sum / static_cast<double>(image.pixels.size());
 }
 
 /// The fraction of pixels whose value satisfies `pick`.
@@ -50,19 +54,20 @@ template <class Pick> double fraction(const Image& image, Pick pick) {
     return static_cast<double>(n) / static_cast<double>(image.pixels.size());
 }
 
-/// The image box-filtered by `factor` x `factor` (what a downsampled mip level would be).
+/// The image box-filtered by `factor` x `factor` in linear light (what a downsampled mip level
+/// of the sRGB texture would be).
 Image boxFiltered(const Image& image, int factor) {
     Image out(image.width / factor, image.height / factor, 1);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
-            int sum = 0;
+            double sum = 0.0;
             for (int j = 0; j < factor; ++j) {
                 for (int i = 0; i < factor; ++i) {
-                    sum += image.at(x * factor + i, y * factor + j)[0];
+                    sum += linear(image.at(x * factor + i, y * factor + j)[0]);
                 }
             }
-            out.at(x, y)[0] =
-                static_cast<std::uint8_t>((sum + factor * factor / 2) / (factor * factor));
+            out.at(x, y)[0] = pfx::texmath::toByte(
+                pfx::texmath::linearToSrgb(static_cast<float>(sum / (factor * factor))));
         }
     }
     return out;
@@ -223,8 +228,8 @@ TEST(TonalArtMaps, LevelZeroHasTheTargetDarkness) {
                 << "size " << size << " tone " << t;
         }
         // Light to dark: sparse hatching to dense cross-hatching, in roughly even steps.
-        EXPECT_LT(kHatchToneDarkness[0], 0.15f);
-        EXPECT_GT(kHatchToneDarkness[kHatchTones - 1], 0.75f);
+        EXPECT_LT(kHatchToneDarkness[0], 0.2f);
+        EXPECT_GT(kHatchToneDarkness[kHatchTones - 1], 0.9f);
     }
 }
 
@@ -246,8 +251,8 @@ TEST(TonalArtMaps, TonesNestPixelByPixel) {
 }
 
 TEST(TonalArtMaps, ToneHoldsUnderMinification) {
-    // Every level, drawn or filtered, has about the mean of level 0, so a hatched surface keeps
-    // its tone at a distance. The 8 x 8 level is the coarsest (one stroke is ~3% of it).
+    // Every level, drawn or filtered, has about the mean of level 0 in linear light (where the
+    // GL filters), so a hatched surface keeps its tone at a distance. The 8 x 8 level is the coarsest (one stroke is ~3% of it).
     for (int size : {32, 64, 256}) {
         for (std::uint32_t seed : {1u, 2u, 3u}) {
             const TonalArtMap map = makeTonalArtMap(size, seed);
