@@ -32,6 +32,8 @@ class Renderer;
 class Settings;
 struct FrameContext;
 struct FrameBlock;
+struct MeshReplacement;
+struct Scene;
 struct SceneView;
 
 namespace gl {
@@ -143,8 +145,14 @@ public:
 
     // Hooks into the lit scene, called only while enabled():
 
+    /// At the start of every frame, before any pass: loads what the parameters name (a
+    /// model file). A UsageError here stops the frame before anything is drawn.
+    virtual void beginFrame(const Scene& /*scene*/) {}
     /// Scene tags whose instances this effect draws itself (the park's batches skip them).
     virtual std::uint32_t ownedTags() const { return 0; }
+    /// Fills `out` and returns true when the effect shows another mesh in place of its
+    /// owned instances: every pass that draws the scene then draws that mesh instead.
+    virtual bool replacesOwnedMesh(MeshReplacement& /*out*/) const { return false; }
     /// Draws this effect's objects into a lit scene view (the camera, a cube face),
     /// after the park's opaque batches and before the sky.
     virtual void drawInScene(FrameContext& /*ctx*/, const SceneView& /*view*/) {}

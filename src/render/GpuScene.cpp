@@ -174,11 +174,13 @@ void GpuScene::bindMaterial(int index) const {
                           sizeof(MaterialBlock));
 }
 
-DrawCount GpuScene::draw(const DrawFilter& filter) const {
+DrawCount GpuScene::draw(const DrawFilter& filter,
+                         std::span<const MeshReplacement> replacements) const {
     DrawCount count;
     int boundMaterial = -1;
     m_vao.bind();
     m_instances.bindAs(GL_ARRAY_BUFFER);
+    std::uint32_t replaced = 0; // bit i: replacements[i] drawn
     for (const Batch& b : m_batches) {
         if (!filter.accepts(b.tags, b.castsShadow, b.index)) {
             continue;
@@ -186,6 +188,21 @@ DrawCount GpuScene::draw(const DrawFilter& filter) const {
         if (filter.materials && b.material != boundMaterial) {
             bindMaterial(b.material);
             boundMaterial = b.material;
+        }
+        const auto replacement =
+            std::find_if(replacements.begin(), replacements.end(),
+                         [&](const MeshReplacement& m) { return (m.tags & b.tags) != 0; });
+        if (replacement != replacements.end()) {
+            const auto bit = 1u << (replacement - replacements.begin());
+            if ((replaced & bit) == 0) {
+                replaced |= bit;
+                replacement->mesh->draw(replacement->model);
+                m_vao.bind(); // the mesh bound its own
+                ++count.calls;
+                ++count.instances;
+                count.triangles += replacement->mesh->indexCount() / 3;
+            }
+            continue;
         }
         const int mesh = b.coarseMesh >= 0 && !filter.fineMeshes ? b.coarseMesh : b.mesh;
         const MeshRange& r = m_meshes[static_cast<std::size_t>(mesh)];

@@ -11,11 +11,16 @@
 #include "scene/Frustum.h"
 #include "scene/Scene.h"
 
+#include <glm/mat4x4.hpp>
+
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace pfx {
+
+class GpuMesh;
 
 /// Which batches a pass draws: those with none of `exclude`'s tags and, when
 /// `only` is non-zero, at least one of its tags.
@@ -40,6 +45,15 @@ struct DrawFilter {
         return (tags & exclude) == 0 && (only == 0 || (tags & only) != 0) &&
                (!shadowCastersOnly || castsShadow) && (index < 0 || index == instanceIndex);
     }
+};
+
+/// A mesh an effect shows in place of the instances it owns (the glass's OBJ model or
+/// its check cube instead of the knot), so that every pass drawing the scene (the
+/// G-buffer, the shadow maps, the distance pass) sees what the camera sees.
+struct MeshReplacement {
+    std::uint32_t tags = kTagNone; ///< the batches it stands for
+    const GpuMesh* mesh = nullptr;
+    glm::mat4 model{1.0f};
 };
 
 /// What one GpuScene::draw did.
@@ -77,8 +91,12 @@ public:
     GpuScene(const Scene& scene, const gl::GlInfo& info);
 
     /// Draws the accepted batches with the program in use. With a frustum, each
-    /// batch's instances (spatially sorted) are drawn as runs of visible ones.
-    DrawCount draw(const DrawFilter& filter) const;
+    /// batch's instances (spatially sorted) are drawn as runs of visible ones. An
+    /// accepted batch with a replacement's tags is drawn as that replacement instead,
+    /// once per call whatever the number of such batches, with the batch's material
+    /// and not culled (one small object).
+    DrawCount draw(const DrawFilter& filter,
+                   std::span<const MeshReplacement> replacements = {}) const;
     /// Binds material `index`'s range to the Material block.
     void bindMaterial(int index) const;
 

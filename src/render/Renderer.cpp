@@ -95,7 +95,9 @@ gl::ProgramDesc Renderer::sceneProgramDesc(const std::vector<std::string>& defin
     return {"phong", "scene/scene.vert", "scene/phong.frag", defines, sceneSamplers(), {}};
 }
 
-void FrameContext::drawScene(const DrawFilter& filter) { draws += gpuScene.draw(filter); }
+void FrameContext::drawScene(const DrawFilter& filter) {
+    draws += gpuScene.draw(filter, renderer.meshReplacements());
+}
 
 std::optional<Frustum> FrameContext::cullVolume(const SceneView& view) const {
     if (!renderer.settings().render.culling) {
@@ -411,10 +413,18 @@ void Renderer::render(const FrameInput& input) {
     }
     m_enabled.clear();
     m_ownedTags = 0;
+    m_replacementCount = 0;
     for (auto& e : m_settings->effects) {
         if (e->enabled()) {
             m_enabled.push_back(e.get());
             m_ownedTags |= e->ownedTags();
+        }
+    }
+    for (Effect* e : m_enabled) {
+        e->beginFrame(*m_scene);
+        if (m_replacementCount < m_replacements.size() &&
+            e->replacesOwnedMesh(m_replacements[m_replacementCount])) {
+            ++m_replacementCount;
         }
     }
     SceneView camera = cameraView(input);

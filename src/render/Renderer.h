@@ -24,6 +24,7 @@
 #include "render/Uniforms.h"
 #include "scene/Scene.h"
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -210,6 +211,10 @@ public:
     FrameBlock frameBlockFor(const SceneView& view) const;
     /// Effects enabled this frame.
     const std::vector<Effect*>& enabledEffects() const { return m_enabled; }
+    /// What the enabled effects show in place of their owned meshes this frame.
+    std::span<const MeshReplacement> meshReplacements() const {
+        return {m_replacements.data(), m_replacementCount};
+    }
 
     /// Every program variant of the base renderer (for the shader lint).
     static std::vector<gl::ProgramDesc> programVariants();
@@ -261,6 +266,9 @@ private:
     int m_viewSlot = 0;            ///< next free slot this frame
     std::vector<Effect*> m_enabled;
     std::uint32_t m_ownedTags = 0;
+    /// The enabled effects' replacements of their owned meshes this frame.
+    std::array<MeshReplacement, 4> m_replacements{};
+    std::size_t m_replacementCount = 0;
 
     std::vector<Pass> m_passes;
     std::size_t m_keptSamples = 0; ///< keepTimerSamples()

@@ -349,5 +349,67 @@ TEST_F(GlassTest, UserModelLoadsAndABadFileKeepsTheLastGoodOne) {
     std::filesystem::remove_all(dir);
 }
 
+/// The image of the target `name` (layer 0) after the last frame.
+Image targetImage(Renderer& r, const std::string& name) {
+    for (const TargetDesc& desc : r.targets()) {
+        if (desc.name == name) {
+            return r.viewTarget(desc, 0);
+        }
+    }
+    ADD_FAILURE() << "no target " << name;
+    return Image(1, 1, 4);
+}
+
+TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
+    // The G-buffer (SSAO's composite shows its diffuse colour), the sun's shadow map and
+    // the depth of field's distance pass all draw the scene: each must see the model or
+    // the check cube that the camera sees, not the knot they replace.
+    const auto dir = std::filesystem::temp_directory_path() / "parkfx-glass-passes-test";
+    std::filesystem::create_directories(dir);
+    const auto slab = (dir / "slab.obj").string();
+    {
+        std::ofstream f(slab); // a flat slab, nothing like the knot's loops
+        f << "v -1 -0.1 -1\nv 1 -0.1 -1\nv 1 0.1 -1\nv -1 0.1 -1\n"
+             "v -1 -0.1 1\nv 1 -0.1 1\nv 1 0.1 1\nv -1 0.1 1\n"
+             "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 5 8 4 1\n";
+    }
+    auto r = makeRenderer();
+    r->applyPreset(findPreset("glass"));
+    r->params().set("scene.texture_size", "128");
+    r->params().set("ssao.enabled", "true");
+    r->params().set("ssao.view", "composite");
+    r->params().set("light.sun", "true");
+    r->params().set("shadows.enabled", "true");
+    r->params().set("shadows.sun_mode", "pcf");
+    r->params().set("dof.enabled", "true");
+    const CameraPose pose = *findPreset("glass").camera;
+    const glm::ivec2 size{128, 96};
+    struct Seen {
+        Image gbuffer, sun, distance;
+    };
+    const auto render = [&] {
+        Seen s;
+        s.gbuffer = renderImage(*r, size, pose);
+        s.sun = targetImage(*r, "shadows.sun.depth");
+        s.distance = targetImage(*r, "dof.distance");
+        return s;
+    };
+    const Seen knot = render();
+    r->params().set("glass.model", slab);
+    const Seen model = render();
+    r->params().set("glass.model", "");
+    r->params().set("glass.check_cube", "true");
+    const Seen cube = render();
+    for (const auto& [what, other] : {std::pair{"the model", &model}, {"the check cube", &cube}}) {
+        EXPECT_GT(differingFraction(knot.gbuffer, other->gbuffer, 16), 0.01)
+            << what << " is not in the G-buffer";
+        EXPECT_GT(differingFraction(knot.sun, other->sun, 2), 0.0005)
+            << what << " casts no shadow of its own";
+        EXPECT_GT(differingFraction(knot.distance, other->distance, 2), 0.01)
+            << what << " is not in the distance pass";
+    }
+    std::filesystem::remove_all(dir);
+}
+
 } // namespace
 } // namespace pfx::test

@@ -112,8 +112,26 @@ void Glass::loadModelIfChanged(const ParkLayout& layout) {
     }
 }
 
+void Glass::beginFrame(const Scene& scene) {
+    m_center = scene.layout.glassCenter;
+    m_radius = scene.layout.glassRadius;
+    loadModelIfChanged(scene.layout);
+}
+
+bool Glass::replacesOwnedMesh(MeshReplacement& out) const {
+    const glm::mat4 at = glm::translate(glm::mat4(1.0f), m_center);
+    if (m_params.checkCube) {
+        out = {kTagGlass, &m_checkCube, glm::scale(at, glm::vec3(1.4f * m_radius))};
+        return true;
+    }
+    if (m_model) {
+        out = {kTagGlass, m_model.get(), at};
+        return true;
+    }
+    return false; // the park's knot
+}
+
 void Glass::renderEnvironment(FrameContext& ctx) {
-    loadModelIfChanged(ctx.scene.layout);
     const bool fresh = m_cube.ensure(m_params.cubeSide(), m_params.mipmaps, "glass environment");
     if (!m_cubeCadence.due(m_params.updateEvery, fresh)) {
         return; // the map of a recent frame: the park moves little (the paint)
@@ -140,19 +158,11 @@ void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {
     p.set(kIor, m_params.ior);
     p.set(kCenter, layout.glassCenter);
     m_cube.texture().bind(kUnitEnvironment);
-    const glm::mat4 at = glm::translate(glm::mat4(1.0f), layout.glassCenter);
-    if (m_params.checkCube) {
-        m_checkCube.draw(glm::scale(at, glm::vec3(1.4f * layout.glassRadius)));
-        ++ctx.draws.calls;
-    } else if (m_model) {
-        m_model->draw(at);
-        ++ctx.draws.calls;
-    } else {
-        DrawFilter only;
-        only.only = kTagGlass;
-        only.materials = false;
-        ctx.drawScene(only);
-    }
+    // The knot, or what replaces it (drawn in its place in every pass).
+    DrawFilter only;
+    only.only = kTagGlass;
+    only.materials = false;
+    ctx.drawScene(only);
 }
 
 } // namespace pfx

@@ -37,7 +37,9 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
+    void beginFrame(const Scene& scene) override;
     std::uint32_t ownedTags() const override { return kTagGlass; }
+    bool replacesOwnedMesh(MeshReplacement& out) const override;
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
 
     const Params& params() const { return m_params; }
@@ -58,6 +60,8 @@ private:
     std::unique_ptr<GpuMesh> m_model;
     std::string m_loadedModel;
     GpuMesh m_checkCube;
+    glm::vec3 m_center{0.0f}; ///< the park's glass centre and radius (beginFrame)
+    float m_radius = 1.0f;
 };
 
 } // namespace pfx
