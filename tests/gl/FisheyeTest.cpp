@@ -23,13 +23,18 @@ struct Marker {
     glm::ivec3 color;
 };
 
-/// Small emissive spheres, one colour each.
-std::unique_ptr<Scene> markerScene(const std::vector<Marker>& markers, float radius) {
+/// Small emissive spheres, one colour each; with `diffuse`, that colour is their diffuse
+/// colour too (what the G-buffer holds).
+std::unique_ptr<Scene> markerScene(const std::vector<Marker>& markers, float radius,
+                                   bool diffuse = false) {
     auto s = std::make_unique<Scene>();
     const int sphere = s->addMesh("marker", meshgen::sphere(radius, 24, 12));
     for (const Marker& m : markers) {
-        const int mat = s->addMaterial(emissive(glm::vec3(m.color) / 255.0f));
-        s->add(sphere, mat, glm::translate(glm::mat4(1.0f), m.position));
+        Material mat = emissive(glm::vec3(m.color) / 255.0f);
+        if (diffuse) {
+            mat.diffuse = mat.emissive;
+        }
+        s->add(sphere, s->addMaterial(mat), glm::translate(glm::mat4(1.0f), m.position));
     }
     return s;
 }
@@ -40,10 +45,15 @@ glm::vec3 viewDirection(float thetaDeg, float phiDeg) {
     return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), -std::cos(t)};
 }
 
+/// With `gbuffer`, the image is SSAO's composite view: the G-buffer's diffuse colour.
 Image renderMarkers(const std::vector<Marker>& markers, float radius, const std::string& lens,
-                    const std::string& mode) {
+                    const std::string& mode, bool gbuffer = false) {
     auto r = makeRenderer();
-    r->setCustomScene(markerScene(markers, radius));
+    r->setCustomScene(markerScene(markers, radius, gbuffer));
+    if (gbuffer) {
+        r->params().set("ssao.enabled", "true");
+        r->params().set("ssao.view", "composite");
+    }
     r->params().set("camera.far", std::to_string(kFar));
     r->params().set("camera.fov", "110"); // wide, for the perspective control
     if (!lens.empty()) {
@@ -93,6 +103,14 @@ TEST_F(FisheyeTest, VertexLensPutsMarkersWhereTheTwinSays) {
 TEST_F(FisheyeTest, PixelLensPutsMarkersWhereTheTwinSays) {
     expectMarkersWhereTheTwinSays(renderMarkers(kDirections, 0.08f, "180", "pixel"), 2.0f,
                                   "pixel");
+}
+
+TEST_F(FisheyeTest, PixelLensBendsTheScreenSpaceInputsToo) {
+    // The pixel mode's picture comes from a cube map; the G-buffer (SSAO, the hatching
+    // outline) and the distance pass (depth of field) are drawn through the lens per
+    // vertex, so they show each marker where the picture does.
+    expectMarkersWhereTheTwinSays(renderMarkers(kDirections, 0.08f, "180", "pixel", true), 2.0f,
+                                  "pixel-gbuffer");
 }
 
 /// Largest distance of the middle markers from the line through the end ones, in pixels.

@@ -75,10 +75,12 @@ void Fisheye::init(EffectSetup& setup) {
 }
 
 void Fisheye::adjustCamera(FrameBlock& frame, glm::ivec2 /*size*/) const {
-    if (m_params.mode == kVertex) {
-        frame.projection.z = m_params.lensA();
-        frame.projection.w = 1.0f; // kProjectionFisheye
-    }
+    // In both modes: the vertex mode draws the picture through it; in the pixel mode the
+    // picture comes from the cube map, and the camera's other passes (the G-buffer, the
+    // depth of field's distances) are drawn through the lens per vertex so that the
+    // screen-space techniques' inputs lie where the remapped picture shows the scene.
+    frame.projection.z = m_params.lensA();
+    frame.projection.w = 1.0f; // kProjectionFisheye
 }
 
 void Fisheye::remap(FrameContext& ctx) {
