@@ -1,5 +1,6 @@
 #include "render/GpuScene.h"
 
+#include "core/Error.h"
 #include "gl/Program.h"
 #include "render/GpuMesh.h"
 #include "render/Uniforms.h"
@@ -13,6 +14,7 @@
 #include <future>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <tuple>
 
 namespace pfx {
@@ -176,6 +178,10 @@ void GpuScene::bindMaterial(int index) const {
 
 DrawCount GpuScene::draw(const DrawFilter& filter,
                          std::span<const MeshReplacement> replacements) const {
+    if (replacements.size() > 32) {
+        throw RuntimeError("internal error: " + std::to_string(replacements.size()) +
+                           " mesh replacements, at most 32");
+    }
     DrawCount count;
     int boundMaterial = -1;
     m_vao.bind();

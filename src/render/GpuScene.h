@@ -94,7 +94,8 @@ public:
     /// batch's instances (spatially sorted) are drawn as runs of visible ones. An
     /// accepted batch with a replacement's tags is drawn as that replacement instead,
     /// once per call whatever the number of such batches, with the batch's material
-    /// and not culled (one small object).
+    /// and not culled (one small object; counted as one instance drawn). A scene with
+    /// no batch of those tags shows no replacement. At most 32 replacements.
     DrawCount draw(const DrawFilter& filter,
                    std::span<const MeshReplacement> replacements = {}) const;
     /// Binds material `index`'s range to the Material block.

@@ -422,9 +422,15 @@ void Renderer::render(const FrameInput& input) {
     }
     for (Effect* e : m_enabled) {
         e->beginFrame(*m_scene);
-        if (m_replacementCount < m_replacements.size() &&
-            e->replacesOwnedMesh(m_replacements[m_replacementCount])) {
-            ++m_replacementCount;
+        MeshReplacement replacement;
+        if (e->replacesOwnedMesh(replacement)) {
+            if (m_replacementCount == m_replacements.size()) {
+                throw RuntimeError("internal error: more than " +
+                                   std::to_string(m_replacements.size()) +
+                                   " effects replace their meshes (" + std::string(e->name()) +
+                                   ")");
+            }
+            m_replacements[m_replacementCount++] = replacement;
         }
     }
     SceneView camera = cameraView(input);

@@ -157,11 +157,11 @@ template <class Visit> void rasterize(const Stroke& s, int side, const Visit& vi
     }
 }
 
-/// What stroke s would do to a level: the darkness it would add (in pixels of full black), the
-/// darkness it would add on white paper, and that weighted by how light the pixels and their
-/// neighbourhoods are, for the candidates' score (Praun et al. pick the stroke that adds the
-/// most tone where it is needed; this prefers strokes over light paper, which spreads them
-/// evenly).
+/// What stroke s would do to a level: the darkness it would add in linear light (in pixels of
+/// full black; what the fill counts), and for the candidates' score, in stored values, the
+/// darkness it would add on white paper and that weighted by how light the pixels and their
+/// neighbourhoods are (Praun et al. pick the stroke that adds the most tone where it is
+/// needed; this prefers strokes over light paper, which spreads them evenly).
 struct Effect {
     double added = 0.0;
     double onPaper = 0.0;

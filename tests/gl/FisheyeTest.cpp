@@ -45,14 +45,15 @@ glm::vec3 viewDirection(float thetaDeg, float phiDeg) {
     return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), -std::cos(t)};
 }
 
-/// With `gbuffer`, the image is SSAO's composite view: the G-buffer's diffuse colour.
+/// With a `target` name, the image is that render target's view (SSAO and depth of field
+/// are switched on, so that the G-buffer and the distance pass are drawn).
 Image renderMarkers(const std::vector<Marker>& markers, float radius, const std::string& lens,
-                    const std::string& mode, bool gbuffer = false) {
+                    const std::string& mode, const std::string& target = "") {
     auto r = makeRenderer();
-    r->setCustomScene(markerScene(markers, radius, gbuffer));
-    if (gbuffer) {
+    r->setCustomScene(markerScene(markers, radius, !target.empty()));
+    if (!target.empty()) {
         r->params().set("ssao.enabled", "true");
-        r->params().set("ssao.view", "composite");
+        r->params().set("dof.enabled", "true");
     }
     r->params().set("camera.far", std::to_string(kFar));
     r->params().set("camera.fov", "110"); // wide, for the perspective control
@@ -62,7 +63,8 @@ Image renderMarkers(const std::vector<Marker>& markers, float radius, const std:
         r->params().set("fisheye.fov", lens);
         r->params().set("fisheye.mode", mode);
     }
-    return renderImage(*r, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
+    const Image picture = renderImage(*r, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
+    return target.empty() ? picture : targetImage(*r, target);
 }
 
 /// Where the CPU twin puts view-space point v (image rows top first).
@@ -109,8 +111,19 @@ TEST_F(FisheyeTest, PixelLensBendsTheScreenSpaceInputsToo) {
     // The pixel mode's picture comes from a cube map; the G-buffer (SSAO, the hatching
     // outline) and the distance pass (depth of field) are drawn through the lens per
     // vertex, so they show each marker where the picture does.
-    expectMarkersWhereTheTwinSays(renderMarkers(kDirections, 0.08f, "180", "pixel", true), 2.0f,
-                                  "pixel-gbuffer");
+    expectMarkersWhereTheTwinSays(
+        renderMarkers(kDirections, 0.08f, "180", "pixel", "gbuffer.diffuse"), 2.0f,
+        "pixel-gbuffer");
+    // The distances (of larger markers): those of the vertex mode, pixel for pixel.
+    const auto distances = [](const std::string& lens, const std::string& mode) {
+        return renderMarkers(kDirections, 0.6f, lens, mode, "dof.distance");
+    };
+    const Image pixel = distances("180", "pixel");
+    const Image vertex = distances("180", "vertex");
+    EXPECT_LT(differingFraction(pixel, vertex, 2), 0.001)
+        << saveForInspection(pixel, "fisheye-pixel-distance");
+    EXPECT_GT(differingFraction(vertex, distances("", ""), 2), 0.01)
+        << "the lens does not change the distances: the comparison sees nothing";
 }
 
 /// Largest distance of the middle markers from the line through the end ones, in pixels.

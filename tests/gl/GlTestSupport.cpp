@@ -34,6 +34,16 @@ Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int fr
     return r.readOutput();
 }
 
+Image targetImage(Renderer& r, const std::string& name) {
+    for (const TargetDesc& desc : r.targets()) {
+        if (desc.name == name) {
+            return r.viewTarget(desc, 0);
+        }
+    }
+    ADD_FAILURE() << "no target " << name;
+    return Image(1, 1, 4);
+}
+
 std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
                                        const glm::mat4& model) {
     auto s = std::make_unique<Scene>();

@@ -25,6 +25,10 @@ std::unique_ptr<Renderer> makeRenderer();
 Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames = 1,
                   float dt = 1.0f / 60.0f);
 
+/// The view of the render target `name` (layer 0) after the last frame, as the buffers
+/// panel shows it; a failure and a 1 x 1 image when there is no such target.
+Image targetImage(Renderer& r, const std::string& name);
+
 /// A scene with one mesh drawn once with one material.
 std::unique_ptr<Scene> singleMeshScene(MeshData mesh, const Material& material,
                                        const glm::mat4& model = glm::mat4(1.0f));

@@ -349,21 +349,10 @@ TEST_F(GlassTest, UserModelLoadsAndABadFileKeepsTheLastGoodOne) {
     std::filesystem::remove_all(dir);
 }
 
-/// The image of the target `name` (layer 0) after the last frame.
-Image targetImage(Renderer& r, const std::string& name) {
-    for (const TargetDesc& desc : r.targets()) {
-        if (desc.name == name) {
-            return r.viewTarget(desc, 0);
-        }
-    }
-    ADD_FAILURE() << "no target " << name;
-    return Image(1, 1, 4);
-}
-
 TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
-    // The G-buffer (SSAO's composite shows its diffuse colour), the sun's shadow map and
-    // the depth of field's distance pass all draw the scene: each must see the model or
-    // the check cube that the camera sees, not the knot they replace.
+    // The G-buffer, the sun's shadow map and the depth of field's distance pass all draw
+    // the scene: each must see the model or the check cube that the camera sees, not the
+    // knot they replace.
     const auto dir = std::filesystem::temp_directory_path() / "parkfx-glass-passes-test";
     std::filesystem::create_directories(dir);
     const auto slab = (dir / "slab.obj").string();
@@ -376,8 +365,7 @@ TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
     auto r = makeRenderer();
     r->applyPreset(findPreset("glass"));
     r->params().set("scene.texture_size", "128");
-    r->params().set("ssao.enabled", "true");
-    r->params().set("ssao.view", "composite");
+    r->params().set("ssao.enabled", "true"); // the G-buffer is drawn
     r->params().set("light.sun", "true");
     r->params().set("shadows.enabled", "true");
     r->params().set("shadows.sun_mode", "pcf");
@@ -389,7 +377,8 @@ TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
     };
     const auto render = [&] {
         Seen s;
-        s.gbuffer = renderImage(*r, size, pose);
+        renderImage(*r, size, pose);
+        s.gbuffer = targetImage(*r, "gbuffer.diffuse");
         s.sun = targetImage(*r, "shadows.sun.depth");
         s.distance = targetImage(*r, "dof.distance");
         return s;
@@ -400,13 +389,36 @@ TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
     r->params().set("glass.model", "");
     r->params().set("glass.check_cube", "true");
     const Seen cube = render();
-    for (const auto& [what, other] : {std::pair{"the model", &model}, {"the check cube", &cube}}) {
+    struct Case {
+        const char* what;
+        const Seen* seen;
+        bool uncoversTheKnot; // the flat slab leaves most of the knot's place empty; the cube
+                              // encloses it
+    };
+    for (const auto& [what, other, uncovers] :
+         {Case{"the model", &model, true}, Case{"the check cube", &cube, false}}) {
         EXPECT_GT(differingFraction(knot.gbuffer, other->gbuffer, 16), 0.01)
             << what << " is not in the G-buffer";
         EXPECT_GT(differingFraction(knot.sun, other->sun, 2), 0.0005)
             << what << " casts no shadow of its own";
-        EXPECT_GT(differingFraction(knot.distance, other->distance, 2), 0.01)
-            << what << " is not in the distance pass";
+        // Drawn instead of the knot, not as well: where only the knot was, the distance
+        // pass sees what lies behind it (farther); where only the replacement is, nearer.
+        int farther = 0;
+        int nearer = 0;
+        for (int y = 0; y < size.y; ++y) {
+            for (int x = 0; x < size.x; ++x) {
+                const int before = knot.distance.at(x, y)[0];
+                const int after = other->distance.at(x, y)[0];
+                farther += after > before + 4 ? 1 : 0;
+                nearer += after < before - 4 ? 1 : 0;
+            }
+        }
+        const double pixels = static_cast<double>(size.x) * size.y;
+        if (uncovers) {
+            EXPECT_GT(farther / pixels, 0.01) << "the knot is still in the distance pass with "
+                                              << what;
+        }
+        EXPECT_GT(nearer / pixels, 0.003) << what << " is not in the distance pass";
     }
     std::filesystem::remove_all(dir);
 }

@@ -214,7 +214,6 @@ TEST_F(HatchingTest, AFarViewKeepsTheToneAndTheStrokes) {
                                          << ", far " << farMean;
     // The same level 0 loaded from files, its mipmaps filtered by the GL: at a
     // distance the strokes blur into grey; the drawn levels keep them.
-    // (The filtered mipmaps, averaged in linear light, also come out lighter.)
     const auto [filteredMean, filteredSpread] = measure(writeGeneratedLevelZero().string(), 30.0f);
     EXPECT_GT(farSpread, filteredSpread * 1.25)
         << "drawn levels " << farSpread << ", filtered " << filteredSpread << " (mean "

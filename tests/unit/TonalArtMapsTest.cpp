@@ -205,7 +205,7 @@ TEST(TonalArtMaps, HasTheRequestedFormat) {
 }
 
 TEST(TonalArtMaps, MeanToneDecreasesOnEveryLevel) {
-    // Down to the 1 x 1 level; the tones are at least 0.06 apart (targets 0.12 - 0.16 apart).
+    // Down to the 1 x 1 level; the tones are at least 0.06 apart (targets 0.11 - 0.2 apart).
     for (int size : {64, 256}) {
         for (std::uint32_t seed : {1u, 2u}) {
             const TonalArtMap map = makeTonalArtMap(size, seed);
@@ -252,7 +252,8 @@ TEST(TonalArtMaps, TonesNestPixelByPixel) {
 
 TEST(TonalArtMaps, ToneHoldsUnderMinification) {
     // Every level, drawn or filtered, has about the mean of level 0 in linear light (where the
-    // GL filters), so a hatched surface keeps its tone at a distance. The 8 x 8 level is the coarsest (one stroke is ~3% of it).
+    // GL filters), so a hatched surface keeps its tone at a distance. The 8 x 8 level is the
+    // coarsest drawn (one stroke is ~3% of it): it misses its target by up to 0.04.
     for (int size : {32, 64, 256}) {
         for (std::uint32_t seed : {1u, 2u, 3u}) {
             const TonalArtMap map = makeTonalArtMap(size, seed);
