@@ -158,8 +158,8 @@ template <class Visit> void rasterize(const Stroke& s, int side, const Visit& vi
 }
 
 /// What stroke s would do to a level: the darkness it would add in linear light (in pixels of
-/// full black; what the fill counts), and for the candidates' score, in stored values, the
-/// darkness it would add on white paper and that weighted by how light the pixels and their
+/// full black; what the fill counts), and for the candidates' score, the darkness it would add
+/// on white paper (in stored values) and the added darkness weighted by how light the pixels'
 /// neighbourhoods are (Praun et al. pick the stroke that adds the most tone where it is
 /// needed; this prefers strokes over light paper, which spreads them evenly).
 struct Effect {
