@@ -399,26 +399,31 @@ TEST_F(GlassTest, WhatReplacesTheKnotReplacesItInEveryPass) {
          {Case{"the model", &model, true}, Case{"the check cube", &cube, false}}) {
         EXPECT_GT(differingFraction(knot.gbuffer, other->gbuffer, 16), 0.01)
             << what << " is not in the G-buffer";
-        EXPECT_GT(differingFraction(knot.sun, other->sun, 2), 0.0005)
-            << what << " casts no shadow of its own";
-        // Drawn instead of the knot, not as well: where only the knot was, the distance
-        // pass sees what lies behind it (farther); where only the replacement is, nearer.
-        int farther = 0;
-        int nearer = 0;
-        for (int y = 0; y < size.y; ++y) {
-            for (int x = 0; x < size.x; ++x) {
-                const int before = knot.distance.at(x, y)[0];
-                const int after = other->distance.at(x, y)[0];
-                farther += after > before + 4 ? 1 : 0;
-                nearer += after < before - 4 ? 1 : 0;
+        // Drawn instead of the knot, not as well: where only the knot was, a depth or
+        // distance is farther now (what lies behind it); where only the replacement is,
+        // nearer. (Drawn as well, nothing would come out farther.)
+        const auto moved = [](const Image& before, const Image& after, int threshold) {
+            int farther = 0;
+            int nearer = 0;
+            for (int y = 0; y < before.height; ++y) {
+                for (int x = 0; x < before.width; ++x) {
+                    const int b = before.at(x, y)[0];
+                    const int a = after.at(x, y)[0];
+                    farther += a > b + threshold ? 1 : 0;
+                    nearer += a < b - threshold ? 1 : 0;
+                }
             }
-        }
-        const double pixels = static_cast<double>(size.x) * size.y;
+            const double pixels = static_cast<double>(before.width) * before.height;
+            return std::pair{farther / pixels, nearer / pixels};
+        };
+        const auto [sunFarther, sunNearer] = moved(knot.sun, other->sun, 1);
+        const auto [farther, nearer] = moved(knot.distance, other->distance, 4);
         if (uncovers) {
-            EXPECT_GT(farther / pixels, 0.01) << "the knot is still in the distance pass with "
-                                              << what;
+            EXPECT_GT(sunFarther, 0.0002) << "the knot still casts its shadow with " << what;
+            EXPECT_GT(farther, 0.01) << "the knot is still in the distance pass with " << what;
         }
-        EXPECT_GT(nearer / pixels, 0.003) << what << " is not in the distance pass";
+        EXPECT_GT(sunNearer, 0.001) << what << " casts no shadow of its own";
+        EXPECT_GT(nearer, 0.003) << what << " is not in the distance pass";
     }
     std::filesystem::remove_all(dir);
 }
