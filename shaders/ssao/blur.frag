@@ -11,7 +11,7 @@
 uniform sampler2D uAo;      // r: AO, g: planar depth of the value's pixel
 uniform sampler2D uGDepth;  // full-resolution depth (g: planar)
 uniform sampler2D uGNormal; // full-resolution view-space normal
-uniform ivec2 uInputBlock;  // the input's block size (dX, dY) or (1, 1)
+uniform ivec2 uInputShift;  // log2 of the input's block size (dX, dY), or (0, 0)
 uniform ivec2 uDirection;   // (1, 0) or (0, 1)
 uniform int uRadius;        // pixels
 uniform int uMode;
@@ -26,16 +26,20 @@ void main() {
     float z0 = texelFetch(uGDepth, p, 0).g;
     vec3 n0 = texelFetch(uGNormal, p, 0).xyz;
     if (uMode == 0 || uRadius == 0) {
-        fragAo = vec2(texelFetch(uAo, p / uInputBlock, 0).r * uStrength, z0);
+        fragAo = vec2(texelFetch(uAo, p >> uInputShift, 0).r * uStrength, z0);
         return;
     }
     float sigma = max(float(uRadius) * 0.5, 0.5);
+    // exp(-0.5 i^2 / sigma^2) as one exp2 (the blocks are powers of two, so the
+    // block of a pixel is a shift, not an integer division: both cost far more
+    // than the taps on a GPU).
+    float gaussK = -0.5 * 1.4426950408889634 / (sigma * sigma);
     float sum = 0.0;
     float weights = 0.0;
     for (int i = -uRadius; i <= uRadius; ++i) {
         ivec2 q = clamp(p + uDirection * i, ivec2(0), size - 1);
-        vec2 v = texelFetch(uAo, q / uInputBlock, 0).rg;
-        float w = exp(-0.5 * float(i * i) / (sigma * sigma));
+        vec2 v = texelFetch(uAo, q >> uInputShift, 0).rg;
+        float w = exp2(float(i * i) * gaussK);
         if (uMode == 2) {
             // The value's own depth (its block's representative in the first pass).
             float dz = (v.g - z0) / max(z0 * 0.02 / uSharpness, 1e-4);
@@ -45,6 +49,6 @@ void main() {
         sum += v.r * w;
         weights += w;
     }
-    float ao = weights > 1e-6 ? sum / weights : texelFetch(uAo, p / uInputBlock, 0).r;
+    float ao = weights > 1e-6 ? sum / weights : texelFetch(uAo, p >> uInputShift, 0).r;
     fragAo = vec2(ao * uStrength, z0);
 }

@@ -24,11 +24,21 @@ namespace {
 constexpr int kMaxRays = 128;
 constexpr std::array<int, 4> kBlockSizes = {1, 2, 4, 8};
 
+/// log2 of a block size (a power of two): the blur finds a pixel's block by a shift.
+constexpr int log2Of(int size) {
+    int shift = 0;
+    while ((1 << shift) < size) {
+        ++shift;
+    }
+    return shift;
+}
+static_assert(log2Of(1) == 0 && log2Of(2) == 1 && log2Of(8) == 3);
+
 enum AoSlot {
     kAoBlock, kAoRays, kAoSteps, kAoRadius, kAoWorldRadius, kAoDepthScale, kAoBias, kAoMethod,
     kAoKernel
 };
-enum BlurSlot { kBlurInputBlock, kBlurDirection, kBlurRadius, kBlurMode, kBlurSharpness,
+enum BlurSlot { kBlurInputShift, kBlurDirection, kBlurRadius, kBlurMode, kBlurSharpness,
                 kBlurStrength };
 enum CompositeSlot { kCompositeAoOnly };
 
@@ -48,7 +58,7 @@ gl::ProgramDesc blurProgram() {
             "ssao/blur.frag",
             {},
             {{"uAo", kUnitEffect0}, {"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
-            {"uInputBlock", "uDirection", "uRadius", "uMode", "uSharpness", "uStrength"}};
+            {"uInputShift", "uDirection", "uRadius", "uMode", "uSharpness", "uStrength"}};
 }
 
 gl::ProgramDesc compositeProgram() {
@@ -222,7 +232,7 @@ void Ssao::blurPass(FrameContext& ctx) {
     // X (upsampling the blocks) into blurX; then Y into blurY. Unsmoothed:
     // one pass that only upsamples.
     m_blurXFbo.bindWithViewport(ctx.targets.size);
-    p.set(kBlurInputBlock, m_block);
+    p.set(kBlurInputShift, glm::ivec2(log2Of(m_block.x), log2Of(m_block.y)));
     p.set(kBlurDirection, glm::ivec2(1, 0));
     p.set(kBlurStrength, smooth ? 1.0f : m_params.strength);
     m_raw.bind(kUnitEffect0);
@@ -232,7 +242,7 @@ void Ssao::blurPass(FrameContext& ctx) {
         return;
     }
     m_blurYFbo.bindWithViewport(ctx.targets.size);
-    p.set(kBlurInputBlock, glm::ivec2(1));
+    p.set(kBlurInputShift, glm::ivec2(0));
     p.set(kBlurDirection, glm::ivec2(0, 1));
     p.set(kBlurStrength, m_params.strength);
     m_blurX.bind(kUnitEffect0);
