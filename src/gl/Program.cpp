@@ -34,20 +34,31 @@ std::string infoLog(GLuint object, bool program) {
     return log;
 }
 
-Shader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
-               const ShaderFiles& files) {
-    const ExpandedShader source = expandShader(files, path, desc.defines);
+/// A stage whose compile has been issued; its status is read by check() (a driver with
+/// KHR_parallel_shader_compile compiles it on a thread of its own meanwhile).
+struct StartedShader {
+    Shader shader;
+    std::string path;
+    std::vector<std::string> files; ///< for the log's file:line
+};
+
+StartedShader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
+                      const ShaderFiles& files) {
+    ExpandedShader source = expandShader(files, path, desc.defines);
     Shader shader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
     glCompileShader(shader.id());
+    return {std::move(shader), path, std::move(source.files)};
+}
+
+void check(const StartedShader& s, const ProgramDesc& desc) {
     GLint ok = GL_FALSE;
-    glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
+    glGetShaderiv(s.shader.id(), GL_COMPILE_STATUS, &ok);
     if (ok != GL_TRUE) {
-        throw ShaderError("program '" + desc.name + "': " + path + " failed to compile:\n" +
-                          translateLog(infoLog(shader.id(), false), source.files));
+        throw ShaderError("program '" + desc.name + "': " + s.path + " failed to compile:\n" +
+                          translateLog(infoLog(s.shader.id(), false), s.files));
     }
-    return shader;
 }
 
 /// Every sampler type of GLSL 3.30.
@@ -135,19 +146,43 @@ const std::vector<std::pair<std::string, GLuint>>& blockBindings() {
     return table;
 }
 
-Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
-    Shader vs = compile(GL_VERTEX_SHADER, desc, desc.vertex, files);
-    Shader fs = compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files);
+struct Program::Pending {
+    StartedShader vertex;
+    StartedShader fragment;
+};
 
+Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
+    Program program = start(desc, files);
+    program.finish();
+    return program;
+}
+
+Program Program::start(const ProgramDesc& desc, const ShaderFiles& files) {
+    auto pending = std::make_shared<Pending>(
+        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files),
+                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files)});
     Program program(glCreateProgram(), desc);
     const GLuint id = program.id();
-    glAttachShader(id, vs.id());
-    glAttachShader(id, fs.id());
+    glAttachShader(id, pending->vertex.shader.id());
+    glAttachShader(id, pending->fragment.shader.id());
     glLinkProgram(id);
+    program.m_pending = std::move(pending);
+    return program;
+}
+
+void Program::finish() {
+    if (!m_pending) {
+        return;
+    }
+    const std::shared_ptr<Pending> pending = std::move(m_pending);
+    const ProgramDesc& desc = m_desc;
+    const GLuint id = this->id();
+    check(pending->vertex, desc);
+    check(pending->fragment, desc);
     GLint ok = GL_FALSE;
     glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    glDetachShader(id, vs.id());
-    glDetachShader(id, fs.id());
+    glDetachShader(id, pending->vertex.shader.id());
+    glDetachShader(id, pending->fragment.shader.id());
     if (ok != GL_TRUE) {
         throw ShaderError("program '" + desc.name + "' failed to link:\n" + infoLog(id, true));
     }
@@ -191,11 +226,11 @@ Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
         glUniform1i(glGetUniformLocation(id, name), it->second);
     }
 
-    program.m_locations.reserve(desc.uniforms.size());
+    m_locations.clear();
+    m_locations.reserve(desc.uniforms.size());
     for (const std::string& u : desc.uniforms) {
-        program.m_locations.push_back(glGetUniformLocation(id, u.c_str()));
+        m_locations.push_back(glGetUniformLocation(id, u.c_str()));
     }
-    return program;
 }
 
 void Program::use() const { glUseProgram(id()); }

@@ -17,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,13 @@ public:
 
     /// Compiles and links; throws ShaderError with file:line messages.
     static Program build(const ProgramDesc& desc, const ShaderFiles& files);
+    /// build() in two halves: start() issues the compiles and the link and returns at
+    /// once (a driver with KHR_parallel_shader_compile works on them meanwhile);
+    /// finish() waits for them, checks them (throwing as build() does) and reads the
+    /// uniforms. A started program must be finished before it is used.
+    static Program start(const ProgramDesc& desc, const ShaderFiles& files);
+    void finish();
+    bool finished() const { return m_pending == nullptr; }
 
     void use() const;
 
@@ -79,9 +87,11 @@ public:
 
 private:
     Program(GLuint id, ProgramDesc desc) : Object(id), m_desc(std::move(desc)) {}
+    struct Pending; ///< the shaders, from start() to finish()
     ProgramDesc m_desc;
     std::uint64_t m_generation = 0;
     std::vector<GLint> m_locations;
+    std::shared_ptr<Pending> m_pending;
 };
 
 } // namespace pfx::gl

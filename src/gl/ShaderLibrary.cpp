@@ -10,11 +10,45 @@ const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     const std::string key = desc.key();
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
-        auto program = std::make_unique<Program>(Program::build(desc, *m_files));
+        auto program = std::make_unique<Program>(m_batch ? Program::start(desc, *m_files)
+                                                          : Program::build(desc, *m_files));
         program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }
     return *it->second;
+}
+
+void ShaderLibrary::beginBatch() {
+    // Let the driver use as many compiler threads as it likes (its default may be one).
+    if (epoxy_has_gl_extension("GL_KHR_parallel_shader_compile")) {
+        glMaxShaderCompilerThreadsKHR(0xFFFFFFFFu);
+    } else if (epoxy_has_gl_extension("GL_ARB_parallel_shader_compile")) {
+        glMaxShaderCompilerThreadsARB(0xFFFFFFFFu);
+    }
+    m_batch = true;
+}
+
+void ShaderLibrary::endBatch() {
+    m_batch = false;
+    std::string firstError;
+    for (auto it = m_programs.begin(); it != m_programs.end();) {
+        if (it->second->finished()) {
+            ++it;
+            continue;
+        }
+        try {
+            it->second->finish();
+            ++it;
+        } catch (const ShaderError& e) {
+            if (firstError.empty()) {
+                firstError = e.what();
+            }
+            it = m_programs.erase(it);
+        }
+    }
+    if (!firstError.empty()) {
+        throw ShaderError(firstError);
+    }
 }
 
 ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFiles> files) {

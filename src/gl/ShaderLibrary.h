@@ -23,6 +23,14 @@ public:
     /// Builds on first use; throws ShaderError when that first build fails.
     const Program& get(const ProgramDesc& desc);
 
+    /// Between beginBatch() and endBatch(), get() only starts a new program's build
+    /// (Program::start) and returns it unfinished, not to be used yet; endBatch()
+    /// finishes them all and throws the first failure (the failed ones are dropped).
+    /// Drivers with KHR_parallel_shader_compile then compile the batch on their
+    /// threads instead of one program after another.
+    void beginBatch();
+    void endBatch();
+
     struct ReloadResult {
         int rebuilt = 0;
         std::vector<std::string> errors; ///< one message per program that failed
@@ -39,6 +47,7 @@ private:
     std::map<std::string, std::unique_ptr<Program>> m_programs;
     std::uint64_t m_builds = 0; ///< numbers each build (Program::generation)
     std::vector<std::string> m_lastErrors;
+    bool m_batch = false;
 };
 
 } // namespace pfx::gl

@@ -205,15 +205,18 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     EffectSetup setup{m_shaders, m_context.info(), *m_settings,
                       [this](PassDesc d) { addPass(std::move(d)); },
                       [this](TargetDesc d) { m_targetDescs.push_back(std::move(d)); }};
+    // Every program the effects and the base passes hold is started first and finished
+    // after (the driver may compile them side by side); a broken shader is reported here.
+    m_shaders.beginBatch();
     for (auto& e : m_settings->effects) {
         e->init(setup);
     }
-    // Build the base programs now so a broken shader is reported at start-up.
     m_sceneProgram = &m_sceneVariants.get(m_shaders, nullptr, sceneProgramDesc);
     m_gbufferProgram = &m_shaders.get(gbufferProgramDesc());
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
     m_viewProgram = &m_shaders.get(targetViewProgramDesc());
+    m_shaders.endBatch();
     // Cube maps filter across face edges (OpenGL 3.3 clamps at each face otherwise).
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     m_viewSampler = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);

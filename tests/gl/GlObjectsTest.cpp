@@ -165,6 +165,36 @@ TEST_F(GlObjectsTest, HotReloadKeepsTheLastGoodProgram) {
     EXPECT_NE(p.location(0), -1);
 }
 
+// The renderer's start-up batch: programs started side by side, finished together; a
+// broken one is dropped and named, the good ones come out whole.
+TEST_F(GlObjectsTest, ABatchFinishesItsProgramsAndNamesTheBrokenOne) {
+    auto files = std::make_shared<EditableFiles>();
+    files->files = {{"t.vert", kVert},
+                    {"t.frag", "out vec4 c; uniform vec4 uColor; void main() { c = uColor; }\n"},
+                    {"bad.frag", "out vec4 c; void main() { c = notDeclared; }\n"}};
+    gl::ProgramDesc bad = testDesc();
+    bad.name = "bad";
+    bad.fragment = "bad.frag";
+    gl::ShaderLibrary lib(files);
+
+    lib.beginBatch();
+    const gl::Program& good = lib.get(testDesc());
+    EXPECT_FALSE(good.finished()) << "a batch's program was built at once";
+    EXPECT_NO_THROW(lib.get(bad)) << "a batch's compile error was read before endBatch";
+    EXPECT_EQ(lib.size(), 2u);
+    try {
+        lib.endBatch();
+        FAIL() << "a broken program in the batch went unreported";
+    } catch (const gl::ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.frag:1"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(lib.size(), 1u) << "the broken program was kept";
+    EXPECT_TRUE(good.finished());
+    EXPECT_NE(good.location(0), -1);
+    EXPECT_EQ(&lib.get(testDesc()), &good);
+    EXPECT_THROW(lib.get(bad), gl::ShaderError) << "after the batch, get() builds at once";
+}
+
 TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
     gl::GpuTimer timer;
     timer.keepSamples(8);
