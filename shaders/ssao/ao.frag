@@ -27,6 +27,12 @@ uniform float uBias;         // pixels of height (metres for the view-space meth
 uniform int uMethod;         // 0 brief, 1 distance-weighted, 2 view-space hemisphere
 uniform vec3 uKernel[128];   // unit directions round +Z
 
+// March steps read at once (a pure speed-up: the result is the same for any value).
+#ifndef AO_BATCH
+#define AO_BATCH 4
+#endif
+const int kAoBatch = AO_BATCH;
+
 out vec2 fragAo; // r: AO (occluded fraction), g: planar depth of the representative pixel
 
 float planarDepth(ivec2 p) { return texelFetch(uGDepth, p, 0).g; }
@@ -71,24 +77,35 @@ float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angl
     float occlusion = 0.0;
     for (int i = 0; i < uRays; ++i) {
         vec3 w = orient(uKernel[i], t, b, n, angle);
-        for (int s = 1; s <= uSteps; ++s) {
-            float along = float(s) / float(uSteps);
-            vec3 q = p + w * uRadius * along;
-            ivec2 qp = ivec2(floor(q.xy));
-            if (any(lessThan(qp, ivec2(0))) || any(greaterThanEqual(qp, size))) {
-                break; // left the screen: nothing known, no hit
+        // The march, kAoBatch steps at a time: their reads are issued together
+        // (they do not depend on each other), then the steps are taken in order,
+        // exactly as one at a time would (same points, same first hit).
+        bool done = false;
+        for (int s0 = 1; s0 <= uSteps && !done; s0 += kAoBatch) {
+            float along[kAoBatch];
+            vec3 q[kAoBatch];
+            float h[kAoBatch];
+            for (int k = 0; k < kAoBatch; ++k) {
+                along[k] = float(s0 + k) / float(uSteps);
+                q[k] = p + w * uRadius * along[k];
+                h[k] = -planarDepthAt(q[k].xy, size) * uDepthScale;
             }
-            float h = -planarDepthAt(q.xy, size) * uDepthScale;
-            float above = h - q.z;
-            if (above > uBias) {
-                if (uMethod == 1) {
-                    // Distance-weighted: nearer hits occlude more; an occluder far
-                    // above the ray (another object in front) does not count.
-                    occlusion += above < 2.0 * uRadius ? 1.0 - along * along : 0.0;
-                } else {
-                    occlusion += 1.0;
+            for (int k = 0; k < kAoBatch && !done; ++k) {
+                ivec2 qp = ivec2(floor(q[k].xy));
+                if (s0 + k > uSteps || any(lessThan(qp, ivec2(0))) ||
+                    any(greaterThanEqual(qp, size))) {
+                    done = true; // the ray's end, or it left the screen: nothing known, no hit
+                } else if (h[k] - q[k].z > uBias) {
+                    if (uMethod == 1) {
+                        // Distance-weighted: nearer hits occlude more; an occluder far
+                        // above the ray (another object in front) does not count.
+                        occlusion += h[k] - q[k].z < 2.0 * uRadius ? 1.0 - along[k] * along[k]
+                                                                   : 0.0;
+                    } else {
+                        occlusion += 1.0;
+                    }
+                    done = true;
                 }
-                break;
             }
         }
     }
