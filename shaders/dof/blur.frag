@@ -31,14 +31,14 @@ float coc(float d) {
 
 void main() {
     d0 = texelFetch(uFocus, ivec2(0), 0).r;
-    float d = decode(texture(uDistance, vUv));
+    float d = decode(distanceTexel(uDistance, vUv));
     float centre = coc(d);
     vec2 stretch = uAspect == 1 ? vec2(uViewport.y / uViewport.x, 1.0) : vec2(1.0);
     vec3 sum = texture(uScene, vUv).rgb;
     float count = 1.0;
     for (int i = 0; i < 32; ++i) {
         vec2 q = vUv + uOffsets[i] * centre * stretch;
-        float c = coc(decode(texture(uDistance, q)));
+        float c = coc(decode(distanceTexel(uDistance, q)));
         if (uReject == 1 && c <= 0.5 * centre) { // "at least half smaller" (the brief)
             continue;
         }

@@ -1,5 +1,6 @@
 // decode() of the depth of field: the distance (m) from the distance
-// texture's value, for the brief's 8-bit encoding or the float mode.
+// texture's value, for the brief's 8-bit encoding or the float modes
+// (DOF_GBUFFER: the G-buffer's depth target, r = distance).
 
 uniform vec2 uRange; // dmin, dmax (m)
 
@@ -8,5 +9,16 @@ float decode(vec4 texel) {
     return texel.r;
 #else
     return uRange.x + texel.r * (uRange.y - uRange.x);
+#endif
+}
+
+// The distance texture's texel at uv, nearest (the G-buffer's target is
+// filtered linearly for SSAO; the distance's own is nearest).
+vec4 distanceTexel(sampler2D tex, vec2 uv) {
+#ifdef DOF_GBUFFER
+    ivec2 size = textureSize(tex, 0);
+    return texelFetch(tex, clamp(ivec2(floor(uv * vec2(size))), ivec2(0), size - 1), 0);
+#else
+    return texture(tex, uv);
 #endif
 }

@@ -1,7 +1,9 @@
 // Depth of field on the GPU: focusing the near object keeps its edges sharp
 // and blurs the far one, focusing the far one swaps that; s = 0 leaves the
 // image as it was; the brief's rejection rule keeps a sharp object from
-// bleeding onto the blurred background (and without it, it does).
+// bleeding onto the blurred background (and without it, it does); the
+// G-buffer's distance (precision = gbuffer) gives the float pass's image
+// without a distance pass of its own.
 
 #include "GlTestSupport.h"
 
@@ -9,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pfx::test {
@@ -83,18 +86,58 @@ protected:
 };
 
 TEST_F(DofTest, FocusedObjectIsSharpAndTheOtherBlurred) {
-    const Image nearFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
-                                    {"dof.focus_px", focusAt(m_near)}});
-    const Image farFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
-                                   {"dof.focus_px", focusAt(m_far)}});
-    const int nearWhenNear = blurWidth(nearFocus, m_near, 0, 30);
-    const int farWhenNear = blurWidth(nearFocus, m_far, 1, 30);
-    const int nearWhenFar = blurWidth(farFocus, m_near, 0, 30);
-    const int farWhenFar = blurWidth(farFocus, m_far, 1, 30);
-    EXPECT_LE(nearWhenNear, 3) << saveForInspection(nearFocus, "dof-near");
-    EXPECT_LE(farWhenFar, 3) << saveForInspection(farFocus, "dof-far");
-    EXPECT_GE(farWhenNear, 6) << "focusing near did not blur the far box";
-    EXPECT_GE(nearWhenFar, 6) << "focusing far did not blur the near box";
+    for (const char* precision : {"8bit", "float", "gbuffer"}) {
+        SCOPED_TRACE(precision);
+        const Image nearFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+                                        {"dof.focus_px", focusAt(m_near)},
+                                        {"dof.precision", precision}});
+        const Image farFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+                                       {"dof.focus_px", focusAt(m_far)},
+                                       {"dof.precision", precision}});
+        const int nearWhenNear = blurWidth(nearFocus, m_near, 0, 30);
+        const int farWhenNear = blurWidth(nearFocus, m_far, 1, 30);
+        const int nearWhenFar = blurWidth(farFocus, m_near, 0, 30);
+        const int farWhenFar = blurWidth(farFocus, m_far, 1, 30);
+        EXPECT_LE(nearWhenNear, 3) << saveForInspection(nearFocus, "dof-near");
+        EXPECT_LE(farWhenFar, 3) << saveForInspection(farFocus, "dof-far");
+        EXPECT_GE(farWhenNear, 6) << "focusing near did not blur the far box";
+        EXPECT_GE(nearWhenFar, 6) << "focusing far did not blur the near box";
+    }
+}
+
+TEST_F(DofTest, GBufferDistanceGivesTheFloatPassImageWithoutThePass) {
+    // Both are the 32-bit distance |v| of the same surfaces. s is large so that
+    // reading anything else (the planar depth -z, 2-10 % less off the axis)
+    // would move the circles of confusion visibly.
+    const auto renderWith = [&](const char* precision, std::vector<PassStats>& passes) {
+        auto r = makeRenderer();
+        r->setCustomScene(dofScene());
+        for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
+                 {"dof.enabled", "true"}, {"dof.s", "0.05"}, {"dof.focus", "pixel"},
+                 {"dof.focus_px", focusAt(m_near)}, {"dof.precision", precision}}) {
+            r->params().set(k, v);
+        }
+        Image img = renderImage(*r, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
+        passes = r->passStats();
+        return img;
+    };
+    const auto ran = [](const std::vector<PassStats>& passes, const char* name) {
+        return std::any_of(passes.begin(), passes.end(), [&](const PassStats& p) {
+            return p.name == name && p.ranLastFrame;
+        });
+    };
+    std::vector<PassStats> floatPasses;
+    std::vector<PassStats> gbufferPasses;
+    const Image fromPass = renderWith("float", floatPasses);
+    const Image fromGBuffer = renderWith("gbuffer", gbufferPasses);
+    EXPECT_TRUE(ran(floatPasses, "dof.distance"));
+    EXPECT_FALSE(ran(floatPasses, "gbuffer"));
+    EXPECT_FALSE(ran(gbufferPasses, "dof.distance"));
+    EXPECT_TRUE(ran(gbufferPasses, "gbuffer"));
+    EXPECT_LT(differingFraction(fromPass, fromGBuffer, 2), 0.001)
+        << saveForInspection(fromPass, "dof-float-pass") << " "
+        << saveForInspection(fromGBuffer, "dof-gbuffer");
+    EXPECT_GT(blurWidth(fromGBuffer, m_far, 1, 30), 6) << "the far box is not blurred";
 }
 
 TEST_F(DofTest, FocusFollowsTheMouse) {
@@ -125,7 +168,7 @@ TEST_F(DofTest, ZeroScaleLeavesTheImageUnchanged) {
     auto plain = makeRenderer();
     plain->setCustomScene(dofScene());
     const Image off = renderImage(*plain, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
-    for (const char* precision : {"8bit", "float"}) {
+    for (const char* precision : {"8bit", "float", "gbuffer"}) {
         const Image zero = render({{"dof.s", "0"}, {"dof.precision", precision}});
         EXPECT_EQ(differingFraction(off, zero, 1), 0.0) << precision;
     }

@@ -2,7 +2,9 @@
 // Pass 2 renders the distance d = |v| of each visible point: brief mode into
 // an RGBA8 texture's red channel as (d - dmin)/(dmax - dmin), dmin / dmax the
 // nearest and farthest points of the scene's box from the camera (computed on
-// the CPU each frame), cleared to white; improved mode as a 32-bit float.
+// the CPU each frame), cleared to white; improved mode as a 32-bit float;
+// or no pass of its own: the G-buffer's distance (precision = gbuffer), which
+// costs nothing more where the G-buffer is drawn anyway (SSAO, outlines).
 // Pass 3 finds d0, the decoded distance under the mouse cursor, on the GPU
 // (a 1x1 target: no read-back, no stall). Pass 4, full screen: coc(d) =
 // |d - d0| * s; the 32 offsets scaled by the centre's coc; the average of the
@@ -24,30 +26,42 @@ enum FocusSlot { kFocusRange, kFocusPixelSlot, kFocusMode, kFocusFixed, kFocusBl
 enum BlurSlot { kBlurRange, kBlurOffsets, kBlurScale, kBlurReject, kBlurAspect, kBlurMaxCoc,
                 kBlurFocusPlane };
 
-std::vector<std::string> precisionDefines(bool floating) {
-    return floating ? std::vector<std::string>{"DOF_FLOAT"} : std::vector<std::string>{};
+using Precision = DepthOfField::Precision;
+
+std::vector<std::string> precisionDefines(Precision precision) {
+    switch (precision) {
+    case DepthOfField::kFloat: return {"DOF_FLOAT"};
+    case DepthOfField::kGBuffer: return {"DOF_FLOAT", "DOF_GBUFFER"};
+    default: return {};
+    }
 }
 
-gl::ProgramDesc distanceProgram(bool floating) {
-    return {floating ? "dof-distance-float" : "dof-distance",
-            "scene/scene.vert", "dof/distance.frag", precisionDefines(floating), {},
+/// A program's name: its base and the distance texture it reads.
+std::string programName(const char* base, Precision precision) {
+    constexpr const char* kSuffix[] = {"", "-float", "-gbuffer"};
+    return std::string(base) + kSuffix[precision];
+}
+
+gl::ProgramDesc distanceProgram(Precision precision) {
+    return {programName("dof-distance", precision),
+            "scene/scene.vert", "dof/distance.frag", precisionDefines(precision), {},
             {"uRange"}};
 }
 
-gl::ProgramDesc focusProgram(bool floating) {
-    return {floating ? "dof-focus-float" : "dof-focus",
+gl::ProgramDesc focusProgram(Precision precision) {
+    return {programName("dof-focus", precision),
             "common/fullscreen.vert",
             "dof/focus.frag",
-            precisionDefines(floating),
+            precisionDefines(precision),
             {{"uDistance", kUnitEffect0}, {"uPrevious", kUnitEffect1}},
             {"uRange", "uFocusPixel", "uMode", "uFixedDistance", "uBlend", "uFirst"}};
 }
 
-gl::ProgramDesc blurProgram(bool floating) {
-    return {floating ? "dof-blur-float" : "dof-blur",
+gl::ProgramDesc blurProgram(Precision precision) {
+    return {programName("dof-blur", precision),
             "common/fullscreen.vert",
             "dof/blur.frag",
-            precisionDefines(floating),
+            precisionDefines(precision),
             {{"uScene", kUnitSource}, {"uDistance", kUnitEffect0}, {"uFocus", kUnitEffect1}},
             {"uRange", "uOffsets", "uScale", "uReject", "uAspect", "uMaxCoc", "uFocusPlaneView"}};
 }
@@ -57,8 +71,10 @@ gl::ProgramDesc blurProgram(bool floating) {
 void DepthOfField::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "depth of field");
     b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the brief: 0.01)", "1/m");
-    b.choice("precision", precision, {"8bit", "float"},
-             "distance texture: 8bit = the brief's RGBA8 encoding; float = 32-bit distance");
+    b.choice("precision", precision, {"8bit", "float", "gbuffer"},
+             "distance texture: 8bit = the brief's RGBA8 encoding; float = 32-bit distance; "
+             "gbuffer = the G-buffer's 32-bit distance, no scene pass of its own (relief "
+             "walls at their relief depth)");
     b.choice("focus", focus, {"mouse", "pixel", "distance"},
              "what sets d0: the pixel under the mouse (headless: dof.focus_px if set, else "
              "dof.focus_distance), the pixel dof.focus_px, or dof.focus_distance");
@@ -77,19 +93,23 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
 
 std::vector<gl::ProgramDesc> DepthOfField::programVariants() {
     std::vector<gl::ProgramDesc> v;
-    for (bool f : {false, true}) {
-        v.push_back(distanceProgram(f));
-        v.push_back(focusProgram(f));
-        v.push_back(blurProgram(f));
+    for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
+        if (p != kGBuffer) {
+            v.push_back(distanceProgram(p));
+        }
+        v.push_back(focusProgram(p));
+        v.push_back(blurProgram(p));
     }
     return v;
 }
 
 void DepthOfField::init(EffectSetup& setup) {
-    for (int f = 0; f < 2; ++f) {
-        m_distanceProgram[f] = &setup.shaders.get(distanceProgram(f == 1));
-        m_focusProgram[f] = &setup.shaders.get(focusProgram(f == 1));
-        m_blurProgram[f] = &setup.shaders.get(blurProgram(f == 1));
+    for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
+        if (p != kGBuffer) {
+            m_distanceProgram[p] = &setup.shaders.get(distanceProgram(p));
+        }
+        m_focusProgram[p] = &setup.shaders.get(focusProgram(p));
+        m_blurProgram[p] = &setup.shaders.get(blurProgram(p));
     }
     for (int i = 0; i < 2; ++i) {
         m_focus[i] = gl::Texture2D({1, 1}, GL_R32F);
@@ -97,50 +117,63 @@ void DepthOfField::init(EffectSetup& setup) {
         m_focusFbo[i] = gl::Framebuffer::forColor("DoF focus " + std::to_string(i), m_focus[i]);
     }
     const auto on = [this] { return m_params.enabled; };
-    setup.addPass({"dof.distance", Stage::GBuffer, on,
+    setup.addPass({"dof.distance", Stage::GBuffer,
+                   [this] { return m_params.enabled && m_params.precision != kGBuffer; },
                    [this](FrameContext& ctx) { distancePass(ctx); }});
     setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }});
     setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); },
                    [this](glm::ivec2 size) {
                        // The centre and the 32 offsets: distance and colour each (an upper
                        // bound for the colour: rejected samples skip it); the focus once.
+                       constexpr TexelFormat kDistance[] = {TexelFormat::Rgba8, TexelFormat::R32F,
+                                                            TexelFormat::Rg32F};
                        const TexelFormat distance =
-                           m_params.precision == kFloat ? TexelFormat::R32F : TexelFormat::Rgba8;
+                           kDistance[static_cast<std::size_t>(m_params.precision)];
                        return std::vector<FullscreenWork>{
                            {"blur", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
                             {{distance, 33.0}, {TexelFormat::Rgba16F, 33.0}, {TexelFormat::R32F, 1.0}}}};
                    }});
-    setup.addTarget({"dof.distance", [this] { return &m_distance; }, {0.0f, 1.0f},
+    setup.addTarget({"dof.distance", [this] { return m_distanceRead; }, {0.0f, 1.0f},
                      TargetChannels::R, false,
-                     "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin) or float "
-                     "metres (shown 0..1)"});
+                     "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin), or float "
+                     "metres (its own or the G-buffer's; shown 0..1)"});
     setup.addTarget({"dof.output", [this] { return &m_output; }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true, "the blurred image"});
 }
 
 void DepthOfField::ensureTargets(glm::ivec2 size) {
-    if (size == m_size && m_distancePrecision == m_params.precision && m_distance.id() != 0) {
+    if (size == m_size && m_distancePrecision == m_params.precision && m_output.id() != 0) {
         return;
     }
     m_size = size;
     m_distancePrecision = m_params.precision;
-    m_distance = gl::Texture2D(size, m_params.precision == kFloat ? GL_R32F : GL_RGBA8);
-    m_distance.setFilter(GL_NEAREST, GL_NEAREST);
-    m_depth = gl::Renderbuffer(size, GL_DEPTH_COMPONENT24);
-    m_distanceFbo = gl::Framebuffer::create("DoF distance");
-    m_distanceFbo.attachColor(0, m_distance);
-    m_distanceFbo.attachDepth(m_depth);
-    m_distanceFbo.setDrawBuffers(1);
-    m_distanceFbo.check();
+    if (m_params.precision == kGBuffer) { // the G-buffer's distance: no target of its own
+        m_distanceFbo = gl::Framebuffer();
+        m_distance = gl::Texture2D();
+        m_depth = gl::Renderbuffer();
+    } else {
+        m_distance = gl::Texture2D(size, m_params.precision == kFloat ? GL_R32F : GL_RGBA8);
+        m_distance.setFilter(GL_NEAREST, GL_NEAREST);
+        m_depth = gl::Renderbuffer(size, GL_DEPTH_COMPONENT24);
+        m_distanceFbo = gl::Framebuffer::create("DoF distance");
+        m_distanceFbo.attachColor(0, m_distance);
+        m_distanceFbo.attachDepth(m_depth);
+        m_distanceFbo.setDrawBuffers(1);
+        m_distanceFbo.check();
+    }
     m_output = gl::Texture2D(size, GL_RGBA16F);
     m_outputFbo = gl::Framebuffer::forColor("DoF output", m_output);
 }
 
-void DepthOfField::distancePass(FrameContext& ctx) {
-    ensureTargets(ctx.targets.size);
+void DepthOfField::updateRange(const FrameContext& ctx) {
     const ParkLayout& layout = ctx.scene.layout;
     m_range = dof::distanceRange(layout.bounds.empty() ? ctx.scene.bounds : layout.bounds,
                                  ctx.camera.eye);
+}
+
+void DepthOfField::distancePass(FrameContext& ctx) {
+    ensureTargets(ctx.targets.size);
+    updateRange(ctx);
     m_distanceFbo.bindWithViewport(m_size);
     // Cleared to white (8-bit: the farthest distance) or to the far plane (float).
     const float far = m_params.precision == kFloat ? ctx.camera.projection.y : 1.0f;
@@ -160,6 +193,13 @@ void DepthOfField::distancePass(FrameContext& ctx) {
 }
 
 void DepthOfField::focusPass(FrameContext& ctx) {
+    if (m_params.precision == kGBuffer) { // no distance pass ran this frame
+        ensureTargets(ctx.targets.size);
+        updateRange(ctx);
+        m_distanceRead = &ctx.targets.gbuffer.depth; // r: distance (m)
+    } else {
+        m_distanceRead = &m_distance;
+    }
     const int next = 1 - m_focusCurrent;
     m_focusFbo[static_cast<std::size_t>(next)].bindWithViewport({1, 1});
     glDisable(GL_DEPTH_TEST);
@@ -187,7 +227,7 @@ void DepthOfField::focusPass(FrameContext& ctx) {
                             : 1.0f - std::exp(-ctx.input.dt * 3.0f / m_params.smoothing);
     p.set(kFocusBlend, blend);
     p.set(kFocusFirst, m_focusValid ? 0 : 1);
-    m_distance.bind(kUnitEffect0);
+    m_distanceRead->bind(kUnitEffect0);
     m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
     ctx.drawFullscreen();
     m_focusCurrent = next;
@@ -211,7 +251,7 @@ void DepthOfField::blurPass(FrameContext& ctx) {
     p.set(kBlurMaxCoc, m_params.maxCoc);
     p.set(kBlurFocusPlane, m_params.focusPlane ? 1 : 0);
     ctx.targets.presentSource->bind(kUnitSource);
-    m_distance.bind(kUnitEffect0);
+    m_distanceRead->bind(kUnitEffect0);
     m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
     ctx.drawFullscreen();
     ctx.targets.presentSource = &m_output;

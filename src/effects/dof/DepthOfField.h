@@ -14,7 +14,7 @@ namespace pfx {
 
 class DepthOfField : public Effect {
 public:
-    enum Precision { kBrief8Bit, kFloat };
+    enum Precision { kBrief8Bit, kFloat, kGBuffer };
     enum Focus { kFocusMouse, kFocusPixel, kFocusDistance };
 
     struct Params {
@@ -37,6 +37,7 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
+    bool needsGBuffer() const override { return m_params.precision == kGBuffer; }
 
     const Params& params() const { return m_params; }
     /// dmin / dmax of the last frame.
@@ -45,17 +46,19 @@ public:
 
 private:
     void ensureTargets(glm::ivec2 size);
+    void updateRange(const FrameContext& ctx);
     void distancePass(FrameContext& ctx);
     void focusPass(FrameContext& ctx);
     void blurPass(FrameContext& ctx);
 
     Params m_params;
-    std::array<const gl::Program*, 2> m_distanceProgram{};
-    std::array<const gl::Program*, 2> m_focusProgram{};
-    std::array<const gl::Program*, 2> m_blurProgram{};
+    std::array<const gl::Program*, 3> m_distanceProgram{}; ///< none for kGBuffer
+    std::array<const gl::Program*, 3> m_focusProgram{};
+    std::array<const gl::Program*, 3> m_blurProgram{};
     /// The builds of the blur programs that hold the offsets (Program::generation).
-    std::array<std::uint64_t, 2> m_offsetsUploadedTo{};
+    std::array<std::uint64_t, 3> m_offsetsUploadedTo{};
     gl::Texture2D m_distance;
+    const gl::Texture2D* m_distanceRead = &m_distance; ///< m_distance or the G-buffer's
     gl::Renderbuffer m_depth;
     gl::Framebuffer m_distanceFbo;
     int m_distancePrecision = -1;
