@@ -157,10 +157,13 @@ nlohmann::json reportRates(const limits::Rates& rates, Size2 size, int repetitio
     for (const TexelFormat f : limits::kTexelFormats) {
         const std::string name(limits::name(f));
         fetch[name] = numberOrNull(rates.fetch(f));
-        fill[name] = numberOrNull(rates.fill(f));
         const char* sep = fetchText.empty() ? "" : ", ";
         fetchText += sep + name + " " + fixed(rates.fetch(f), 3);
-        fillText += sep + name + " " + fixed(rates.fill(f), 3);
+        if (!limits::filtered(f)) { // a filtered read's target is its stored format
+            fill[name] = numberOrNull(rates.fill(f));
+            fillText += std::string(fillText.empty() ? "" : ", ") + name + " " +
+                        fixed(rates.fill(f), 3);
+        }
     }
     std::printf(
         "\nlimit reference %dx%d: fetch %s taps/ns; fill %s px/ns (median of %d, %.0f ms)\n",

@@ -26,8 +26,9 @@ namespace pfx::limits {
 
 /// Every TexelFormat, in the enum's order (the rates' index).
 inline constexpr std::array kTexelFormats = {
-    TexelFormat::Rgba8, TexelFormat::Rgba16F, TexelFormat::Rg16F, TexelFormat::Rg32F,
-    TexelFormat::R32F,  TexelFormat::R8,      TexelFormat::Depth};
+    TexelFormat::Rgba8, TexelFormat::Rgba16F,       TexelFormat::Rg16F,
+    TexelFormat::Rg32F, TexelFormat::R32F,          TexelFormat::R8,
+    TexelFormat::Rgba16FLinear, TexelFormat::Rg32FLinear, TexelFormat::Depth};
 inline constexpr std::size_t kTexelFormatCount = kTexelFormats.size();
 
 constexpr std::size_t index(TexelFormat f) {
@@ -36,6 +37,23 @@ constexpr std::size_t index(TexelFormat f) {
 
 static_assert(index(TexelFormat::Depth) + 1 == kTexelFormatCount,
               "kTexelFormats lists every TexelFormat, Depth last");
+
+/// Whether `f` is a filtered read of another format.
+constexpr bool filtered(TexelFormat f) {
+    return f == TexelFormat::Rgba16FLinear || f == TexelFormat::Rg32FLinear;
+}
+
+/// The format the texels of `f` are stored in (itself unless filtered).
+constexpr TexelFormat stored(TexelFormat f) {
+    switch (f) {
+    case TexelFormat::Rgba16FLinear:
+        return TexelFormat::Rgba16F;
+    case TexelFormat::Rg32FLinear:
+        return TexelFormat::Rg32F;
+    default:
+        return f;
+    }
+}
 
 /// The name the bench prints and writes as a JSON key.
 constexpr std::string_view name(TexelFormat f) {
@@ -52,6 +70,10 @@ constexpr std::string_view name(TexelFormat f) {
         return "R32F";
     case TexelFormat::R8:
         return "R8";
+    case TexelFormat::Rgba16FLinear:
+        return "RGBA16F_LINEAR";
+    case TexelFormat::Rg32FLinear:
+        return "RG32F_LINEAR";
     case TexelFormat::Depth:
         return "DEPTH";
     }
@@ -63,10 +85,11 @@ inline constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 /// A GPU's measured rates at one size; 0 = not measured.
 struct Rates {
     std::array<double, kTexelFormatCount> fetchTapsPerNs{}; ///< per read format
-    std::array<double, kTexelFormatCount> fillPxPerNs{};    ///< per target format
+    std::array<double, kTexelFormatCount> fillPxPerNs{};    ///< per stored format
 
     double fetch(TexelFormat f) const { return fetchTapsPerNs[index(f)]; }
-    double fill(TexelFormat f) const { return fillPxPerNs[index(f)]; }
+    /// A filtered format's target is its stored format's.
+    double fill(TexelFormat f) const { return fillPxPerNs[index(stored(f))]; }
 };
 
 /// Median of `v` (the mean of the middle two for an even count); NaN when empty.

@@ -18,7 +18,7 @@
 namespace pfx {
 namespace {
 
-enum FetchSlot { kFetchTexel };
+enum FetchSlot { kFetchTexel, kFetchShift };
 enum FillSlot { kFillValueSlot };
 
 constexpr int kSoftwareRepetitions = 3;
@@ -31,7 +31,7 @@ gl::ProgramDesc fetchProgram() {
             {"TAP_SIDE " + std::to_string(LimitReference::kTapSide),
              "TAP_FIRST " + std::to_string(LimitReference::kTapFirst)},
             {{"uSource", kUnitSource}},
-            {"uTexel"}};
+            {"uTexel", "uShift"}};
 }
 
 gl::ProgramDesc fillProgram() {
@@ -105,7 +105,7 @@ LimitReference::LimitReference(gl::ShaderLibrary& shaders, const gl::GlInfo& inf
       m_flushAfterBegin(info.softwareRenderer()) {}
 
 GLenum LimitReference::internalFormat(TexelFormat f) {
-    switch (f) {
+    switch (limits::stored(f)) {
     case TexelFormat::Rgba8:
         return GL_RGBA8;
     case TexelFormat::Rgba16F:
@@ -120,8 +120,14 @@ GLenum LimitReference::internalFormat(TexelFormat f) {
         return GL_R8;
     case TexelFormat::Depth:
         return GL_DEPTH_COMPONENT24;
+    default: // filtered formats: stored() gave their format
+        break;
     }
     throw RuntimeError("internal error: unknown texel format");
+}
+
+float LimitReference::tapShift(TexelFormat f) {
+    return limits::filtered(f) ? 0.5f : 0.0f;
 }
 
 glm::vec4 LimitReference::sourceTexel(TexelFormat f, glm::ivec2 p) {
@@ -166,7 +172,8 @@ void LimitReference::ensureSource(TexelFormat f, glm::ivec2 size) {
     }
     const std::vector<std::byte> data = sourceData(f, size);
     m_source = gl::Texture2D(size, internalFormat(f), 1, data.data());
-    m_source.setFilter(GL_NEAREST, GL_NEAREST);
+    const GLenum filter = limits::filtered(f) ? GL_LINEAR : GL_NEAREST;
+    m_source.setFilter(filter, filter);
     m_source.setWrap(GL_CLAMP_TO_EDGE);
     if (f == TexelFormat::Depth) {
         m_source.setDepthCompare(false); // values, as a pass reading depth takes them
@@ -185,6 +192,7 @@ void LimitReference::fetch() {
     const gl::Program& p = *m_fetchProgram;
     p.use();
     p.set(kFetchTexel, glm::vec2(1.0f) / glm::vec2(m_source.size()));
+    p.set(kFetchShift, tapShift(m_sourceFormat));
     gl::Sampler::unbind(kUnitSource); // the texture's own nearest filtering
     m_source.bind(kUnitSource);
     drawTriangle();
@@ -250,6 +258,9 @@ limits::Rates LimitReference::measure(glm::ivec2 size) {
     const double pixels = static_cast<double>(size.x) * size.y;
     double rgba8FillMs = limits::kUnknown;
     for (const TexelFormat f : limits::kTexelFormats) {
+        if (limits::filtered(f)) {
+            continue; // its target would be its stored format's: Rates::fill
+        }
         ensureTarget(m_fillTarget, f, size);
         const double ms = timeMs([&] { fill(f); });
         rates.fillPxPerNs[limits::index(f)] = limits::perNs(pixels, ms);

@@ -10,6 +10,8 @@
 /// neighbourhood a blur reads, so the texture cache behaves as it does there)
 /// and writes their mean into an RGBA8 target (so no tap can be dropped). The
 /// depth source is DEPTH_COMPONENT24 read as a plain sampler2D (no compare mode).
+/// A filtered format's source filters linearly and its taps sit on texel
+/// corners (tapShift), so that each really blends four texels.
 /// rate = kTaps * pixels / (time - the RGBA8 fill time).
 /// Fill (shaders/bench/fill.frag): a constant into a target of each format; the
 /// depth target is depth-only, written with the depth test always passing.
@@ -65,6 +67,9 @@ public:
     static glm::vec4 sourceTexel(TexelFormat f, glm::ivec2 p);
     /// The fetch pass's tap offsets in pixels, as shaders/bench/fetch.frag makes them.
     static std::vector<glm::ivec2> tapOffsets();
+    /// What the fetch pass adds to every tap for format `f`, in texels (x and y):
+    /// 0.5 for a filtered format (a texel corner), else 0 (a texel centre).
+    static float tapShift(TexelFormat f);
     /// Every program it uses (for the shader lint).
     static std::vector<gl::ProgramDesc> programVariants();
     /// The internal format it uses for `f`.

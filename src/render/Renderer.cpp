@@ -179,10 +179,11 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     addPass({"present", Stage::Present, [] { return true; },
              [this](FrameContext& c) { presentPass(c); },
              [](glm::ivec2 size) {
-                 // One tap of the linear colour, sRGB-encoded into the 8-bit output.
+                 // One tap of the linear colour (texture(), filtered), sRGB-encoded
+                 // into the 8-bit output.
                  return std::vector<FullscreenWork>{{"encode", static_cast<double>(size.x) * size.y,
                                                      TexelFormat::Rgba8,
-                                                     {{TexelFormat::Rgba16F, 1.0}}}};
+                                                     {{TexelFormat::Rgba16FLinear, 1.0}}}};
              }});
     m_targetDescs.push_back({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
                              TargetChannels::Rgb, true, "linear HDR scene colour (RGBA16F)"});

@@ -3,8 +3,10 @@
 //   in a row (no timing is compared: speed is the benchmark's business);
 // - the fetch pass really samples its source: on the known content of every
 //   format its output is the mean of the taps the CPU takes at tapOffsets()
-//   (clamped at the edges), which a one-pixel shift of the taps, a dropped
-//   tap or a wrong channel would break; the test checks that it would;
+//   (clamped at the edges; a filtered format's tap the mean of the 2 x 2
+//   texels round a texel corner), which a one-pixel shift of the taps, a
+//   dropped tap, a wrong channel or a filtered read that did not blend would
+//   break; the test checks that it would;
 // - the fill pass writes its constant into every target format;
 // - no GL errors (the fixture).
 
@@ -45,12 +47,25 @@ protected:
 };
 
 /// The fetch pass's output at pixel `p` (rows bottom first), as the CPU computes it
-/// with the taps moved by `shift`: the mean of the clamped taps, 0..255.
-glm::vec4 expectedFetch(TexelFormat f, glm::ivec2 size, glm::ivec2 p, glm::ivec2 shift = {0, 0}) {
+/// with the taps moved by `shift`: the mean of the clamped taps, 0..255. A tap of
+/// a filtered format at a texel corner is the mean of the four texels round it
+/// (`blend` false: only the first of them, as a nearest read would give).
+glm::vec4 expectedFetch(TexelFormat f, glm::ivec2 size, glm::ivec2 p, glm::ivec2 shift = {0, 0},
+                        bool blend = true) {
+    const auto at = [&](glm::ivec2 q) {
+        return LimitReference::sourceTexel(f, glm::clamp(q, glm::ivec2(0), size - 1));
+    };
+    const bool corner = LimitReference::tapShift(f) == 0.5f;
     glm::vec4 sum(0.0f);
     const std::vector<glm::ivec2> offsets = LimitReference::tapOffsets();
     for (const glm::ivec2 o : offsets) {
-        sum += LimitReference::sourceTexel(f, glm::clamp(p + o + shift, glm::ivec2(0), size - 1));
+        const glm::ivec2 q = p + o + shift;
+        if (corner && blend) {
+            sum += (at(q) + at(q + glm::ivec2(1, 0)) + at(q + glm::ivec2(0, 1)) +
+                    at(q + glm::ivec2(1, 1))) * 0.25f;
+        } else {
+            sum += at(corner ? q + glm::ivec2(1, 1) : q);
+        }
     }
     return sum / static_cast<float>(offsets.size()) * 255.0f;
 }
@@ -58,11 +73,11 @@ glm::vec4 expectedFetch(TexelFormat f, glm::ivec2 size, glm::ivec2 p, glm::ivec2
 /// Pixels of `rgba` (RGBA8, rows bottom first) further than one step from the CPU's
 /// fetch output with taps moved by `shift`; `first` describes the first such pixel.
 int mismatches(const std::vector<std::byte>& rgba, TexelFormat f, glm::ivec2 size, glm::ivec2 shift,
-               std::string* first = nullptr) {
+               std::string* first = nullptr, bool blend = true) {
     int bad = 0;
     for (int y = 0; y < size.y; ++y) {
         for (int x = 0; x < size.x; ++x) {
-            const glm::vec4 want = expectedFetch(f, size, {x, y}, shift);
+            const glm::vec4 want = expectedFetch(f, size, {x, y}, shift, blend);
             const std::size_t at = (static_cast<std::size_t>(y) * size.x + x) * 4;
             glm::vec4 got;
             for (int c = 0; c < 4; ++c) {
@@ -110,6 +125,9 @@ TEST_F(LimitReferenceTest, FetchPassIsTheMeanOfItsTapsRoundEachPixel) {
         for (const glm::ivec2 shift : {glm::ivec2(1, 0), glm::ivec2(0, -1)}) {
             EXPECT_GT(mismatches(out, f, size, shift), size.x * size.y / 2)
                 << "shift " << shift.x << ", " << shift.y;
+        }
+        if (limits::filtered(f)) { // and a read that blends from one that does not
+            EXPECT_GT(mismatches(out, f, size, {0, 0}, nullptr, false), size.x * size.y / 2);
         }
     }
 }

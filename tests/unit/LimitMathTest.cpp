@@ -2,7 +2,8 @@
 // a draw is bound by the slower of writing its pixels and making its taps, the
 // taps of every format it reads add up, a pass's draws add up, a rate that was
 // not measured makes the limit unknown rather than zero or infinite; the fetch
-// rate has the fill time taken out; the median and the pass's ratio.
+// rate has the fill time taken out; a filtered read has its own rate; the
+// median and the pass's ratio.
 
 #include "render/LimitMath.h"
 
@@ -116,6 +117,24 @@ TEST(LimitMathTest, PassLimitRatioIsMeasuredOverLimit) {
     EXPECT_TRUE(std::isnan(passLimit("x", ao, Rates{}, 10.0).ratio));
 }
 
+TEST(LimitMathTest, AFilteredReadHasItsOwnFetchRateAndItsFormatsFill) {
+    Rates r = knownRates();
+    r.fetchTapsPerNs[index(TexelFormat::Rgba16FLinear)] = 2.0; // half the nearest rate
+    EXPECT_TRUE(filtered(TexelFormat::Rgba16FLinear));
+    EXPECT_FALSE(filtered(TexelFormat::Rgba16F));
+    EXPECT_EQ(stored(TexelFormat::Rgba16FLinear), TexelFormat::Rgba16F);
+    EXPECT_EQ(stored(TexelFormat::Rg32FLinear), TexelFormat::Rg32F);
+    EXPECT_EQ(stored(TexelFormat::R8), TexelFormat::R8);
+    // 1e6 px * 16 taps: 4 ms nearest, 8 ms filtered.
+    EXPECT_DOUBLE_EQ(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16F, 16.0}}), r), 4.0);
+    EXPECT_DOUBLE_EQ(
+        limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16FLinear, 16.0}}), r), 8.0);
+    // Unmeasured filtered rate: unknown, not the nearest one.
+    EXPECT_TRUE(std::isnan(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rg32FLinear, 1.0}}), r)));
+    // As a target it is its stored format.
+    EXPECT_DOUBLE_EQ(r.fill(TexelFormat::Rg32FLinear), r.fill(TexelFormat::Rg32F));
+}
+
 TEST(LimitMathTest, EveryFormatHasItsOwnIndexAndName) {
     for (std::size_t i = 0; i < kTexelFormatCount; ++i) {
         EXPECT_EQ(index(kTexelFormats[i]), i);
@@ -124,6 +143,7 @@ TEST(LimitMathTest, EveryFormatHasItsOwnIndexAndName) {
         }
     }
     EXPECT_EQ(name(TexelFormat::Rgba16F), "RGBA16F");
+    EXPECT_EQ(name(TexelFormat::Rg32FLinear), "RG32F_LINEAR");
     EXPECT_EQ(name(TexelFormat::Depth), "DEPTH");
 }
 

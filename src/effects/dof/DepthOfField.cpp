@@ -123,15 +123,16 @@ void DepthOfField::init(EffectSetup& setup) {
     setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }});
     setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); },
                    [this](glm::ivec2 size) {
-                       // The centre and the 32 offsets: distance and colour each (an upper
-                       // bound for the colour: rejected samples skip it); the focus once.
+                       // The centre and the 32 offsets: distance (nearest) and colour
+                       // (filtered) each (an upper bound for the colour: rejected samples
+                       // skip it); the focus once.
                        constexpr TexelFormat kDistance[] = {TexelFormat::Rgba8, TexelFormat::R32F,
                                                             TexelFormat::Rg32F};
                        const TexelFormat distance =
                            kDistance[static_cast<std::size_t>(m_params.precision)];
                        return std::vector<FullscreenWork>{
                            {"blur", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
-                            {{distance, 33.0}, {TexelFormat::Rgba16F, 33.0}, {TexelFormat::R32F, 1.0}}}};
+                            {{distance, 33.0}, {TexelFormat::Rgba16FLinear, 33.0}, {TexelFormat::R32F, 1.0}}}};
                    }});
     setup.addTarget({"dof.distance", [this] { return m_distanceRead; }, {0.0f, 1.0f},
                      TargetChannels::R, false,

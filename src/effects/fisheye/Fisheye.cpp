@@ -64,10 +64,10 @@ void Fisheye::init(EffectSetup& setup) {
                    [this] { return m_params.enabled && m_params.mode == kPixel; },
                    [this](FrameContext& ctx) { remap(ctx); },
                    [](glm::ivec2 size) {
-                       // One tap of the panorama (an RGBA16F cube map) per pixel.
+                       // One filtered tap of the panorama (an RGBA16F cube map) per pixel.
                        return std::vector<FullscreenWork>{{"remap", static_cast<double>(size.x) * size.y,
                                                            TexelFormat::Rgba16F,
-                                                           {{TexelFormat::Rgba16F, 1.0}}}};
+                                                           {{TexelFormat::Rgba16FLinear, 1.0}}}};
                    }});
     setup.addTarget({"fisheye.panorama", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true,

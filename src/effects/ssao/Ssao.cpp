@@ -155,13 +155,20 @@ void Ssao::ensureTargets(glm::ivec2 size) {
 }
 
 std::vector<FullscreenWork> Ssao::aoWork(glm::ivec2 size) const {
-    // One fragment per block. Depth: the representative's, then one tap per ray
-    // step (the height-field methods; an upper bound, as a ray stops at its first
-    // hit) or per ray (view space); normal and tangent once.
+    // One fragment per block. Depth: the representative's (texelFetch), then
+    // one tap per ray step, bilinear (the height-field methods; an upper bound,
+    // as a ray stops at its first hit), or one per ray, nearest (view space);
+    // normal and tangent once.
     const glm::ivec2 grid = ssao::blockGridSize(size, m_params.block());
-    const double perRay = m_params.method == kViewSpace ? 1.0 : m_params.steps;
-    return {{"ao", static_cast<double>(grid.x) * grid.y, TexelFormat::Rg16F,
-             {{TexelFormat::Rg32F, 1.0 + m_params.rays * perRay}, {TexelFormat::Rgba16F, 2.0}}}};
+    const double pixels = static_cast<double>(grid.x) * grid.y;
+    if (m_params.method == kViewSpace) {
+        return {{"ao", pixels, TexelFormat::Rg16F,
+                 {{TexelFormat::Rg32F, 1.0 + m_params.rays}, {TexelFormat::Rgba16F, 2.0}}}};
+    }
+    return {{"ao", pixels, TexelFormat::Rg16F,
+             {{TexelFormat::Rg32F, 1.0},
+              {TexelFormat::Rg32FLinear, static_cast<double>(m_params.rays) * m_params.steps},
+              {TexelFormat::Rgba16F, 2.0}}}};
 }
 
 std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
