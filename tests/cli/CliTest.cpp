@@ -298,8 +298,13 @@ TEST_F(Cli, BenchAtSeveralSizesWritesOneEntryPerSizeWithTheLimits) {
             const std::string format(pfx::limits::name(f));
             EXPECT_TRUE(positiveNumber(limits["fetch_taps_per_ns"][format]))
                 << format << ": " << limits.dump(2);
-            EXPECT_TRUE(positiveNumber(limits["fill_px_per_ns"][format]))
-                << format << ": " << limits.dump(2);
+            // Fill per stored format: a filtered read's target is its stored format's.
+            if (pfx::limits::filtered(f)) {
+                EXPECT_FALSE(limits["fill_px_per_ns"].contains(format)) << limits.dump(2);
+            } else {
+                EXPECT_TRUE(positiveNumber(limits["fill_px_per_ns"][format]))
+                    << format << ": " << limits.dump(2);
+            }
         }
         // Full-screen passes report their work as the renderer's passes fill it in:
         // each that does is set against the reference.
