@@ -18,6 +18,7 @@ find_package(Threads REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 if(PARKFX_BUILD_VIEWER)
     find_package(glfw3 REQUIRED)

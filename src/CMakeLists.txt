@@ -23,7 +23,8 @@ add_library(parkfx_engine STATIC ${PARKFX_ENGINE_SOURCES} "${PARKFX_EMBEDDED}")
 target_include_directories(parkfx_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_engine
     PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json Threads::Threads
-    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader parkfx_warnings)
+    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer
+            parkfx_warnings)
 target_compile_definitions(parkfx_engine PUBLIC
     PARKFX_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     PARKFX_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -64,6 +64,9 @@ void RenderSettings::describe(ParamBuilder& b) {
     b.flag("culling", culling,
            "leave out the objects outside each view (camera, cube faces, shadow maps): a "
            "speed-up only, the image is the same");
+    b.flag("vertex_cache", vertexCache,
+           "order each mesh's triangles for the GPU's vertex cache, so shared vertices are "
+           "shaded once: a speed-up only, the same triangles are drawn");
 }
 
 } // namespace pfx

@@ -56,6 +56,7 @@ struct RenderSettings {
     float exposure = 1.0f;
     bool wireframe = false;
     bool culling = true;
+    bool vertexCache = true;
 
     void describe(ParamBuilder& b);
 };

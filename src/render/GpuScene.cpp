@@ -5,6 +5,7 @@
 #include "render/GpuMesh.h"
 #include "render/Uniforms.h"
 #include "scene/ProceduralTextures.h"
+#include "scene/VertexCache.h"
 
 #include <glm/matrix.hpp>
 
@@ -53,7 +54,8 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
     return tex;
 }
 
-GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) {
+GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, bool vertexCache)
+    : m_scene(scene), m_vertexCache(vertexCache) {
     // One vertex and one index buffer for every mesh.
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
@@ -61,7 +63,12 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info) : m_scene(scene) 
         m_meshes.push_back({static_cast<int>(indices.size()), static_cast<int>(mesh.indices.size()),
                             static_cast<int>(vertices.size())});
         vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
-        indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+        if (vertexCache) {
+            const std::vector<std::uint32_t> ordered = vertexCacheOrder(mesh);
+            indices.insert(indices.end(), ordered.begin(), ordered.end());
+        } else {
+            indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+        }
     }
     m_vertices = gl::Buffer::fromSpan<Vertex>(GL_ARRAY_BUFFER, vertices);
     m_indices = gl::Buffer::fromSpan<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, indices);

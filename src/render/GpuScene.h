@@ -88,7 +88,8 @@ public:
         int coarseMesh = -1;
     };
 
-    GpuScene(const Scene& scene, const gl::GlInfo& info);
+    /// `vertexCache`: each mesh's triangles in vertex-cache order (VertexCache.h).
+    GpuScene(const Scene& scene, const gl::GlInfo& info, bool vertexCache = true);
 
     /// Draws the accepted batches with the program in use. With a frustum, each
     /// batch's instances (spatially sorted) are drawn as runs of visible ones. An
@@ -103,6 +104,8 @@ public:
 
     const Scene& scene() const { return m_scene; }
     const std::vector<Batch>& batches() const { return m_batches; }
+    /// Whether the index buffer holds each mesh in vertex-cache order.
+    bool vertexCache() const { return m_vertexCache; }
 
 private:
     struct MeshRange {
@@ -115,6 +118,7 @@ private:
     void pointInstances(int firstInstance) const;
 
     const Scene& m_scene;
+    bool m_vertexCache = true;
     std::vector<MeshRange> m_meshes;
     std::vector<Batch> m_batches;
     std::vector<Sphere> m_bounds; ///< world bounding sphere per instance, in batch order

@@ -256,8 +256,13 @@ void Renderer::rebuildSceneIfNeeded() {
         m_surfaces.setMaxAnisotropy(anisotropy);
         m_surfaceAnisotropy = anisotropy;
     }
+    const bool vertexCache = m_settings->render.vertexCache;
     if (m_customScene || (m_scene && s.seed == m_builtScene.seed &&
                           s.trees == m_builtScene.trees && s.bushes == m_builtScene.bushes)) {
+        if (m_gpuScene && m_gpuScene->vertexCache() != vertexCache) { // the same scene re-uploaded
+            m_gpuScene.reset();
+            m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info(), vertexCache);
+        }
         return;
     }
     ParkOptions options;
@@ -266,7 +271,7 @@ void Renderer::rebuildSceneIfNeeded() {
     options.bushes = s.bushes;
     m_gpuScene.reset();
     m_scene = std::make_unique<Scene>(buildPark(options));
-    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info());
+    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info(), vertexCache);
     m_builtScene = s;
 }
 
@@ -276,7 +281,8 @@ void Renderer::setCustomScene(std::unique_ptr<Scene> scene) {
     m_gpuScene.reset();
     m_scene = std::move(scene);
     m_scene->computeBounds();
-    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info());
+    m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info(),
+                                            m_settings->render.vertexCache);
     m_customScene = true;
 }
 
