@@ -1,11 +1,15 @@
 // decode() of the depth of field: the distance (m) from the distance
-// texture's value, for the brief's 8-bit encoding or the float modes
-// (DOF_GBUFFER: the G-buffer's depth target, r = distance).
+// texture's value, for the brief's 8-bit encoding or the float modes.
+// DOF_GBUFFER: the G-buffer's depth target (r = distance), clamped to
+// [dmin, dmax] as the brief's encoding is (so the sky, at the far plane
+// there, is at dmax as in the brief's image; every surface is inside).
 
 uniform vec2 uRange; // dmin, dmax (m)
 
 float decode(vec4 texel) {
-#ifdef DOF_FLOAT
+#if defined(DOF_GBUFFER)
+    return clamp(texel.r, uRange.x, uRange.y);
+#elif defined(DOF_FLOAT)
     return texel.r;
 #else
     return uRange.x + texel.r * (uRange.y - uRange.x);

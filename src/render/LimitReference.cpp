@@ -193,7 +193,7 @@ void LimitReference::fetch() {
     p.use();
     p.set(kFetchTexel, glm::vec2(1.0f) / glm::vec2(m_source.size()));
     p.set(kFetchShift, tapShift(m_sourceFormat));
-    gl::Sampler::unbind(kUnitSource); // the texture's own nearest filtering
+    gl::Sampler::unbind(kUnitSource); // the texture's own filtering (nearest or linear)
     m_source.bind(kUnitSource);
     drawTriangle();
 }

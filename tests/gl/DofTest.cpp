@@ -7,6 +7,7 @@
 
 #include "GlTestSupport.h"
 
+#include "render/Presets.h"
 #include "scene/MeshGen.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -138,6 +139,25 @@ TEST_F(DofTest, GBufferDistanceGivesTheFloatPassImageWithoutThePass) {
         << saveForInspection(fromPass, "dof-float-pass") << " "
         << saveForInspection(fromGBuffer, "dof-gbuffer");
     EXPECT_GT(blurWidth(fromGBuffer, m_far, 1, 30), 6) << "the far box is not blurred";
+}
+
+TEST_F(DofTest, GBufferDistanceKeepsTheBriefsSkyAndScene) {
+    // On the park, with sky: the G-buffer's distance is clamped to [dmin, dmax]
+    // as the brief's 8-bit encoding is, so its image is the brief's but for the
+    // 8-bit steps; the float mode's sky, at the far plane, is blurred far more.
+    const Preset preset = findPreset("dof");
+    const auto renderWith = [&](const char* precision) {
+        auto r = makeRenderer();
+        r->applyPreset(preset);
+        r->params().set("scene.texture_size", "128");
+        r->params().set("dof.precision", precision);
+        return renderImage(*r, kSize, *preset.camera);
+    };
+    const Image brief = renderWith("8bit");
+    const Image gbuffer = renderWith("gbuffer");
+    const Image floating = renderWith("float");
+    EXPECT_LT(differingFraction(gbuffer, brief, 2), 0.01) << saveForInspection(gbuffer, "dof-gbuffer-park");
+    EXPECT_GT(differingFraction(floating, brief, 2), 0.1) << "the float mode's sky should differ";
 }
 
 TEST_F(DofTest, FocusFollowsTheMouse) {
