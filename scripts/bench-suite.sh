@@ -3,7 +3,9 @@
 #   scripts/bench-suite.sh OUTDIR [PARKFX]
 # every preset at 800x600, 1920x1080 and 3840x2160 with the limit reference;
 # every preset with culling off and on at 1920x1080; the relief walls' step
-# counts. Each run writes a readable table (.txt) and its JSON.
+# counts; the all preset with the vertex-cache order off and on, and with the
+# depth of field's own distance pass and the G-buffer's. Each run writes a
+# readable table (.txt) and its JSON.
 set -eu
 out=${1:?usage: scripts/bench-suite.sh OUTDIR [PARKFX]}
 parkfx=${2:-build/release/parkfx}
@@ -18,5 +20,9 @@ run sizes --size 800x600,1920x1080,3840x2160 --frames 100 --warmup 20
 run culling --size 1920x1080 --frames 100 --warmup 20 --no-limits --sweep render.culling=false,true
 run relief --preset relief --size 1920x1080 --frames 60 --warmup 10 --no-limits \
     --sweep relief.linear_steps=4,8,16,32,64
+run vertex-cache --preset all --size 1920x1080 --frames 60 --warmup 10 --no-limits \
+    --sweep render.vertex_cache=false,true
+run dof-distance --preset all --size 1920x1080 --frames 60 --warmup 10 --no-limits \
+    --sweep dof.precision=8bit,gbuffer
 "$parkfx" render --preset park --size 1920x1080 -o "$out/park.png" >/dev/null
 echo "tables in $out/*.txt"

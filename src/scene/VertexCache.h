@@ -13,7 +13,8 @@
 namespace pfx {
 
 /// The indices of `mesh` reordered for the vertex cache (meshoptimizer's
-/// vertex-cache optimisation).
+/// vertex-cache optimisation); as they are if they are not a triangle list
+/// of the mesh's vertices.
 std::vector<std::uint32_t> vertexCacheOrder(const MeshData& mesh);
 
 /// Vertex shader runs per triangle through a first-in first-out cache of

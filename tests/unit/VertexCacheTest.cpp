@@ -71,6 +71,13 @@ TEST(VertexCacheTest, FifoMissesCountedByHand) {
     EXPECT_DOUBLE_EQ(fifoMissesPerTriangle({}, 32), 0.0);
     MeshData empty;
     EXPECT_TRUE(vertexCacheOrder(empty).empty());
+    // Not a triangle list of its vertices: left as it is, not read out of range.
+    MeshData bad;
+    bad.vertices.resize(3);
+    bad.indices = {0, 1, 2, 2, 1, 7};
+    EXPECT_EQ(vertexCacheOrder(bad), bad.indices);
+    bad.indices = {0, 1, 2, 2};
+    EXPECT_EQ(vertexCacheOrder(bad), bad.indices);
 }
 
 } // namespace
