@@ -1,5 +1,5 @@
 // The limit reference's fetch pass (src/render/LimitReference.h): TAP_SIDE x
-// TAP_SIDE taps with texture() (the source filters nearest) on the block of
+// TAP_SIDE taps with texture() (the source's own filter) on the block of
 // pixels from TAP_FIRST to TAP_FIRST + TAP_SIDE - 1 round this one, as a blur
 // reads its neighbourhood. Their mean is the output, so none can be dropped.
 // uShift 0.5 (a linear-filtered source) moves every tap to a texel corner, so
