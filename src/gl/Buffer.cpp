@@ -33,6 +33,17 @@ void Buffer::respecify(std::size_t bytes, const void* data) {
 
 void Buffer::bind() const { glBindBuffer(m_target, id()); }
 
+std::vector<std::byte> Buffer::read() const {
+    std::vector<std::byte> out(m_size);
+    if (m_size == 0) {
+        return out;
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, id());
+    glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(m_size), out.data());
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    return out;
+}
+
 void Buffer::bindAs(GLenum target) const { glBindBuffer(target, id()); }
 
 void Buffer::bindBase(GLuint index) const { glBindBufferBase(m_target, index, id()); }

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <span>
+#include <vector>
 
 namespace pfx::gl {
 
@@ -31,6 +32,9 @@ public:
     /// Binds the whole buffer (or a range) to an indexed target (uniform blocks).
     void bindBase(GLuint index) const;
     void bindRange(GLuint index, std::size_t offset, std::size_t bytes) const;
+    /// The whole store, read back (waits for the GPU: for tests, never in a frame).
+    /// Read through GL_COPY_READ_BUFFER, so no vertex array's state changes.
+    std::vector<std::byte> read() const;
 
     GLenum target() const { return m_target; }
     std::size_t size() const { return m_size; }

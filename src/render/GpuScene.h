@@ -106,6 +106,8 @@ public:
     const std::vector<Batch>& batches() const { return m_batches; }
     /// Whether the index buffer holds each mesh in vertex-cache order.
     bool vertexCache() const { return m_vertexCache; }
+    /// Every mesh's indices, one after another (32-bit, relative to each mesh's vertices).
+    const gl::Buffer& indexBuffer() const { return m_indices; }
 
 private:
     struct MeshRange {

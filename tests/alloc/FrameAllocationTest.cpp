@@ -213,11 +213,22 @@ TEST_F(FrameAllocationTest, TheCounterSeesEveryFormOfAllocation) {
 }
 
 TEST_F(FrameAllocationTest, AFrameOfEveryPresetAllocatesNothing) {
+    // Every preset, and the modes that change which passes run (the depth of
+    // field's distance from the G-buffer).
+    std::vector<std::pair<Preset, std::string>> runs;
     for (const Preset& preset : builtinPresets()) {
-        SCOPED_TRACE(preset.name);
+        runs.emplace_back(preset, "");
+    }
+    runs.emplace_back(findPreset("dof"), "dof.precision=gbuffer");
+    for (const auto& [preset, extra] : runs) {
+        SCOPED_TRACE(preset.name + " " + extra);
         auto r = makeRenderer();
         r->applyPreset(preset);
         r->params().set("scene.texture_size", "128");
+        if (!extra.empty()) {
+            const std::size_t eq = extra.find('=');
+            r->params().set(extra.substr(0, eq), extra.substr(eq + 1));
+        }
         FrameInput in;
         in.size = kSize;
         in.camera = presetCamera(preset);
