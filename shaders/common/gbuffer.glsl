@@ -1,4 +1,4 @@
-// The G-buffer's outputs (Renderer::gbufferPass: four render targets) and how
+// The G-buffer's outputs (Renderer::gbufferPass: five render targets) and how
 // a surface point is written to them. Everything is inside #ifdef GBUFFER,
 // so a shader that also draws the lit scene includes it unconditionally.
 
@@ -6,15 +6,17 @@
 
 #ifdef GBUFFER
 
-layout(location = 0) out vec2 outDepth;   // r: distance |v| (m), g: planar depth -z (m)
+layout(location = 0) out float outDistance; // distance |v| (m)
 layout(location = 1) out vec4 outDiffuse; // diffuse colour (linear; stored sRGB)
 layout(location = 2) out vec4 outNormal;  // view-space unit normal
 layout(location = 3) out vec4 outTangent; // view-space unit tangent, w = handedness
+layout(location = 4) out float outPlanar;   // planar depth -z (m)
 
 // A surface point at view-space position viewPos with a world-space normal and
 // tangent (w = handedness).
 void writeGBuffer(vec3 viewPos, vec3 diffuse, vec3 worldNormal, vec4 worldTangent) {
-    outDepth = vec2(length(viewPos), -viewPos.z);
+    outDistance = length(viewPos);
+    outPlanar = -viewPos.z;
     outDiffuse = vec4(diffuse, 1.0);
     vec3 n = normalize(mat3(uView) * normalize(worldNormal));
     outNormal = vec4(n, 0.0);

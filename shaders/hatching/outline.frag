@@ -7,7 +7,7 @@
 #include "common/math.glsl"
 
 uniform sampler2D uSource;   // the hatched image
-uniform sampler2D uGDepth;   // r: distance (m)
+uniform sampler2D uGDistance; // distance (m)
 uniform sampler2D uGNormal;  // view-space normal
 uniform vec3 uInk;
 uniform float uWidth;        // px
@@ -18,9 +18,9 @@ in vec2 vUv;
 out vec4 fragColor;
 
 float edgeTowards(ivec2 p, ivec2 q, float d, vec3 n) {
-    ivec2 size = textureSize(uGDepth, 0);
+    ivec2 size = textureSize(uGDistance, 0);
     q = clamp(q, ivec2(0), size - 1);
-    float dq = texelFetch(uGDepth, q, 0).r;
+    float dq = texelFetch(uGDistance, q, 0).r;
     vec3 nq = texelFetch(uGNormal, q, 0).xyz;
     float depthEdge = smoothstep(uDepthThreshold, 2.0 * uDepthThreshold,
                                  max(dq - d, 0.0) / max(d, 1e-3));
@@ -32,7 +32,7 @@ float edgeTowards(ivec2 p, ivec2 q, float d, vec3 n) {
 
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
-    float d = texelFetch(uGDepth, p, 0).r;
+    float d = texelFetch(uGDistance, p, 0).r;
     vec3 n = texelFetch(uGNormal, p, 0).xyz;
     int w = max(int(uWidth + 0.5), 1);
     float edge = 0.0;

@@ -14,7 +14,7 @@
 #include "common/frame.glsl"
 #include "common/math.glsl"
 
-uniform sampler2D uGDepth;   // r: distance, g: planar depth -z (m)
+uniform sampler2D uGPlanar;  // planar depth -z (m), filtered linearly
 uniform sampler2D uGNormal;  // view-space normal
 uniform sampler2D uGTangent; // view-space tangent
 uniform ivec2 uBlock;        // dX, dY
@@ -35,12 +35,12 @@ const int kAoBatch = AO_BATCH;
 
 out vec2 fragAo; // r: AO (occluded fraction), g: planar depth of the representative pixel
 
-float planarDepth(ivec2 p) { return texelFetch(uGDepth, p, 0).g; }
+float planarDepth(ivec2 p) { return texelFetch(uGPlanar, p, 0).r; }
 
 // The height map between pixel centres (bilinear): far from the camera, the
 // ground's depth changes by metres from one row to the next, and a ray point
 // compared with its nearest pixel would see false steps.
-float planarDepthAt(vec2 p, ivec2 size) { return texture(uGDepth, p / vec2(size)).g; }
+float planarDepthAt(vec2 p, ivec2 size) { return texture(uGPlanar, p / vec2(size)).r; }
 
 // A rotation angle per block (the rays' random directions differ block to block).
 float blockAngle(ivec2 b) {

@@ -9,7 +9,7 @@
 #include "common/frame.glsl"
 
 uniform sampler2D uAo;      // r: AO, g: planar depth of the value's pixel
-uniform sampler2D uGDepth;  // full-resolution depth (g: planar)
+uniform sampler2D uGPlanar; // full-resolution planar depth -z (m)
 uniform sampler2D uGNormal; // full-resolution view-space normal
 uniform ivec2 uInputShift;  // log2 of the input's block size (dX, dY), or (0, 0)
 uniform ivec2 uDirection;   // (1, 0) or (0, 1)
@@ -23,7 +23,7 @@ out vec2 fragAo;
 void main() {
     ivec2 size = ivec2(uViewport.xy);
     ivec2 p = ivec2(gl_FragCoord.xy);
-    float z0 = texelFetch(uGDepth, p, 0).g;
+    float z0 = texelFetch(uGPlanar, p, 0).r;
     vec3 n0 = texelFetch(uGNormal, p, 0).xyz;
     if (uMode == 0 || uRadius == 0) {
         fragAo = vec2(texelFetch(uAo, p >> uInputShift, 0).r * uStrength, z0);

@@ -6,7 +6,7 @@
 
 uniform sampler2D uAo;       // r: strength * AO, full resolution
 uniform sampler2D uGDiffuse;
-uniform sampler2D uGDepth;   // g: planar depth (the far plane where nothing was drawn)
+uniform sampler2D uGPlanar;  // planar depth (the far plane where nothing was drawn)
 uniform int uShowAoOnly;
 
 in vec2 vUv;
@@ -15,7 +15,7 @@ out vec4 fragColor;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     float ao = clamp(texelFetch(uAo, p, 0).r, 0.0, 1.0);
-    if (uShowAoOnly == 0 && texelFetch(uGDepth, p, 0).g >= farPlane() * 0.999) {
+    if (uShowAoOnly == 0 && texelFetch(uGPlanar, p, 0).r >= farPlane() * 0.999) {
         // No surface: the sky, as the lit scene shows it.
         vec4 view = uInvProj * vec4(vUv * 2.0 - 1.0, 1.0, 1.0);
         fragColor = vec4(skyColor(mat3(uInvView) * (view.xyz / view.w)), 1.0);

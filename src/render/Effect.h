@@ -81,7 +81,7 @@ private:
 /// The ...Linear ones are reads of that format through bilinear filtering (a
 /// linear-filtered texture read with texture()), which on many GPUs take twice
 /// a nearest read's time for 64-bit texels; as targets they are their format.
-enum class TexelFormat { Rgba8, Rgba16F, Rg16F, Rg32F, R32F, R8, Rgba16FLinear, Rg32FLinear, Depth };
+enum class TexelFormat { Rgba8, Rgba16F, Rg16F, Rg32F, R32F, R8, Rgba16FLinear, R32FLinear, Depth };
 
 /// One full-screen draw of a pass, as the benchmark's limit reference counts it:
 /// the fragments it shades, the format it writes, and the texture taps each fragment

@@ -28,7 +28,7 @@ namespace pfx::limits {
 inline constexpr std::array kTexelFormats = {
     TexelFormat::Rgba8, TexelFormat::Rgba16F,       TexelFormat::Rg16F,
     TexelFormat::Rg32F, TexelFormat::R32F,          TexelFormat::R8,
-    TexelFormat::Rgba16FLinear, TexelFormat::Rg32FLinear, TexelFormat::Depth};
+    TexelFormat::Rgba16FLinear, TexelFormat::R32FLinear,  TexelFormat::Depth};
 inline constexpr std::size_t kTexelFormatCount = kTexelFormats.size();
 
 constexpr std::size_t index(TexelFormat f) {
@@ -40,7 +40,7 @@ static_assert(index(TexelFormat::Depth) + 1 == kTexelFormatCount,
 
 /// Whether `f` is a filtered read of another format.
 constexpr bool filtered(TexelFormat f) {
-    return f == TexelFormat::Rgba16FLinear || f == TexelFormat::Rg32FLinear;
+    return f == TexelFormat::Rgba16FLinear || f == TexelFormat::R32FLinear;
 }
 
 /// The format the texels of `f` are stored in (itself unless filtered).
@@ -48,8 +48,8 @@ constexpr TexelFormat stored(TexelFormat f) {
     switch (f) {
     case TexelFormat::Rgba16FLinear:
         return TexelFormat::Rgba16F;
-    case TexelFormat::Rg32FLinear:
-        return TexelFormat::Rg32F;
+    case TexelFormat::R32FLinear:
+        return TexelFormat::R32F;
     default:
         return f;
     }
@@ -72,8 +72,8 @@ constexpr std::string_view name(TexelFormat f) {
         return "R8";
     case TexelFormat::Rgba16FLinear:
         return "RGBA16F_LINEAR";
-    case TexelFormat::Rg32FLinear:
-        return "RG32F_LINEAR";
+    case TexelFormat::R32FLinear:
+        return "R32F_LINEAR";
     case TexelFormat::Depth:
         return "DEPTH";
     }

@@ -193,9 +193,12 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     m_targetDescs.push_back({"output", [this] { return &m_targets.output; }, {0.0f, 1.0f},
                              TargetChannels::Rgb, false, "final image (sRGB, RGBA8)"});
     const GBuffer& g = m_targets.gbuffer;
-    m_targetDescs.push_back({"gbuffer.distance", [&g] { return &g.depth; }, {0.0f, 100.0f},
+    m_targetDescs.push_back({"gbuffer.distance", [&g] { return &g.distance; }, {0.0f, 100.0f},
                              TargetChannels::R, false,
-                             "distance from the camera, 0..100 m shown (RG32F: r distance, g -z)"});
+                             "distance from the camera, 0..100 m shown (R32F)"});
+    m_targetDescs.push_back({"gbuffer.planar", [&g] { return &g.planar; }, {0.0f, 100.0f},
+                             TargetChannels::R, false,
+                             "planar depth -z, 0..100 m shown (R32F, filtered linearly)"});
     m_targetDescs.push_back({"gbuffer.diffuse", [&g] { return &g.diffuse; }, {0.0f, 1.0f},
                              TargetChannels::Rgb, false, "diffuse colour"});
     m_targetDescs.push_back({"gbuffer.normal", [&g] { return &g.normal; }, {-1.0f, 1.0f},
@@ -311,7 +314,7 @@ void Renderer::resizeTargets(glm::ivec2 size) {
     t.outputFbo.attachColor(0, t.output);
     t.outputFbo.setDrawBuffers(1);
     t.outputFbo.check();
-    if (t.gbuffer.depth.id() != 0) {
+    if (t.gbuffer.distance.id() != 0) {
         allocateGBuffer(size); // re-made at the new size once it is in use
     }
     t.size = size;
@@ -546,7 +549,9 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
 
 void Renderer::allocateGBuffer(glm::ivec2 size) {
     GBuffer& g = m_targets.gbuffer;
-    g.depth = gl::Texture2D(size, GL_RG32F); // linear: SSAO reads heights between pixels
+    g.distance = gl::Texture2D(size, GL_R32F);
+    g.distance.setFilter(GL_NEAREST, GL_NEAREST);
+    g.planar = gl::Texture2D(size, GL_R32F); // linear: SSAO reads heights between pixels
     g.diffuse = gl::Texture2D(size, GL_SRGB8_ALPHA8);
     g.normal = gl::Texture2D(size, GL_RGBA16F);
     g.normal.setFilter(GL_NEAREST, GL_NEAREST);
@@ -554,28 +559,30 @@ void Renderer::allocateGBuffer(glm::ivec2 size) {
     g.tangent.setFilter(GL_NEAREST, GL_NEAREST);
     g.zbuffer = gl::Texture2D(size, GL_DEPTH_COMPONENT24);
     g.fbo = gl::Framebuffer::create("G-buffer");
-    g.fbo.attachColor(0, g.depth);
+    g.fbo.attachColor(0, g.distance);
     g.fbo.attachColor(1, g.diffuse);
     g.fbo.attachColor(2, g.normal);
     g.fbo.attachColor(3, g.tangent);
+    g.fbo.attachColor(4, g.planar);
     g.fbo.attachDepth(g.zbuffer);
-    g.fbo.setDrawBuffers(4);
+    g.fbo.setDrawBuffers(5);
     g.fbo.check();
 }
 
 void Renderer::gbufferPass(FrameContext& ctx) {
     GBuffer& g = ctx.targets.gbuffer;
-    if (g.depth.size() != ctx.targets.size || g.depth.id() == 0) {
+    if (g.distance.size() != ctx.targets.size || g.distance.id() == 0) {
         allocateGBuffer(ctx.targets.size);
     }
     g.fbo.bindWithViewport(ctx.targets.size);
     const float far = ctx.camera.projection.y;
-    const float farDepth[4] = {far, far, 0.0f, 0.0f}; // the sky: as far as the far plane
+    const float farDepth[4] = {far, 0.0f, 0.0f, 0.0f}; // the sky: as far as the far plane
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearBufferfv(GL_COLOR, 0, farDepth);
     glClearBufferfv(GL_COLOR, 1, zero);
     glClearBufferfv(GL_COLOR, 2, zero);
     glClearBufferfv(GL_COLOR, 3, zero);
+    glClearBufferfv(GL_COLOR, 4, farDepth);
     glClear(GL_DEPTH_BUFFER_BIT);
     glEnable(GL_CLIP_DISTANCE0);
     glEnable(GL_FRAMEBUFFER_SRGB); // the diffuse target is sRGB: encode what is written to it

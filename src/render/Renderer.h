@@ -63,7 +63,10 @@ struct SceneView {
 
 /// The G-buffer of the camera view, filled when an enabled effect needs it.
 struct GBuffer {
-    gl::Texture2D depth;   ///< RG32F: r = distance |v| from the camera (m), g = planar depth -z (m)
+    gl::Texture2D distance; ///< R32F: distance |v| from the camera (m), read per pixel
+    /// R32F: planar depth -z (m), filtered linearly: SSAO reads heights between pixels.
+    /// Apart from the distance so that its many filtered reads fetch 4 bytes, not 8.
+    gl::Texture2D planar;
     gl::Texture2D diffuse; ///< SRGB8_ALPHA8: diffuse colour (material times texture)
     gl::Texture2D normal;  ///< RGBA16F: view-space unit normal
     gl::Texture2D tangent; ///< RGBA16F: view-space unit tangent, w = handedness

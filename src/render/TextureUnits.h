@@ -15,7 +15,7 @@ enum TextureUnit : int {
     kUnitViewCube = 3,   ///< target view: cube face
     kUnitEnvironment = 4, ///< a cube map (the glass's environment, the fisheye's panorama)
     kUnitAmbientOcclusion = 5, ///< the camera view's AO (lit scene with ssao.view = lit)
-    kUnitGDepth = 6,      ///< G-buffer: distance / planar depth
+    kUnitGDepth = 6,      ///< G-buffer: distance or planar depth (no pass reads both)
     kUnitGDiffuse = 7,    ///< G-buffer: diffuse colour
     kUnitGNormal = 8,     ///< G-buffer: view-space normal
     kUnitGTangent = 9,    ///< G-buffer: view-space tangent

@@ -80,7 +80,7 @@ AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
     return {readRed(*r->findTarget("ssao.raw")->texture()),
             readGreen(*r->findTarget("ssao.raw")->texture()),
             readRed(*r->findTarget("ssao.ao")->texture()),
-            readGreen(*r->findTarget("gbuffer.distance")->texture())};
+            readRed(*r->findTarget("gbuffer.planar")->texture())};
 }
 
 /// Floor (y = 0) meeting a wall (z = -4) along a crease; the camera looks at it.

@@ -123,16 +123,16 @@ TEST(LimitMathTest, AFilteredReadHasItsOwnFetchRateAndItsFormatsFill) {
     EXPECT_TRUE(filtered(TexelFormat::Rgba16FLinear));
     EXPECT_FALSE(filtered(TexelFormat::Rgba16F));
     EXPECT_EQ(stored(TexelFormat::Rgba16FLinear), TexelFormat::Rgba16F);
-    EXPECT_EQ(stored(TexelFormat::Rg32FLinear), TexelFormat::Rg32F);
+    EXPECT_EQ(stored(TexelFormat::R32FLinear), TexelFormat::R32F);
     EXPECT_EQ(stored(TexelFormat::R8), TexelFormat::R8);
     // 1e6 px * 16 taps: 4 ms nearest, 8 ms filtered.
     EXPECT_DOUBLE_EQ(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16F, 16.0}}), r), 4.0);
     EXPECT_DOUBLE_EQ(
         limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16FLinear, 16.0}}), r), 8.0);
     // Unmeasured filtered rate: unknown, not the nearest one.
-    EXPECT_TRUE(std::isnan(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rg32FLinear, 1.0}}), r)));
+    EXPECT_TRUE(std::isnan(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::R32FLinear, 1.0}}), r)));
     // As a target it is its stored format.
-    EXPECT_DOUBLE_EQ(r.fill(TexelFormat::Rg32FLinear), r.fill(TexelFormat::Rg32F));
+    EXPECT_DOUBLE_EQ(r.fill(TexelFormat::R32FLinear), r.fill(TexelFormat::R32F));
 }
 
 TEST(LimitMathTest, EveryFormatHasItsOwnIndexAndName) {
@@ -143,7 +143,7 @@ TEST(LimitMathTest, EveryFormatHasItsOwnIndexAndName) {
         }
     }
     EXPECT_EQ(name(TexelFormat::Rgba16F), "RGBA16F");
-    EXPECT_EQ(name(TexelFormat::Rg32FLinear), "RG32F_LINEAR");
+    EXPECT_EQ(name(TexelFormat::R32FLinear), "R32F_LINEAR");
     EXPECT_EQ(name(TexelFormat::Depth), "DEPTH");
 }
 

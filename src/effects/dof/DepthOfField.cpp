@@ -127,7 +127,7 @@ void DepthOfField::init(EffectSetup& setup) {
                        // (filtered) each (an upper bound for the colour: rejected samples
                        // skip it); the focus once.
                        constexpr TexelFormat kDistance[] = {TexelFormat::Rgba8, TexelFormat::R32F,
-                                                            TexelFormat::Rg32F};
+                                                            TexelFormat::R32F};
                        const TexelFormat distance =
                            kDistance[static_cast<std::size_t>(m_params.precision)];
                        return std::vector<FullscreenWork>{
@@ -197,7 +197,7 @@ void DepthOfField::focusPass(FrameContext& ctx) {
     if (m_params.precision == kGBuffer) { // no distance pass ran this frame
         ensureTargets(ctx.targets.size);
         updateRange(ctx);
-        m_distanceRead = &ctx.targets.gbuffer.depth; // r: distance (m)
+        m_distanceRead = &ctx.targets.gbuffer.distance;
     } else {
         m_distanceRead = &m_distance;
     }

@@ -59,7 +59,7 @@ gl::ProgramDesc outlineProgram() {
             "common/fullscreen.vert",
             "hatching/outline.frag",
             {},
-            {{"uSource", kUnitSource}, {"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
+            {{"uSource", kUnitSource}, {"uGDistance", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
             {"uInk", "uWidth", "uDepthThreshold", "uNormalThreshold"}};
 }
 
@@ -120,7 +120,7 @@ void Hatching::init(EffectSetup& setup) {
                        // Distance and normal at the pixel and its four neighbours; the image.
                        return std::vector<FullscreenWork>{
                            {"outline", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
-                            {{TexelFormat::Rg32F, 5.0}, {TexelFormat::Rgba16F, 6.0}}}};
+                            {{TexelFormat::R32F, 5.0}, {TexelFormat::Rgba16F, 6.0}}}};
                    }});
     setup.addTarget({"hatching.tones_light", [this] { return &m_tonesA; }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true, "tones 1, 2, 3 (lightest) in r, g, b"});
@@ -224,7 +224,7 @@ void Hatching::outlinePass(FrameContext& ctx) {
     m_outline->set(kOutlineDepth, m_params.outlineDepth);
     m_outline->set(kOutlineNormal, std::cos(glm::radians(m_params.outlineAngle)));
     ctx.targets.presentSource->bind(kUnitSource);
-    ctx.targets.gbuffer.depth.bind(kUnitGDepth);
+    ctx.targets.gbuffer.distance.bind(kUnitGDepth);
     ctx.targets.gbuffer.normal.bind(kUnitGNormal);
     ctx.drawFullscreen();
     ctx.targets.presentSource = &m_output;

@@ -47,7 +47,7 @@ gl::ProgramDesc aoProgram() {
             "common/fullscreen.vert",
             "ssao/ao.frag",
             {},
-            {{"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}, {"uGTangent", kUnitGTangent}},
+            {{"uGPlanar", kUnitGDepth}, {"uGNormal", kUnitGNormal}, {"uGTangent", kUnitGTangent}},
             {"uBlock", "uRays", "uSteps", "uRadius", "uWorldRadius", "uDepthScale", "uBias",
              "uMethod", "uKernel"}};
 }
@@ -57,7 +57,7 @@ gl::ProgramDesc blurProgram() {
             "common/fullscreen.vert",
             "ssao/blur.frag",
             {},
-            {{"uAo", kUnitEffect0}, {"uGDepth", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
+            {{"uAo", kUnitEffect0}, {"uGPlanar", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
             {"uInputShift", "uDirection", "uRadius", "uMode", "uSharpness", "uStrength"}};
 }
 
@@ -66,7 +66,7 @@ gl::ProgramDesc compositeProgram() {
             "common/fullscreen.vert",
             "ssao/composite.frag",
             {},
-            {{"uAo", kUnitEffect0}, {"uGDiffuse", kUnitGDiffuse}, {"uGDepth", kUnitGDepth}},
+            {{"uAo", kUnitEffect0}, {"uGDiffuse", kUnitGDiffuse}, {"uGPlanar", kUnitGDepth}},
             {"uShowAoOnly"}};
 }
 
@@ -127,7 +127,7 @@ void Ssao::init(EffectSetup& setup) {
                        return std::vector<FullscreenWork>{
                            {"composite", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
                             {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rgba8, 1.0},
-                             {TexelFormat::Rg32F, 1.0}}}};
+                             {TexelFormat::R32F, 1.0}}}};
                    }});
     setup.addTarget({"ssao.raw", [this] { return &m_raw; }, {0.0f, 1.0f}, TargetChannels::R,
                      false, "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
@@ -163,11 +163,11 @@ std::vector<FullscreenWork> Ssao::aoWork(glm::ivec2 size) const {
     const double pixels = static_cast<double>(grid.x) * grid.y;
     if (m_params.method == kViewSpace) {
         return {{"ao", pixels, TexelFormat::Rg16F,
-                 {{TexelFormat::Rg32F, 1.0 + m_params.rays}, {TexelFormat::Rgba16F, 2.0}}}};
+                 {{TexelFormat::R32F, 1.0 + m_params.rays}, {TexelFormat::Rgba16F, 2.0}}}};
     }
     return {{"ao", pixels, TexelFormat::Rg16F,
-             {{TexelFormat::Rg32F, 1.0},
-              {TexelFormat::Rg32FLinear, static_cast<double>(m_params.rays) * m_params.steps},
+             {{TexelFormat::R32F, 1.0},
+              {TexelFormat::R32FLinear, static_cast<double>(m_params.rays) * m_params.steps},
               {TexelFormat::Rgba16F, 2.0}}}};
 }
 
@@ -176,7 +176,7 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
     const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
     if (!smooth) { // the upsampling alone
         return {{"upsample", pixels, TexelFormat::Rg16F,
-                 {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rg32F, 1.0}, {TexelFormat::Rgba16F, 1.0}}}};
+                 {{TexelFormat::Rg16F, 1.0}, {TexelFormat::R32F, 1.0}, {TexelFormat::Rgba16F, 1.0}}}};
     }
     // Per direction: 2r + 1 AO taps, the centre's depth and normal, and with the
     // bilateral weights the normal of every tap.
@@ -184,7 +184,7 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
     const double normals = 1.0 + (m_params.blur == kBlurBilateral ? taps : 0.0);
     const auto direction = [&](const char* what) {
         return FullscreenWork{what, pixels, TexelFormat::Rg16F,
-                              {{TexelFormat::Rg16F, taps}, {TexelFormat::Rg32F, 1.0},
+                              {{TexelFormat::Rg16F, taps}, {TexelFormat::R32F, 1.0},
                                {TexelFormat::Rgba16F, normals}}};
     };
     return {direction("x"), direction("y")};
@@ -219,7 +219,7 @@ void Ssao::aoPass(FrameContext& ctx) {
         p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
         m_kernelUploadedTo = p.generation();
     }
-    g.depth.bind(kUnitGDepth);
+    g.planar.bind(kUnitGDepth);
     g.normal.bind(kUnitGNormal);
     g.tangent.bind(kUnitGTangent);
     ctx.drawFullscreen();
@@ -230,7 +230,7 @@ void Ssao::blurPass(FrameContext& ctx) {
     const gl::Program& p = *m_blurProgram;
     p.use();
     glDisable(GL_DEPTH_TEST);
-    g.depth.bind(kUnitGDepth);
+    g.planar.bind(kUnitGDepth);
     g.normal.bind(kUnitGNormal);
     const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
     p.set(kBlurRadius, m_params.blurRadius);
@@ -266,7 +266,7 @@ void Ssao::compositePass(FrameContext& ctx) {
     p.set(kCompositeAoOnly, m_params.view == kAoOnly ? 1 : 0);
     m_final->bind(kUnitEffect0);
     ctx.targets.gbuffer.diffuse.bind(kUnitGDiffuse);
-    ctx.targets.gbuffer.depth.bind(kUnitGDepth);
+    ctx.targets.gbuffer.planar.bind(kUnitGDepth);
     ctx.drawFullscreen();
 }
 
