@@ -1,6 +1,7 @@
 // Depth of field (brief, task 3). Pass 1 is the scene image (the main pass).
 // Pass 2 renders the distance d = |v| of each visible point: brief mode into
-// an RGBA8 texture's red channel as (d - dmin)/(dmax - dmin), dmin / dmax the
+// an 8-bit red channel as (d - dmin)/(dmax - dmin) (an R8 texture: the brief's
+// 256 levels in one byte a pixel, not four as RGBA8 would take), dmin / dmax the
 // nearest and farthest points of the scene's box from the camera (computed on
 // the CPU each frame), cleared to white; improved mode as a 32-bit float;
 // or no pass of its own: the G-buffer's distance (precision = gbuffer), which
@@ -72,7 +73,7 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "depth of field");
     b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the brief: 0.01)", "1/m");
     b.choice("precision", precision, {"8bit", "float", "gbuffer"},
-             "distance texture: 8bit = the brief's RGBA8 encoding; float = 32-bit distance; "
+             "distance texture: 8bit = the brief's 8-bit encoding (256 levels); float = 32-bit distance; "
              "gbuffer = the G-buffer's 32-bit distance clamped to dmin..dmax as the brief's "
              "encoding is, no scene pass of its own (relief walls at their relief depth)");
     b.choice("focus", focus, {"mouse", "pixel", "distance"},
@@ -126,7 +127,7 @@ void DepthOfField::init(EffectSetup& setup) {
                        // The centre and the 32 offsets: distance (nearest) and colour
                        // (filtered) each (an upper bound for the colour: rejected samples
                        // skip it); the focus once.
-                       constexpr TexelFormat kDistance[] = {TexelFormat::Rgba8, TexelFormat::R32F,
+                       constexpr TexelFormat kDistance[] = {TexelFormat::R8, TexelFormat::R32F,
                                                             TexelFormat::R32F};
                        const TexelFormat distance =
                            kDistance[static_cast<std::size_t>(m_params.precision)];
@@ -153,7 +154,7 @@ void DepthOfField::ensureTargets(glm::ivec2 size) {
         m_distance = gl::Texture2D();
         m_depth = gl::Renderbuffer();
     } else {
-        m_distance = gl::Texture2D(size, m_params.precision == kFloat ? GL_R32F : GL_RGBA8);
+        m_distance = gl::Texture2D(size, m_params.precision == kFloat ? GL_R32F : GL_R8);
         m_distance.setFilter(GL_NEAREST, GL_NEAREST);
         m_depth = gl::Renderbuffer(size, GL_DEPTH_COMPONENT24);
         m_distanceFbo = gl::Framebuffer::create("DoF distance");
