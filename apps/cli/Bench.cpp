@@ -59,15 +59,43 @@ nlohmann::json loadJson(const std::string& path) {
     if (!in) {
         throw UsageError("bench --compare: cannot read '" + path + "'");
     }
+    nlohmann::json f;
     try {
-        return nlohmann::json::parse(in);
+        f = nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
         throw UsageError("bench --compare: '" + path + "' is not valid JSON (" + e.what() + ")");
     }
+    const auto named = [](const nlohmann::json& e) {
+        return e.is_object() && e.contains("name") && e["name"].is_string();
+    };
+    const auto entry = [&named](const nlohmann::json& e) {
+        return named(e) && e.contains("passes") && e["passes"].is_array() &&
+               std::all_of(e["passes"].begin(), e["passes"].end(), named);
+    };
+    if (!f.is_object() || !f.contains("presets") || !f["presets"].is_array() ||
+        !std::all_of(f["presets"].begin(), f["presets"].end(), entry)) {
+        throw UsageError("bench --compare: '" + path +
+                         "' is not parkfx bench JSON (a \"presets\" list of entries, each with a "
+                         "\"name\" and its \"passes\")");
+    }
+    return f;
 }
 
-double medianOf(const nlohmann::json& j) {
-    return j.contains("median") && j["median"].is_number() ? j["median"].get<double>() : -1.0;
+std::string rendererOf(const nlohmann::json& file) {
+    return file.contains("renderer") && file["renderer"].is_string()
+               ? file["renderer"].get<std::string>()
+               : "?";
+}
+
+/// The median of `entry`'s timing `key` (-1 when it has none).
+double medianOf(const nlohmann::json& entry, const char* key) {
+    if (!entry.is_object() || !entry.contains(key)) {
+        return -1.0;
+    }
+    const nlohmann::json& j = entry[key];
+    return j.is_object() && j.contains("median") && j["median"].is_number()
+               ? j["median"].get<double>()
+               : -1.0;
 }
 
 nlohmann::json sizeJson(Size2 s) {
@@ -93,21 +121,36 @@ nlohmann::json entrySize(const nlohmann::json& file, const nlohmann::json& entry
 int compare(const Options& o) {
     const nlohmann::json a = loadJson(o.compare[0]);
     const nlohmann::json b = loadJson(o.compare[1]);
-    if (!a.contains("presets") || !b.contains("presets")) {
-        throw UsageError("bench --compare: both files must be parkfx bench JSON (a \"presets\" list)");
-    }
-    std::printf("old: %s (%s)\nnew: %s (%s)\n\n", o.compare[0].c_str(),
-                a.value("renderer", "?").c_str(), o.compare[1].c_str(),
-                b.value("renderer", "?").c_str());
-    std::printf("%-14s %-10s %-22s %10s %10s %8s\n", "preset", "size", "pass", "old ms", "new ms",
-                "new/old");
-    for (const auto& pb : b["presets"]) {
+    const auto names = [](const nlohmann::json& file) {
+        std::string out;
+        for (const auto& e : file["presets"]) {
+            out += (out.empty() ? "" : ", ") + e.value("name", std::string("?")) + " " +
+                   sizeText(entrySize(file, e));
+        }
+        return out.empty() ? std::string("none") : out;
+    };
+    // An entry of `a` for `pb`: the same name at the same size (an entry without a size
+    // matches any).
+    const auto counterpart = [&a, &b](const nlohmann::json& pb) {
         const nlohmann::json sizeB = entrySize(b, pb);
-        const auto pa = std::find_if(a["presets"].begin(), a["presets"].end(), [&](const auto& x) {
+        return std::find_if(a["presets"].begin(), a["presets"].end(), [&](const auto& x) {
             const nlohmann::json sizeA = entrySize(a, x);
             return x["name"] == pb["name"] &&
                    (sizeA.is_null() || sizeB.is_null() || sizeA == sizeB);
         });
+    };
+    if (std::none_of(b["presets"].begin(), b["presets"].end(),
+                     [&](const auto& pb) { return counterpart(pb) != a["presets"].end(); })) {
+        throw UsageError("bench --compare: no preset at the same size is in both files (old: " +
+                         names(a) + "; new: " + names(b) + ")");
+    }
+    std::printf("old: %s (%s)\nnew: %s (%s)\n\n", o.compare[0].c_str(),
+                rendererOf(a).c_str(), o.compare[1].c_str(), rendererOf(b).c_str());
+    std::printf("%-14s %-10s %-22s %10s %10s %8s\n", "preset", "size", "pass", "old ms", "new ms",
+                "new/old");
+    for (const auto& pb : b["presets"]) {
+        const nlohmann::json sizeB = entrySize(b, pb);
+        const auto pa = counterpart(pb);
         if (pa == a["presets"].end()) {
             continue;
         }
@@ -122,13 +165,13 @@ int compare(const Options& o) {
         for (const auto& passB : pb["passes"]) {
             for (const auto& passA : (*pa)["passes"]) {
                 if (passA["name"] == passB["name"]) {
-                    row(passB["name"].get<std::string>(), medianOf(passA["gpu_ms"]),
-                        medianOf(passB["gpu_ms"]));
+                    row(passB["name"].get<std::string>(), medianOf(passA, "gpu_ms"),
+                        medianOf(passB, "gpu_ms"));
                 }
             }
         }
-        row("(cpu frame)", medianOf((*pa)["cpu_ms"]), medianOf(pb["cpu_ms"]));
-        row("(gpu frame)", medianOf((*pa)["gpu_frame_ms"]), medianOf(pb["gpu_frame_ms"]));
+        row("(cpu frame)", medianOf(*pa, "cpu_ms"), medianOf(pb, "cpu_ms"));
+        row("(gpu frame)", medianOf(*pa, "gpu_frame_ms"), medianOf(pb, "gpu_frame_ms"));
     }
     return kExitOk;
 }

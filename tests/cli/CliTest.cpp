@@ -379,6 +379,40 @@ TEST_F(Cli, BenchCompareMatchesEntriesByNameAndSize) {
     EXPECT_EQ(sizes, (std::set<std::string>{"64x48", "96x64"})) << r;
 }
 
+TEST_F(Cli, BenchCompareOfJsonThatIsNoBenchFileIsAUsageError) {
+    const std::string good = path("good.json");
+    writeFile(good, R"({"presets": [{"name": "park", "passes": []}]})");
+    // Valid JSON each, but not what bench writes: no error may escape as an internal one.
+    for (const char* text : {R"([1, 2])", R"({"presets": [1, 2]})", R"({"presets": {"a": 1}})",
+                             R"({"presets": [{"name": 3, "passes": []}]})",
+                             R"({"presets": [{"name": "park"}]})",
+                             R"({"presets": [{"name": "park", "passes": [{"name": 3}]}]})"}) {
+        const std::string bad = path("bad.json");
+        writeFile(bad, text);
+        const RunResult r = runParkfx({"bench", "--compare", bad, good});
+        EXPECT_EQ(r.exitCode, 2) << text << "\n" << r;
+        EXPECT_TRUE(mentions(r, "is not parkfx bench JSON")) << text << "\n" << r;
+    }
+}
+
+TEST_F(Cli, BenchCompareOfFilesWithNothingInCommonIsAUsageError) {
+    const std::string file = path("sizes.json");
+    const RunResult b = benchSizes("64x48", file, {"--no-limits"});
+    ASSERT_EQ(b.exitCode, 0) << b;
+    // The same entries at another size: no row could be printed.
+    nlohmann::json other = nlohmann::json::parse(readFile(file));
+    for (auto& e : other["presets"]) {
+        e["size"] = nlohmann::json::parse("[96, 64]");
+    }
+    const std::string otherFile = path("other.json");
+    writeFile(otherFile, other.dump(2));
+    const RunResult r = runParkfx({"bench", "--compare", file, otherFile});
+    EXPECT_EQ(r.exitCode, 2) << r;
+    EXPECT_TRUE(mentions(r, "no preset at the same size")) << r;
+    EXPECT_TRUE(mentions(r, "96x64")) << r; // what each file holds
+    EXPECT_TRUE(mentions(r, "64x48")) << r;
+}
+
 TEST_F(Cli, BenchCompareReadsAnOlderSingleSizeFile) {
     const std::string file = path("sizes.json");
     const RunResult b = benchSizes("64x48,96x64", file, {"--no-limits"});
