@@ -22,7 +22,7 @@ PhongMaterial parkMaterial(vec2 uv) {
 // view), with the AO and the shadows; `cascade` is the sun's cascade there.
 vec3 shadeParkSurface(vec3 P, vec3 N, vec3 V, PhongMaterial m, float viewDepth,
                       out int cascade) {
-    occludeMaterial(m);
+    occludeMaterial(m, P);
     LightVisibility lit = lightVisibility(P, N, viewDepth);
     cascade = lit.cascade;
     return shadeLights(P, N, V, m, lit.sun, lit.spot);

@@ -42,7 +42,7 @@ float sceneLightAt(vec3 P, vec3 N) {
     m.diffuse = vec3(1.0);
     m.specular = vec3(0.0);
     m.shininess = 1.0;
-    occludeMaterial(m);
+    occludeMaterial(m, P);
     LightVisibility lit = lightVisibility(P, N, -vViewPos.z);
     return saturate(luminance(shadeLights(P, N, normalize(uCameraPos.xyz - P), m, lit.sun,
                                           lit.spot)));

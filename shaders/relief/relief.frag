@@ -102,7 +102,7 @@ void main() {
     m.diffuse = albedo;
     m.specular = vec3(0.25);
     m.shininess = 24.0;
-    occludeMaterial(m); // the AO, when SSAO is on
+    occludeMaterial(m, P); // the AO, when SSAO is on
     vec3 color;
     if (uLighting == 0) {
         vec3 L;

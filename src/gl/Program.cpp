@@ -141,7 +141,7 @@ std::string ProgramDesc::key() const {
 const std::vector<std::pair<std::string, GLuint>>& blockBindings() {
     static const std::vector<std::pair<std::string, GLuint>> table = {
         {"Frame", kFrameBlock},       {"Lights", kLightsBlock}, {"Effect", kEffectBlock},
-        {"Material", kMaterialBlock}, {"Shadow", kShadowBlock},
+        {"Material", kMaterialBlock}, {"Shadow", kShadowBlock},   {"AoLens", kAoLensBlock},
     };
     return table;
 }

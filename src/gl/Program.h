@@ -31,6 +31,7 @@ enum BlockBinding : GLuint {
     kEffectBlock = 2,
     kMaterialBlock = 3,
     kShadowBlock = 4,
+    kAoLensBlock = 5,
 };
 
 struct ProgramDesc {

@@ -61,12 +61,14 @@ bool CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
 }
 
 void CubeMapRenderer::render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,
-                             std::uint32_t exclude) {
+                             std::uint32_t exclude, bool fromCameraEye) {
     for (int face = 0; face < 6; ++face) {
         m_fbos[static_cast<std::size_t>(face)].bindWithViewport({m_size, m_size});
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        ctx.drawLitScene(faceSceneView(face, center, m_size, nearPlane, farPlane, exclude));
+        SceneView view = faceSceneView(face, center, m_size, nearPlane, farPlane, exclude);
+        view.fromCameraEye = fromCameraEye;
+        ctx.drawLitScene(view);
     }
     if (m_mipmaps) {
         m_color.generateMipmaps();

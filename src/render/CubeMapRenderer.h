@@ -31,9 +31,10 @@ public:
     /// the mipmap choice changed (then true: the faces hold nothing yet); cheap otherwise.
     bool ensure(int size, bool mipmaps, const char* name);
 
-    /// Draws the lit scene seen from `center` onto every face, then the mip chain.
+    /// Draws the lit scene seen from `center` onto every face, then the mip chain;
+    /// `fromCameraEye`: `center` is the camera's eye (SceneView::fromCameraEye).
     void render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,
-                std::uint32_t exclude);
+                std::uint32_t exclude, bool fromCameraEye);
 
     const gl::TextureCube& texture() const { return m_color; }
     int size() const { return m_size; }

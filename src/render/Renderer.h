@@ -56,6 +56,9 @@ struct SceneView {
     glm::ivec2 size{0};
     glm::vec4 projection{0.0f};      ///< near, far, fisheye a, mode: as FrameBlock::projection
     std::uint32_t exclude = kTagNone; ///< tags left out (the glass object in its own cube map)
+    /// A cube face seen from the camera's eye (the per-pixel fisheye's panorama): what it
+    /// shows, the camera's image shows too, so screen-space results of the camera apply.
+    bool fromCameraEye = false;
 
     /// Seen through the fisheye lens (no frustum; fine meshes needed).
     bool lens() const { return projection.w != 0.0f; }

@@ -2,7 +2,9 @@
 // corner where a wall meets the floor gets clearly more AO than the open
 // floor; with 4 x 4 blocks the AO pass runs on a quarter-by-quarter grid and
 // the upsampled AO is constant over every block; more rays lower the noise;
-// the bilateral blur keeps a depth edge sharper than the Gaussian one.
+// the bilateral blur keeps a depth edge sharper than the Gaussian one; the lit
+// view darkens the lit scene where the AO is, through the per-pixel fisheye's
+// panorama as through the per-vertex lens.
 
 #include "GlTestSupport.h"
 
@@ -245,5 +247,90 @@ TEST_F(SsaoTest, BilateralBlurKeepsADepthEdgeSharperThanGaussian) {
     EXPECT_GT(gaussian, bilateral + 0.03) << "bilateral " << bilateral << ", gaussian " << gaussian;
 }
 
+/// The lit corner scene with the AO at `strength` (ssao.view = lit), under `sets`.
+Image renderLitCorner(const std::string& strength,
+                      const std::vector<std::pair<std::string, std::string>>& sets) {
+    auto r = makeRenderer();
+    r->setCustomScene(cornerScene());
+    r->params().set("ssao.enabled", "true");
+    r->params().set("ssao.view", "lit");
+    r->params().set("ssao.rays", "32");
+    r->params().set("ssao.strength", strength);
+    for (const auto& [k, v] : sets) {
+        r->params().set(k, v);
+    }
+    return renderImage(*r, kSize, kCornerView);
+}
+
+/// How much darker (luma, 0..255) each pixel of `lit` is than of `open`.
+std::vector<double> darkening(const Image& open, const Image& lit) {
+    std::vector<double> d;
+    for (int y = 0; y < open.height; ++y) {
+        for (int x = 0; x < open.width; ++x) {
+            d.push_back(static_cast<double>(luma(open, x, y) - luma(lit, x, y)));
+        }
+    }
+    return d;
+}
+
+double mean(const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) {
+        s += x;
+    }
+    return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+    const double ma = mean(a);
+    const double mb = mean(b);
+    double ab = 0.0;
+    double aa = 0.0;
+    double bb = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+        ab += (a[i] - ma) * (b[i] - mb);
+        aa += (a[i] - ma) * (a[i] - ma);
+        bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return aa > 0.0 && bb > 0.0 ? ab / std::sqrt(aa * bb) : 0.0;
+}
+
+TEST_F(SsaoTest, LitViewDarkensTheLitSceneAtTheCreaseNotOnTheOpenFloor) {
+    const std::vector<double> d = darkening(renderLitCorner("0", {}), renderLitCorner("2", {}));
+    const int crease = kSize.y - 1 - creaseRow(); // image rows, top first
+    double atCrease = 0.0;
+    double openFloor = 0.0;
+    int n = 0;
+    for (int x = 40; x < 216; ++x, ++n) {
+        for (int k = 1; k <= 3; ++k) {
+            atCrease += d[static_cast<std::size_t>((crease + k) * kSize.x + x)] / 3.0;
+        }
+        for (int y = kSize.y - 16; y < kSize.y - 5; ++y) {
+            openFloor += d[static_cast<std::size_t>(y * kSize.x + x)] / 11.0;
+        }
+    }
+    atCrease /= n;
+    openFloor /= n;
+    EXPECT_GT(atCrease, openFloor + 10.0) << "crease " << atCrease << ", floor " << openFloor;
+    EXPECT_LT(openFloor, 3.0);
+}
+
+TEST_F(SsaoTest, ThePixelFisheyesPanoramaTakesTheAoWhereTheLensShowsIt) {
+    // The per-pixel fisheye draws cube faces round the camera, not the camera's image:
+    // the AO must still darken each point where the lens shows it, as it does under
+    // the per-vertex lens (the same picture, made the other way).
+    std::vector<double> d[2];
+    const char* modes[2] = {"vertex", "pixel"};
+    for (int i = 0; i < 2; ++i) {
+        const std::vector<std::pair<std::string, std::string>> lens = {
+            {"fisheye.enabled", "true"}, {"fisheye.mode", modes[i]}};
+        d[i] = darkening(renderLitCorner("0", lens), renderLitCorner("2", lens));
+    }
+    EXPECT_GT(mean(d[0]), 2.0) << "the vertex lens shows no AO";
+    EXPECT_GT(mean(d[1]), 0.6 * mean(d[0])) << "the panorama shows less AO than the lens";
+    EXPECT_GT(correlation(d[0], d[1]), 0.7) << "the AO is elsewhere in the panorama";
+}
+
 } // namespace
 } // namespace pfx::test
+

@@ -53,12 +53,14 @@ std::vector<gl::ProgramDesc> Fisheye::programVariants() { return {remapProgram()
 
 void Fisheye::init(EffectSetup& setup) {
     m_remap = &setup.shaders.get(remapProgram());
-    setup.addPass({"fisheye.cubemap", Stage::Environment,
+    // In the main stage, just before the remap: after the G-buffer and SSAO, whose AO the
+    // panorama's faces read (ssao.view = lit) where the lens shows their points.
+    setup.addPass({"fisheye.cubemap", Stage::Main,
                    [this] { return m_params.enabled && m_params.mode == kPixel; },
                    [this](FrameContext& ctx) {
                        m_cube.ensure(m_params.cubeSide(), false, "fisheye panorama");
                        m_cube.render(ctx, ctx.camera.eye, ctx.camera.projection.x,
-                                     ctx.camera.projection.y, kTagNone);
+                                     ctx.camera.projection.y, kTagNone, true);
                    }});
     setup.addPass({"fisheye.remap", Stage::Main,
                    [this] { return m_params.enabled && m_params.mode == kPixel; },

@@ -136,7 +136,8 @@ void Glass::renderEnvironment(FrameContext& ctx) {
     if (!m_cubeCadence.due(m_params.updateEvery, fresh)) {
         return; // the map of a recent frame: the park moves little (the paint)
     }
-    m_cube.render(ctx, ctx.scene.layout.glassCenter, 0.05f, ctx.camera.projection.y, kTagGlass);
+    m_cube.render(ctx, ctx.scene.layout.glassCenter, 0.05f, ctx.camera.projection.y, kTagGlass,
+                  false);
 }
 
 void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {

@@ -106,10 +106,12 @@ glm::ivec2 Ssao::Params::block() const {
 
 std::vector<gl::ProgramDesc> Ssao::programVariants() {
     return {aoProgram(), blurProgram(), compositeProgram(),
-            Renderer::sceneProgramDesc({"SSAO_LIGHTING"})};
+            Renderer::sceneProgramDesc({"SSAO_LIGHTING"}),
+            Renderer::sceneProgramDesc({"SSAO_LIGHTING", "SSAO_THROUGH_LENS"})};
 }
 
 void Ssao::init(EffectSetup& setup) {
+    m_lensBlock = gl::UniformBlock<AoLensBlock>(gl::kAoLensBlock);
     m_aoProgram = &setup.shaders.get(aoProgram());
     m_blurProgram = &setup.shaders.get(blurProgram());
     m_compositeProgram = &setup.shaders.get(compositeProgram());
@@ -201,6 +203,10 @@ void Ssao::aoPass(FrameContext& ctx) {
         m_kernelDistribution = m_params.distribution;
         m_kernelUploadedTo = 0;
     }
+    if (m_params.view == kLit) {
+        m_lensBlock.upload({ctx.frame.view,
+                            {ctx.frame.projection.z, ctx.frame.viewport.x, ctx.frame.viewport.y, 0.0f}});
+    }
     const GBuffer& g = ctx.targets.gbuffer;
     m_rawFbo.bindWithViewport(m_raw.size());
     glDisable(GL_DEPTH_TEST);
@@ -270,15 +276,27 @@ void Ssao::compositePass(FrameContext& ctx) {
     ctx.drawFullscreen();
 }
 
+// The AO is of the camera's image: it lights the camera's view, and the views from its eye
+// (the per-pixel fisheye's panorama), which read it where the lens shows their points.
 void Ssao::shadeScene(SceneShading& shading, const SceneView& view) const {
-    if (m_params.view == kLit && view.kind == SceneView::Kind::Camera) {
+    if (m_params.view != kLit) {
+        return;
+    }
+    if (view.kind == SceneView::Kind::Camera) {
         shading.define("SSAO_LIGHTING");
+    } else if (view.fromCameraEye) {
+        shading.define("SSAO_LIGHTING");
+        shading.define("SSAO_THROUGH_LENS");
     }
 }
 
 void Ssao::bindShading(const SceneView& view) const {
-    if (m_params.view == kLit && view.kind == SceneView::Kind::Camera) {
-        m_final->bind(kUnitAmbientOcclusion);
+    if (m_params.view != kLit || (view.kind != SceneView::Kind::Camera && !view.fromCameraEye)) {
+        return;
+    }
+    m_final->bind(kUnitAmbientOcclusion);
+    if (view.kind != SceneView::Kind::Camera) {
+        m_lensBlock.bind();
     }
 }
 

@@ -5,6 +5,7 @@
 /// alone, or the AO in the lit scene's ambient and diffuse light).
 
 #include "effects/ssao/SsaoMath.h"
+#include "gl/Buffer.h"
 #include "gl/Framebuffer.h"
 #include "render/Effect.h"
 
@@ -75,6 +76,13 @@ private:
     gl::Framebuffer m_blurXFbo;
     gl::Framebuffer m_blurYFbo;
     const gl::Texture2D* m_final = &m_blurY;
+    /// shaders/common/visibility.glsl, block "AoLens": where the camera's lens shows a
+    /// world point, for views from its eye that are not its image (the fisheye panorama).
+    struct AoLensBlock {
+        glm::mat4 cameraView{1.0f};
+        glm::vec4 lens{0.0f}; ///< fisheye a, image width, height (px), unused
+    };
+    gl::UniformBlock<AoLensBlock> m_lensBlock;
     glm::ivec2 m_size{0};
     glm::ivec2 m_block{0};
     std::vector<glm::vec3> m_kernel;
