@@ -16,8 +16,8 @@ float decode(vec4 texel) {
 #endif
 }
 
-// The distance texture's texel at uv, nearest (the G-buffer's target is
-// filtered linearly for SSAO; the distance's own is nearest).
+// The distance texture's texel at uv, nearest, clamped at the edges (the
+// G-buffer's target is read by texel, whatever its sampler says).
 vec4 distanceTexel(sampler2D tex, vec2 uv) {
 #ifdef DOF_GBUFFER
     ivec2 size = textureSize(tex, 0);

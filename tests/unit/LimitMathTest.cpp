@@ -130,7 +130,8 @@ TEST(LimitMathTest, AFilteredReadHasItsOwnFetchRateAndItsFormatsFill) {
     EXPECT_DOUBLE_EQ(
         limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16FLinear, 16.0}}), r), 8.0);
     // Unmeasured filtered rate: unknown, not the nearest one.
-    EXPECT_TRUE(std::isnan(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::R32FLinear, 1.0}}), r)));
+    EXPECT_TRUE(
+        std::isnan(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::R32FLinear, 1.0}}), r)));
     // As a target it is its stored format.
     EXPECT_DOUBLE_EQ(r.fill(TexelFormat::R32FLinear), r.fill(TexelFormat::R32F));
 }

@@ -73,7 +73,8 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "depth of field");
     b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the brief: 0.01)", "1/m");
     b.choice("precision", precision, {"8bit", "float", "gbuffer"},
-             "distance texture: 8bit = the brief's 8-bit encoding (256 levels); float = 32-bit distance; "
+             "distance texture: 8bit = the brief's 8-bit encoding (256 levels); "
+             "float = 32-bit distance; "
              "gbuffer = the G-buffer's 32-bit distance clamped to dmin..dmax as the brief's "
              "encoding is, no scene pass of its own (relief walls at their relief depth)");
     b.choice("focus", focus, {"mouse", "pixel", "distance"},

@@ -178,7 +178,9 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
     const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
     if (!smooth) { // the upsampling alone
         return {{"upsample", pixels, TexelFormat::Rg16F,
-                 {{TexelFormat::Rg16F, 1.0}, {TexelFormat::R32F, 1.0}, {TexelFormat::Rgba16F, 1.0}}}};
+                 {{TexelFormat::Rg16F, 1.0},
+                  {TexelFormat::R32F, 1.0},
+                  {TexelFormat::Rgba16F, 1.0}}}};
     }
     // Per direction: 2r + 1 AO taps, the centre's depth and normal, and with the
     // bilateral weights the normal of every tap.
@@ -204,8 +206,8 @@ void Ssao::aoPass(FrameContext& ctx) {
         m_kernelUploadedTo = 0;
     }
     if (m_params.view == kLit) {
-        m_lensBlock.upload({ctx.frame.view,
-                            {ctx.frame.projection.z, ctx.frame.viewport.x, ctx.frame.viewport.y, 0.0f}});
+        const FrameBlock& f = ctx.frame;
+        m_lensBlock.upload({f.view, {f.projection.z, f.viewport.x, f.viewport.y, 0.0f}});
     }
     const GBuffer& g = ctx.targets.gbuffer;
     m_rawFbo.bindWithViewport(m_raw.size());
