@@ -88,17 +88,3 @@ foreach(target Preset Obj Image)
         target_link_options(parkfx_fuzz_${name} PRIVATE -fsanitize=fuzzer)
     endif()
 endforeach()
-
-# What the sanitizer run (scripts/sanitize: labels unit and gl) and scripts/fuzz need, and no
-# more: the sanitize build makes this target, not the command-line program and its viewer.
-add_custom_target(parkfx_sanitized)
-add_dependencies(parkfx_sanitized parkfx_unit_tests parkfx_gl_tests)
-foreach(name preset obj image)
-    add_dependencies(parkfx_sanitized parkfx_fuzz_${name}_replay)
-    if(PARKFX_FUZZ)
-        add_dependencies(parkfx_sanitized parkfx_fuzz_${name})
-    endif()
-endforeach()
-if(TARGET parkfx_alloc_tests)
-    add_dependencies(parkfx_sanitized parkfx_alloc_tests)
-endif()
