@@ -147,16 +147,14 @@ TEST_F(DofTest, GBufferDistanceKeepsTheBriefsSkyAndScene) {
     // 8-bit steps; the float mode's sky, at the far plane, is blurred far more.
     const Preset preset = findPreset("dof");
     const auto renderWith = [&](const char* precision) {
-        auto r = makeRenderer();
-        r->applyPreset(preset);
-        r->params().set("scene.texture_size", "128");
-        r->params().set("dof.precision", precision);
+        auto r = makeRenderer(preset, {{"dof.precision", precision}});
         return renderImage(*r, kSize, *preset.camera);
     };
     const Image brief = renderWith("8bit");
     const Image gbuffer = renderWith("gbuffer");
     const Image floating = renderWith("float");
-    EXPECT_LT(differingFraction(gbuffer, brief, 2), 0.01) << saveForInspection(gbuffer, "dof-gbuffer-park");
+    EXPECT_LT(differingFraction(gbuffer, brief, 2), 0.01)
+        << saveForInspection(gbuffer, "dof-gbuffer-park");
     EXPECT_GT(differingFraction(floating, brief, 2), 0.1) << "the float mode's sky should differ";
 }
 

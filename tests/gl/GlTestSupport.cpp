@@ -22,6 +22,17 @@ std::unique_ptr<Renderer> makeRenderer() {
     return r;
 }
 
+std::unique_ptr<Renderer> makeRenderer(const Preset& preset,
+                                       const std::vector<std::pair<std::string, std::string>>& sets) {
+    auto r = makeRenderer();
+    r->applyPreset(preset);
+    r->params().set("scene.texture_size", "128");
+    for (const auto& [key, value] : sets) {
+        r->params().set(key, value);
+    }
+    return r;
+}
+
 Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames, float dt) {
     FrameInput in;
     in.size = size;

@@ -5,6 +5,7 @@
 
 #include "core/Image.h"
 #include "gl/Context.h"
+#include "render/Presets.h"
 #include "render/Renderer.h"
 #include "scene/Scene.h"
 
@@ -12,6 +13,8 @@
 
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pfx::test {
 
@@ -20,6 +23,10 @@ gl::HeadlessContext& context();
 
 /// A renderer on the test context with small surface textures (fast to build).
 std::unique_ptr<Renderer> makeRenderer();
+
+/// A renderer with `preset` applied, small surface textures again, then each of `sets`.
+std::unique_ptr<Renderer> makeRenderer(const Preset& preset,
+                                       const std::vector<std::pair<std::string, std::string>>& sets);
 
 /// Renders `frames` frames of the current settings and returns the output.
 Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames = 1,

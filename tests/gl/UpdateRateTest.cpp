@@ -53,10 +53,7 @@ TEST_F(UpdateRateTest, TheSpotShadowMapIsMadeEveryNFramesAndAtOnceWhenChanged) {
 TEST_F(UpdateRateTest, AKeptMapGivesTheSameImage) {
     const Preset p = findPreset("shadows-vsm");
     const auto render = [&](const char* every) {
-        auto r = makeRenderer();
-        r->applyPreset(p);
-        r->params().set("scene.texture_size", "128");
-        r->params().set("shadows.spot_update_every", every);
+        auto r = makeRenderer(p, {{"shadows.spot_update_every", every}});
         return renderImage(*r, kSize, *p.camera, 2); // frame 1 keeps frame 0's map
     };
     EXPECT_EQ(differingFraction(render("1"), render("4")), 0.0);

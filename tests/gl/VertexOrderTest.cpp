@@ -25,10 +25,7 @@ using VertexOrderTest = GlTest;
 
 Image renderWith(const std::string& preset, bool vertexCache) {
     const Preset p = findPreset(preset);
-    auto r = makeRenderer();
-    r->applyPreset(p);
-    r->params().set("scene.texture_size", "128");
-    r->params().set("render.vertex_cache", vertexCache ? "true" : "false");
+    auto r = makeRenderer(p, {{"render.vertex_cache", vertexCache ? "true" : "false"}});
     const Image img = renderImage(*r, kSize, *p.camera);
     EXPECT_EQ(r->gpuScene().vertexCache(), vertexCache);
     return img;
