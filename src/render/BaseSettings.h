@@ -57,6 +57,7 @@ struct RenderSettings {
     bool wireframe = false;
     bool culling = true;
     bool vertexCache = true;
+    bool lod = true;
 
     void describe(ParamBuilder& b);
 };

@@ -183,6 +183,12 @@ void GpuScene::bindMaterial(int index) const {
                           sizeof(MaterialBlock));
 }
 
+DrawFilter& DrawFilter::within(const ViewSelection& v) {
+    frustum = v.frustum ? &*v.frustum : nullptr;
+    lod = v.lod ? &*v.lod : nullptr;
+    return *this;
+}
+
 DrawCount GpuScene::draw(const DrawFilter& filter,
                          std::span<const MeshReplacement> replacements) const {
     if (replacements.size() > 32) {
@@ -218,8 +224,15 @@ DrawCount GpuScene::draw(const DrawFilter& filter,
             continue;
         }
         const int mesh = b.coarseMesh >= 0 && !filter.fineMeshes ? b.coarseMesh : b.mesh;
-        const MeshRange& r = m_meshes[static_cast<std::size_t>(mesh)];
-        const auto drawRun = [&](int first, int instances) {
+        const std::span<const LodLevel> lods =
+            filter.lod != nullptr ? m_scene.lodsOf(mesh) : std::span<const LodLevel>();
+        // Level 0: the batch's own mesh; level k: its k-th coarser one.
+        const auto rangeAt = [&](int level) -> const MeshRange& {
+            const int drawn = level == 0 ? mesh : lods[static_cast<std::size_t>(level - 1)].mesh;
+            return m_meshes[static_cast<std::size_t>(drawn)];
+        };
+        const auto drawRun = [&](int first, int instances, int level) {
+            const MeshRange& r = rangeAt(level);
             pointInstances(first);
             glDrawElementsInstancedBaseVertex(
                 GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
@@ -229,32 +242,85 @@ DrawCount GpuScene::draw(const DrawFilter& filter,
             count.instances += instances;
             count.triangles += static_cast<long long>(r.indexCount / 3) * instances;
         };
-        if (filter.frustum == nullptr) {
-            drawRun(b.firstInstance, b.instanceCount);
+        if (filter.frustum == nullptr && lods.empty()) {
+            drawRun(b.firstInstance, b.instanceCount, 0);
             continue;
         }
-        // Runs of visible instances; a gap of a few culled ones is drawn rather
-        // than split (a draw call costs more than a few small instances).
+        const auto levelOf = [&](const Sphere& bounds) {
+            if (lods.empty()) {
+                return 0;
+            }
+            const float radius = filter.lod->radiusPixels(bounds);
+            int level = 0;
+            while (static_cast<std::size_t>(level) < lods.size() &&
+                   radius <= lods[static_cast<std::size_t>(level)].maxRadiusPixels) {
+                ++level;
+            }
+            return level;
+        };
+        // Runs of visible instances, each drawn at one level (the finest of its
+        // instances). A gap of a few culled ones is drawn rather than split (a draw call
+        // costs more than a few small instances); two runs of different levels are
+        // drawn as one at the finer level when that adds fewer triangles than a draw
+        // call is worth.
         constexpr int kMaxGap = 4;
+        constexpr long long kDrawCallTriangles = 4000;
+        const auto trianglesAt = [&](int level) {
+            return static_cast<long long>(rangeAt(level).indexCount / 3);
+        };
+        struct Run {
+            int first = -1; ///< -1: none
+            int last = -1;
+            int level = 0;
+            long long triangles = 0; ///< at its level, its culled gaps included
+        };
+        Run run;     // to be drawn, perhaps with more
+        Run segment; // the instances since the last change of level
+        const auto settle = [&] {
+            // Adds `segment` to `run`, or draws `run` and starts it anew with `segment`.
+            if (segment.first < 0) {
+                return;
+            }
+            if (run.first >= 0) {
+                const int level = std::min(run.level, segment.level);
+                const long long merged = (segment.last + 1 - run.first) * trianglesAt(level);
+                if (merged - run.triangles - segment.triangles < kDrawCallTriangles) {
+                    run = {run.first, segment.last, level, merged};
+                    segment = {};
+                    return;
+                }
+                drawRun(run.first, run.last + 1 - run.first, run.level);
+            }
+            run = segment;
+            segment = {};
+        };
         const int drawnBefore = count.instances;
-        int runStart = -1;
-        int last = -1;
         const int end = b.firstInstance + b.instanceCount;
         for (int i = b.firstInstance; i < end; ++i) {
-            if (!filter.frustum->intersects(m_bounds[static_cast<std::size_t>(i)])) {
+            const Sphere& bounds = m_bounds[static_cast<std::size_t>(i)];
+            if (filter.frustum != nullptr && !filter.frustum->intersects(bounds)) {
                 continue;
             }
-            if (runStart >= 0 && i - last - 1 > kMaxGap) {
-                drawRun(runStart, last + 1 - runStart);
-                runStart = -1;
+            const int level = levelOf(bounds);
+            const int previous = segment.first >= 0 ? segment.last : run.last;
+            if (previous >= 0 && i - previous - 1 > kMaxGap) {
+                settle();
+                drawRun(run.first, run.last + 1 - run.first, run.level);
+                run = {};
+            } else if (segment.first >= 0 && level == segment.level) {
+                segment.triangles += (i - segment.last) * trianglesAt(level);
+                segment.last = i;
+                continue;
+            } else {
+                settle();
             }
-            if (runStart < 0) {
-                runStart = i;
-            }
-            last = i;
+            // A new segment; a gap before it, if any, is drawn with it.
+            const int first = run.first >= 0 ? run.last + 1 : i;
+            segment = {first, i, level, (i + 1 - first) * trianglesAt(level)};
         }
-        if (runStart >= 0) {
-            drawRun(runStart, last + 1 - runStart);
+        settle();
+        if (run.first >= 0) {
+            drawRun(run.first, run.last + 1 - run.first, run.level);
         }
         count.culled += b.instanceCount - (count.instances - drawnBefore);
     }

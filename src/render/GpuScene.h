@@ -9,6 +9,7 @@
 #include "gl/Texture.h"
 #include "gl/VertexArray.h"
 #include "scene/Frustum.h"
+#include "scene/Lod.h"
 #include "scene/Scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -22,6 +23,14 @@ namespace pfx {
 
 class GpuMesh;
 
+/// How a view selects what it draws of the scene: the volume it culls with and the
+/// view its levels of detail are chosen for; either is left empty when its setting
+/// (render.culling, render.lod) is off.
+struct ViewSelection {
+    std::optional<Frustum> frustum;
+    std::optional<LodView> lod;
+};
+
 /// Which batches a pass draws: those with none of `exclude`'s tags and, when
 /// `only` is non-zero, at least one of its tags.
 struct DrawFilter {
@@ -34,12 +43,13 @@ struct DrawFilter {
     bool fineMeshes = false;
     /// Instances whose bounding spheres lie wholly outside it are not drawn (null: all).
     const Frustum* frustum = nullptr;
+    /// Instances that look small in it are drawn with their mesh's coarser levels of
+    /// detail (Scene::lods; null: every instance with its own mesh).
+    const LodView* lod = nullptr;
 
-    /// Culls with `f` (kept alive by the caller) when it holds one.
-    DrawFilter& within(const std::optional<Frustum>& f) {
-        frustum = f ? &*f : nullptr;
-        return *this;
-    }
+    /// Culls with `v`'s frustum and picks levels of detail with its LodView, each
+    /// when it holds one (`v` kept alive by the caller).
+    DrawFilter& within(const ViewSelection& v);
 
     bool accepts(std::uint32_t tags, bool castsShadow, int instanceIndex) const {
         return (tags & exclude) == 0 && (only == 0 || (tags & only) != 0) &&

@@ -99,29 +99,49 @@ void FrameContext::drawScene(const DrawFilter& filter) {
     draws += gpuScene.draw(filter, renderer.meshReplacements());
 }
 
-std::optional<Frustum> FrameContext::cullVolume(const SceneView& view) const {
-    if (!renderer.settings().render.culling) {
-        return std::nullopt;
+ViewSelection FrameContext::viewSelection(const SceneView& view) const {
+    const RenderSettings& settings = renderer.settings().render;
+    ViewSelection v;
+    if (!view.lens()) {
+        const glm::mat4 viewProj = view.proj * view.view;
+        if (settings.culling) {
+            v.frustum = Frustum::fromViewProj(viewProj);
+        }
+        if (settings.lod) {
+            v.lod = LodView::fromViewProj(viewProj, view.size);
+        }
+        return v;
     }
-    if (view.lens()) {
-        // A lens, not a frustum: the cone of the largest angle the viewport shows, as
-        // the lens's clip distance cuts it (common/projection.glsl).
-        const float a = std::max(view.projection.z, 1e-6f);
-        const glm::vec2 size = glm::max(glm::vec2(view.size), glm::vec2(1.0f));
+    // A lens, not a frustum (common/projection.glsl): image radius a sin(theta / 2) in
+    // half shorter sides, so a / 2 of those a radian at the centre (a shorter / 4 pixels).
+    const float a = std::max(view.projection.z, 1e-6f);
+    const glm::vec2 size = glm::max(glm::vec2(view.size), glm::vec2(1.0f));
+    const glm::vec3 axis =
+        glm::normalize(-glm::vec3(view.view[0][2], view.view[1][2], view.view[2][2]));
+    if (settings.culling) {
+        // The cone of the largest angle the viewport shows, as the lens's clip distance
+        // cuts it.
         const float corner = glm::length(size) / std::min(size.x, size.y);
         const float thetaMax =
             std::min(2.0f * std::asin(std::min(1.0f, corner / a)), glm::radians(175.0f));
-        const glm::vec3 axis = -glm::vec3(view.view[0][2], view.view[1][2], view.view[2][2]);
-        return Frustum::cone(view.eye, glm::normalize(axis), thetaMax, view.projection.y);
+        v.frustum = Frustum::cone(view.eye, axis, thetaMax, view.projection.y);
     }
-    return Frustum::fromViewProj(view.proj * view.view);
+    if (settings.lod) {
+        v.lod = LodView::lens(view.eye, axis, a * std::min(size.x, size.y) / 4.0f);
+    }
+    return v;
 }
 
-std::optional<Frustum> FrameContext::cullVolume(const glm::mat4& viewProj) const {
-    if (!renderer.settings().render.culling) {
-        return std::nullopt;
+ViewSelection FrameContext::viewSelection(const glm::mat4& viewProj, glm::ivec2 size) const {
+    const RenderSettings& settings = renderer.settings().render;
+    ViewSelection v;
+    if (settings.culling) {
+        v.frustum = Frustum::fromViewProj(viewProj);
     }
-    return Frustum::fromViewProj(viewProj);
+    if (settings.lod) {
+        v.lod = LodView::fromViewProj(viewProj, size);
+    }
+    return v;
 }
 
 void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
@@ -530,7 +550,7 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
     filter.fineMeshes = view.lens();
-    const std::optional<Frustum> cull = ctx.cullVolume(view);
+    const ViewSelection cull = ctx.viewSelection(view);
     ctx.drawScene(filter.within(cull));
     for (Effect* e : m_enabled) {
         e->drawInScene(ctx, view);
@@ -594,7 +614,7 @@ void Renderer::gbufferPass(FrameContext& ctx) {
     }
     m_gbufferProgram->use();
     filter.fineMeshes = ctx.camera.lens();
-    const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
+    const ViewSelection cull = ctx.viewSelection(ctx.camera);
     ctx.drawScene(filter.within(cull));
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_CLIP_DISTANCE0);

@@ -108,11 +108,13 @@ struct FrameContext {
 
     /// Draws the scene's batches accepted by `filter` with the program in use.
     void drawScene(const DrawFilter& filter);
-    /// The volume to cull a view with: its frustum, or for the fisheye lens (no
-    /// frustum) the sphere of the far plane; nothing when render.culling is off.
-    std::optional<Frustum> cullVolume(const SceneView& view) const;
-    /// The same for a light's view-projection (a shadow map).
-    std::optional<Frustum> cullVolume(const glm::mat4& viewProj) const;
+    /// How `view` selects what it draws: the volume to cull with (its frustum, or for
+    /// the fisheye lens, no frustum, the cone of its widest angle cut by the far plane;
+    /// none when render.culling is off) and the view to pick levels of detail for
+    /// (none when render.lod is off).
+    ViewSelection viewSelection(const SceneView& view) const;
+    /// The same for a light's view-projection onto a shadow map of `size` texels.
+    ViewSelection viewSelection(const glm::mat4& viewProj, glm::ivec2 size) const;
     /// The lit scene (park, effects' objects, sky) for `view` into the bound framebuffer.
     void drawLitScene(const SceneView& view);
     /// The sky dome with the sky program (into whatever framebuffer is bound).

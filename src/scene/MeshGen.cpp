@@ -247,6 +247,12 @@ MeshData sphere(float radius, int slices, int stacks) {
     return mesh;
 }
 
+float sphereDepthError(int slices, int stacks) {
+    const float across = kTwoPi / static_cast<float>(slices);
+    const float along = kPi / static_cast<float>(stacks);
+    return 1.0f - std::cos(0.5f * std::sqrt(across * across + along * along));
+}
+
 // A cylinder: the side patch (u around, v = y / height) plus optional disc caps.
 MeshData cylinder(float radius, float height, int slices, int stacks, bool caps) {
     require(positive(radius) && positive(height), "cylinder", "radius and height must be positive");

@@ -26,6 +26,10 @@ MeshData box(glm::vec3 size, float maxEdge = 0.5f, BoxUv uv = BoxUv::Metric);
 
 /// A UV sphere centred on the origin; u around +Y (0 at +X), v from south to north pole.
 MeshData sphere(float radius, int slices = 32, int stacks = 16);
+/// How far inside the true sphere sphere(1, slices, stacks)'s faces reach at most (at
+/// the middle of an equatorial cell's diagonal), as a fraction of the radius: also a
+/// bound of how far its outline lies inside the sphere's.
+float sphereDepthError(int slices, int stacks);
 
 /// A cylinder from y = 0 to y = height; `caps` adds the top and bottom discs.
 MeshData cylinder(float radius, float height, int slices = 24, int stacks = 4, bool caps = true);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace pfx {
 namespace {
@@ -499,6 +500,15 @@ Scene buildPark(const ParkOptions& options) {
 
     L.bounds.add(glm::vec3(-kParkHalfSize, -0.1f, -kParkHalfSize));
     L.bounds.add(glm::vec3(kParkHalfSize, 8.0f, kParkHalfSize));
+    // Coarser spheres for the crowns, bushes and globes that look small (render.lod):
+    // each is drawn only while its faces lie within half a pixel of the true sphere.
+    // (Added last: the other meshes keep their indices.)
+    for (const glm::ivec2 cells : {glm::ivec2(16, 8), glm::ivec2(8, 4)}) {
+        const int coarser = s.addMesh("sphere-" + std::to_string(cells.x) + "x" +
+                                          std::to_string(cells.y),
+                                      sphere(1.0f, cells.x, cells.y));
+        s.addLod(b.sphere, coarser, 0.5f / sphereDepthError(cells.x, cells.y));
+    }
     s.computeBounds();
     return s;
 }

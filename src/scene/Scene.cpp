@@ -32,6 +32,18 @@ void Scene::add(int mesh, int material, const glm::mat4& model, std::uint32_t ta
     instances.push_back(inst);
 }
 
+void Scene::addLod(int mesh, int coarser, float maxRadiusPixels) {
+    if (lods.size() <= static_cast<std::size_t>(mesh)) {
+        lods.resize(static_cast<std::size_t>(mesh) + 1);
+    }
+    lods[static_cast<std::size_t>(mesh)].push_back({coarser, maxRadiusPixels});
+}
+
+std::span<const LodLevel> Scene::lodsOf(int mesh) const {
+    const auto i = static_cast<std::size_t>(mesh);
+    return i < lods.size() ? std::span<const LodLevel>(lods[i]) : std::span<const LodLevel>();
+}
+
 void Scene::computeBounds() {
     std::vector<Bounds> meshBounds;
     meshBounds.reserve(meshes.size());

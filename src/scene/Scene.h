@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,13 @@ struct ParkLayout {
     Bounds bounds;
 };
 
+/// A coarser tessellation of a mesh, drawn for instances whose bounding spheres look
+/// no larger than `maxRadiusPixels` (render.lod; scene/Lod.h).
+struct LodLevel {
+    int mesh = 0;
+    float maxRadiusPixels = 0.0f;
+};
+
 struct Scene {
     std::vector<MeshData> meshes;
     std::vector<std::string> meshNames;
@@ -78,12 +86,19 @@ struct Scene {
     std::vector<Instance> instances;
     ParkLayout layout;
     Bounds bounds; ///< of every instance
+    /// By mesh: its coarser tessellations, finest first (smaller and smaller radii);
+    /// meshes past the end, or with none, have no level of detail.
+    std::vector<std::vector<LodLevel>> lods;
 
     int addMesh(std::string name, MeshData mesh);
     int addMaterial(Material material);
     int findMaterial(const std::string& name) const; ///< -1 if none
     void add(int mesh, int material, const glm::mat4& model, std::uint32_t tags = kTagNone,
              int index = 0);
+    /// Adds `coarser` as `mesh`'s next level of detail (coarser than those it has).
+    void addLod(int mesh, int coarser, float maxRadiusPixels);
+    /// `mesh`'s levels of detail (empty: none).
+    std::span<const LodLevel> lodsOf(int mesh) const;
     void computeBounds();
     std::size_t triangleCount() const;
 };

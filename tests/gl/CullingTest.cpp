@@ -28,6 +28,9 @@ Frame renderWith(const std::string& preset, const CameraPose& camera, bool culli
         r->params().set("fisheye.fov", "100"); // a lens narrow enough to leave some out
     }
     r->params().set("render.culling", culling ? "true" : "false");
+    // Levels of detail off: the level a run of instances is drawn at depends on what is
+    // culled around it (GpuScene::draw), so only culling is compared here.
+    r->params().set("render.lod", "false");
     Frame f;
     f.image = renderImage(*r, kSize, camera);
     f.stats = r->frameStats();
@@ -74,6 +77,7 @@ TEST_F(CullingTest, OnlyTheLensDrawsTheFinelyTessellatedGround) {
         r->applyPreset(findPreset("park"));
         r->params().set("scene.texture_size", "128");
         r->params().set("render.culling", "false");
+        r->params().set("render.lod", "false"); // the lens's sizes differ from the camera's
         r->params().set("fisheye.enabled", lens ? "true" : "false");
         renderImage(*r, kSize, kInwards);
         return r->frameStats().triangles;

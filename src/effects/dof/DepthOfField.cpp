@@ -190,7 +190,7 @@ void DepthOfField::distancePass(FrameContext& ctx) {
     DrawFilter all;
     all.materials = false;
     all.fineMeshes = ctx.camera.lens();
-    const std::optional<Frustum> cull = ctx.cullVolume(ctx.camera);
+    const ViewSelection cull = ctx.viewSelection(ctx.camera);
     ctx.drawScene(all.within(cull));
     glDisable(GL_CLIP_DISTANCE0);
 }

@@ -285,7 +285,7 @@ void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool mom
         glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
     }
     DrawFilter casters = casterFilter(moments);
-    const std::optional<Frustum> cull = ctx.cullVolume(viewProj);
+    const ViewSelection cull = ctx.viewSelection(viewProj, {side, side});
     ctx.drawScene(casters.within(cull));
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (moments) {
@@ -361,7 +361,7 @@ void Shadows::sunPass(FrameContext& ctx) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
         }
-        const std::optional<Frustum> cull = ctx.cullVolume(c.viewProj);
+        const ViewSelection cull = ctx.viewSelection(c.viewProj, {side, side});
         ctx.drawScene(casters.within(cull));
         glDisable(GL_POLYGON_OFFSET_FILL);
         if (moments && m_params.vsmBlur > 0) {
