@@ -36,6 +36,10 @@ MeshData cylinder(float radius, float height, int slices = 24, int stacks = 4, b
 
 /// A cone with its base disc at y = 0 and apex at y = height (with a base cap).
 MeshData cone(float radius, float height, int slices = 24, int stacks = 4);
+/// How far inside the true cone cone(1, h, slices, stacks)'s faces reach at most (at
+/// the middle of a base edge), as a fraction of the base radius (whatever the stacks:
+/// the side's rows lie in the same planes).
+float coneDepthError(int slices);
 
 /// A torus around +Y centred on the origin: ring radius R, tube radius r.
 MeshData torus(float ringRadius, float tubeRadius, int segments = 48, int sides = 16);

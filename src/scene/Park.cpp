@@ -500,14 +500,20 @@ Scene buildPark(const ParkOptions& options) {
 
     L.bounds.add(glm::vec3(-kParkHalfSize, -0.1f, -kParkHalfSize));
     L.bounds.add(glm::vec3(kParkHalfSize, 8.0f, kParkHalfSize));
-    // Coarser spheres for the crowns, bushes and globes that look small (render.lod):
-    // each is drawn only while its faces lie within half a pixel of the true sphere.
-    // (Added last: the other meshes keep their indices.)
+    // Coarser spheres (crowns, bushes, globes) and cones (conifers) for where they look
+    // small (render.lod): each is drawn only while its faces lie within half a pixel of
+    // the true surface. (Added last: the other meshes keep their indices.)
+    constexpr float kLodPixels = 0.5f;
     for (const glm::ivec2 cells : {glm::ivec2(16, 8), glm::ivec2(8, 4)}) {
-        const int coarser = s.addMesh("sphere-" + std::to_string(cells.x) + "x" +
-                                          std::to_string(cells.y),
-                                      sphere(1.0f, cells.x, cells.y));
-        s.addLod(b.sphere, coarser, 0.5f / sphereDepthError(cells.x, cells.y));
+        const std::string name = std::to_string(cells.x) + "x" + std::to_string(cells.y);
+        s.addLod(b.sphere, s.addMesh("sphere-" + name, sphere(1.0f, cells.x, cells.y)),
+                 kLodPixels / sphereDepthError(cells.x, cells.y));
+    }
+    for (const int slices : {12, 6}) {
+        // One stack: the side's rows lie in the same planes (the lens's bending needs
+        // them only where the cone is large).
+        s.addLod(b.cone, s.addMesh("cone-" + std::to_string(slices), cone(1.0f, 1.0f, slices, 1)),
+                 kLodPixels / coneDepthError(slices));
     }
     s.computeBounds();
     return s;

@@ -1,8 +1,8 @@
 // Level of detail (scene/Lod.h): a sphere's size in pixels bounds how far the image
 // of any of its points moves when the point moves by up to its radius, in
 // perspective views (on the axis and at the corners), orthographic views and
-// through the fisheye lens; and the UV sphere's faces lie within the depth error
-// its level of detail is chosen by.
+// through the fisheye lens; and the faces of the UV sphere and of the cone lie
+// within the depth errors their levels of detail are chosen by.
 
 #include "effects/fisheye/FisheyeMath.h"
 #include "scene/Lod.h"
@@ -156,6 +156,34 @@ TEST(LodTest, SphereFacesLieWithinTheirDepthError) {
         EXPECT_GT(deepest, error * 0.5f) << cells.x << " x " << cells.y << ": the bound is tight";
     }
     // Halving the cells quadruples the error, near enough.
+    EXPECT_NEAR(meshgen::sphereDepthError(16, 8) / meshgen::sphereDepthError(32, 16), 4.0f, 0.1f);
+}
+
+TEST(LodTest, ConeFacesLieWithinTheirDepthErrorWhateverTheStacks) {
+    for (const glm::ivec2 cells : {glm::ivec2(6, 1), glm::ivec2(12, 1), glm::ivec2(24, 6)}) {
+        const float height = 2.5f;
+        const MeshData m = meshgen::cone(1.0f, height, cells.x, cells.y);
+        const float error = meshgen::coneDepthError(cells.x);
+        float deepest = 0.0f;
+        for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+            const glm::vec3 a = m.vertices[m.indices[t]].position;
+            const glm::vec3 b = m.vertices[m.indices[t + 1]].position;
+            const glm::vec3 c = m.vertices[m.indices[t + 2]].position;
+            if (a.y == 0.0f && b.y == 0.0f && c.y == 0.0f) {
+                continue; // the base disc: as far inside as its rim
+            }
+            for (int i = 0; i <= 8; ++i) {
+                for (int j = 0; i + j <= 8; ++j) {
+                    const glm::vec3 p = a + (b - a) * (static_cast<float>(i) / 8.0f) +
+                                        (c - a) * (static_cast<float>(j) / 8.0f);
+                    const float radius = 1.0f - p.y / height; // the true cone's at p's height
+                    deepest = std::max(deepest, radius - std::hypot(p.x, p.z));
+                }
+            }
+        }
+        EXPECT_LE(deepest, error * 1.0001f) << cells.x << " slices";
+        EXPECT_GT(deepest, error * 0.99f) << cells.x << " slices: the bound is tight";
+    }
     EXPECT_NEAR(meshgen::sphereDepthError(16, 8) / meshgen::sphereDepthError(32, 16), 4.0f, 0.1f);
 }
 
