@@ -423,7 +423,7 @@ Scene buildPark(const ParkOptions& options) {
 
     // --- Hedges round the park with gaps for the avenues.
     {
-        const float len = kParkHalfSize - 1.0f - 3.0f;
+        const float len = kParkHalfSize - 1.0f - 3.0f; // as its coarse copy's (below)
         const int hedge = s.addMesh("hedge", box({len, 1.3f, 1.0f}, 0.5f));
         for (int side = 0; side < 4; ++side) {
             for (float sign : {-1.0f, 1.0f}) {
@@ -515,6 +515,23 @@ Scene buildPark(const ParkOptions& options) {
         s.addLod(b.cone, s.addMesh("cone-" + std::to_string(slices), cone(1.0f, 1.0f, slices, 1)),
                  kLodPixels / coneDepthError(slices));
     }
+    // Coarse copies of the flat, finely cut paths and hedges for the views without the
+    // lens (lit per pixel: the same image), like the lawn's. (Added last, like the
+    // levels of detail.)
+    const auto coarseCopy = [&](const char* fine, const char* coarse, MeshData mesh) {
+        int copy = -1;
+        for (Instance& in : s.instances) {
+            if (s.meshNames[static_cast<std::size_t>(in.mesh)] == fine) {
+                if (copy < 0) {
+                    copy = s.addMesh(coarse, std::move(mesh));
+                }
+                in.coarseMesh = copy;
+            }
+        }
+    };
+    coarseCopy("avenue", "avenue-coarse",
+               grid({2 * kAvenueHalfWidth, kAvenueLength}, {1, int(kAvenueLength / 6.0f)}));
+    coarseCopy("hedge", "hedge-coarse", box({kParkHalfSize - 4.0f, 1.3f, 1.0f}, 6.0f));
     s.computeBounds();
     return s;
 }

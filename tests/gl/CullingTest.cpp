@@ -71,7 +71,7 @@ TEST_F(CullingTest, EveryViewIsCulledAndNoneLosesAnything) {
     }
 }
 
-TEST_F(CullingTest, OnlyTheLensDrawsTheFinelyTessellatedGround) {
+TEST_F(CullingTest, OnlyTheLensDrawsTheFinelyTessellatedGroundPathsAndHedges) {
     const auto triangles = [&](bool lens) {
         auto r = makeRenderer();
         r->applyPreset(findPreset("park"));
@@ -83,8 +83,10 @@ TEST_F(CullingTest, OnlyTheLensDrawsTheFinelyTessellatedGround) {
         return r->frameStats().triangles;
     };
     // The lawn (200 x 200 cells) and the meadow (120 x 120) against their coarse
-    // copies (20 x 20, 12 x 12): two triangles a cell.
-    const long long fineMinusCoarse = 2LL * (200 * 200 + 120 * 120 - 20 * 20 - 12 * 12);
+    // copies (20 x 20, 12 x 12), two triangles a cell; the four avenues (6 x 80 cells
+    // against 1 x 6) and the eight hedges (boxes of 3488 triangles against 68).
+    const long long fineMinusCoarse = 2LL * (200 * 200 + 120 * 120 - 20 * 20 - 12 * 12) +
+                                      4LL * 2 * (6 * 80 - 1 * 6) + 8LL * (3488 - 68);
     EXPECT_EQ(triangles(true) - triangles(false), fineMinusCoarse);
 }
 
