@@ -68,9 +68,9 @@ void RenderSettings::describe(ParamBuilder& b) {
            "order each mesh's triangles for the GPU's vertex cache, so shared vertices are "
            "shaded once: a speed-up only, the same triangles are drawn");
     b.flag("lod", lod,
-           "draw coarser spheres (tree crowns, bushes) where they look small in a view, each "
-           "only while its faces stay within half a pixel of the fine sphere's: a speed-up, "
-           "outlines move by under half a pixel");
+           "draw coarser spheres and cones (tree crowns, bushes, conifers) where they look "
+           "small in a view, each only while its faces stay within half a pixel of the fine "
+           "surface: a speed-up, outlines move by under half a pixel");
 }
 
 } // namespace pfx

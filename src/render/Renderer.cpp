@@ -550,8 +550,8 @@ void Renderer::drawLitScene(FrameContext& ctx, const SceneView& view) {
     DrawFilter filter;
     filter.exclude = m_ownedTags | view.exclude;
     filter.fineMeshes = view.lens();
-    const ViewSelection cull = ctx.viewSelection(view);
-    ctx.drawScene(filter.within(cull));
+    const ViewSelection selection = ctx.viewSelection(view);
+    ctx.drawScene(filter.within(selection));
     for (Effect* e : m_enabled) {
         e->drawInScene(ctx, view);
     }
@@ -614,8 +614,8 @@ void Renderer::gbufferPass(FrameContext& ctx) {
     }
     m_gbufferProgram->use();
     filter.fineMeshes = ctx.camera.lens();
-    const ViewSelection cull = ctx.viewSelection(ctx.camera);
-    ctx.drawScene(filter.within(cull));
+    const ViewSelection selection = ctx.viewSelection(ctx.camera);
+    ctx.drawScene(filter.within(selection));
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_CLIP_DISTANCE0);
 }

@@ -21,6 +21,7 @@ constexpr float kRingInner = 6.0f;
 constexpr float kRingOuter = 8.5f;
 constexpr float kAvenueHalfWidth = 1.5f;
 constexpr float kAvenueLength = kParkHalfSize - 2.0f - kRingOuter + 0.5f;
+constexpr float kHedgeLength = kParkHalfSize - 1.0f - 3.0f; // each of the eight pieces
 constexpr float kPathLift = 0.03f; // paths sit this far above the lawn
 constexpr float kPi = 3.14159265358979f;
 
@@ -423,7 +424,7 @@ Scene buildPark(const ParkOptions& options) {
 
     // --- Hedges round the park with gaps for the avenues.
     {
-        const float len = kParkHalfSize - 1.0f - 3.0f; // as its coarse copy's (below)
+        const float len = kHedgeLength;
         const int hedge = s.addMesh("hedge", box({len, 1.3f, 1.0f}, 0.5f));
         for (int side = 0; side < 4; ++side) {
             for (float sign : {-1.0f, 1.0f}) {
@@ -512,8 +513,9 @@ Scene buildPark(const ParkOptions& options) {
     for (const int slices : {12, 6}) {
         // One stack: the side's rows lie in the same planes (the lens's bending needs
         // them only where the cone is large).
-        s.addLod(b.cone, s.addMesh("cone-" + std::to_string(slices), cone(1.0f, 1.0f, slices, 1)),
-                 kLodPixels / coneDepthError(slices));
+        const int coarser =
+            s.addMesh("cone-" + std::to_string(slices), cone(1.0f, 1.0f, slices, 1));
+        s.addLod(b.cone, coarser, kLodPixels / coneDepthError(slices));
     }
     // Coarse copies of the flat, finely cut paths and hedges for the views without the
     // lens (lit per pixel: the same image), like the lawn's. (Added last, like the
@@ -531,7 +533,7 @@ Scene buildPark(const ParkOptions& options) {
     };
     coarseCopy("avenue", "avenue-coarse",
                grid({2 * kAvenueHalfWidth, kAvenueLength}, {1, int(kAvenueLength / 6.0f)}));
-    coarseCopy("hedge", "hedge-coarse", box({kParkHalfSize - 4.0f, 1.3f, 1.0f}, 6.0f));
+    coarseCopy("hedge", "hedge-coarse", box({kHedgeLength, 1.3f, 1.0f}, 6.0f));
     s.computeBounds();
     return s;
 }

@@ -190,8 +190,8 @@ void DepthOfField::distancePass(FrameContext& ctx) {
     DrawFilter all;
     all.materials = false;
     all.fineMeshes = ctx.camera.lens();
-    const ViewSelection cull = ctx.viewSelection(ctx.camera);
-    ctx.drawScene(all.within(cull));
+    const ViewSelection selection = ctx.viewSelection(ctx.camera);
+    ctx.drawScene(all.within(selection));
     glDisable(GL_CLIP_DISTANCE0);
 }
 

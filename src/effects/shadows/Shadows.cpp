@@ -285,8 +285,8 @@ void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool mom
         glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
     }
     DrawFilter casters = casterFilter(moments);
-    const ViewSelection cull = ctx.viewSelection(viewProj, {side, side});
-    ctx.drawScene(casters.within(cull));
+    const ViewSelection selection = ctx.viewSelection(viewProj, {side, side});
+    ctx.drawScene(casters.within(selection));
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (moments) {
         if (m_params.vsmBlur > 0) {
@@ -361,8 +361,8 @@ void Shadows::sunPass(FrameContext& ctx) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
         }
-        const ViewSelection cull = ctx.viewSelection(c.viewProj, {side, side});
-        ctx.drawScene(casters.within(cull));
+        const ViewSelection selection = ctx.viewSelection(c.viewProj, {side, side});
+        ctx.drawScene(casters.within(selection));
         glDisable(GL_POLYGON_OFFSET_FILL);
         if (moments && m_params.vsmBlur > 0) {
             blurMoments(ctx, m_sunMoments, i, side);
