@@ -4,8 +4,9 @@
 # every preset at 800x600, 1920x1080 and 3840x2160 with the limit reference;
 # every preset with culling off and on at 1920x1080; the relief walls' step
 # counts; the all preset with the vertex-cache order off and on, and with the
-# depth of field's own distance pass and the G-buffer's. Each run writes a
-# readable table (.txt) and its JSON.
+# depth of field's own distance pass and the G-buffer's; every preset with the
+# levels of detail off and on. Each run writes a readable table (.txt) and its
+# JSON.
 set -eu
 out=${1:?usage: scripts/bench-suite.sh OUTDIR [PARKFX]}
 parkfx=${2:-build/release/parkfx}
@@ -24,5 +25,6 @@ run vertex-cache --preset all --size 1920x1080 --frames 60 --warmup 10 --no-limi
     --sweep render.vertex_cache=false,true
 run dof-distance --preset all --size 1920x1080 --frames 60 --warmup 10 --no-limits \
     --sweep dof.precision=8bit,gbuffer
+run lod --size 1920x1080 --frames 60 --warmup 10 --no-limits --sweep render.lod=false,true
 "$parkfx" render --preset park --size 1920x1080 -o "$out/park.png" >/dev/null
 echo "tables in $out/*.txt"
