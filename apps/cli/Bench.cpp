@@ -351,6 +351,8 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     nlohmann::json passes = nlohmann::json::array();
     std::map<std::string, double> passMedians;
     double gpuFrame = 0.0;
+    std::vector<double> frameSums(static_cast<std::size_t>(frames), 0.0);
+    bool perFrame = true;
     std::printf("\n%s, %dx%d\n  %-24s %10s %10s\n", run.label.c_str(), size.width, size.height,
                 "pass", "median ms", "p95 ms");
     // The no-op driver answers timer queries with zeros: no GPU times, as without queries.
@@ -361,6 +363,17 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
         }
         nlohmann::json s = summary(samples);
         const double median = s["median"].get<double>();
+        // The frame's time: each frame's passes added up, then the median over the
+        // frames, so that a pass made on some frames only (glass.update_every,
+        // shadows.spot_update_every: near zero on the others) counts as often as it
+        // runs. A pass without one result a frame makes it the sum of the medians.
+        if (samples.size() == static_cast<std::size_t>(frames)) {
+            for (std::size_t i = 0; i < samples.size(); ++i) {
+                frameSums[i] += samples[i];
+            }
+        } else {
+            perFrame = false;
+        }
         gpuFrame += median;
         passMedians[name] = median;
         std::printf("  %-24s %10.3f %10.3f\n", name.c_str(), median, s["p95"].get<double>());
@@ -396,6 +409,20 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
             }
         }
     }
+    // The mean too: with passes made every N frames it is the time a frame takes on
+    // average (what the frame rate follows), where the median is that of the frames
+    // most common.
+    nlohmann::json gpuFrameJson = {
+        {"median", passes.empty() ? nlohmann::json() : nlohmann::json(gpuFrame)}};
+    if (perFrame && !passes.empty()) {
+        gpuFrameJson = summary(frameSums);
+        gpuFrame = gpuFrameJson["median"].get<double>();
+        double total = 0.0;
+        for (const double v : frameSums) {
+            total += v;
+        }
+        gpuFrameJson["mean"] = total / static_cast<double>(frames);
+    }
     const nlohmann::json cpuSummary = summary(cpu);
     const FrameStats& fs = r.frameStats();
     if (passes.empty()) {
@@ -403,7 +430,11 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
                                                     : "this driver draws nothing");
     }
     if (!passes.empty()) {
-        std::printf("  %-24s %10.3f\n", "(gpu frame, sum)", gpuFrame);
+        std::printf("  %-24s %10.3f\n", perFrame ? "(gpu frame)" : "(gpu frame, sum)", gpuFrame);
+        if (gpuFrameJson.contains("mean")) {
+            std::printf("  %-24s %10.3f\n", "(gpu frame, mean)",
+                        gpuFrameJson["mean"].get<double>());
+        }
     }
     std::printf("  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n"
                 "  %-24s %10lld\n",
@@ -414,8 +445,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
                             {"size", sizeJson(size)},
                             {"passes", passes},
                             {"parts", parts},
-                            {"gpu_frame_ms",
-                             {{"median", passes.empty() ? nlohmann::json() : nlohmann::json(gpuFrame)}}},
+                            {"gpu_frame_ms", gpuFrameJson},
                             {"cpu_ms", cpuSummary},
                             {"draw_calls", fs.drawCalls},
                             {"instances_drawn", fs.instancesDrawn},

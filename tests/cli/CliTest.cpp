@@ -497,6 +497,40 @@ TEST_F(Cli, MesasNoOpDriverMeasuresCpuTimesButWritesNoBlankImage) {
     EXPECT_FALSE(fs::exists(path("out.png")));
 }
 
+TEST_F(Cli, BenchFrameTimeCountsAPassMadeEveryNthFrameAsOftenAsItRuns) {
+    // The cube map made every third frame: in the frame's GPU time (the median of each
+    // frame's passes added up) it counts on the frames it runs in, not in every frame
+    // (the sum of the passes' medians, about the main pass's time only, or, with one
+    // frame in two, the cube map's time in full).
+    const RunResult r = runParkfx({"bench", "--preset", "glass", "--size", "64x48", "--frames",
+                                   "6", "--warmup", "1", "--no-limits", "--set",
+                                   "glass.update_every=3", "--json", path("bench.json")});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
+    const nlohmann::json& glass = j["presets"][0];
+    if (glass["passes"].empty()) {
+        GTEST_SKIP() << "no timer queries on this driver";
+    }
+    double sumOfMedians = 0.0;
+    double cubeMap = -1.0;
+    for (const nlohmann::json& pass : glass["passes"]) {
+        EXPECT_EQ(pass["gpu_ms"]["samples"].get<int>(), 6) << pass.dump();
+        sumOfMedians += pass["gpu_ms"]["median"].get<double>();
+        if (pass["name"] == "glass.cubemap") {
+            cubeMap = pass["gpu_ms"]["p95"].get<double>(); // a frame that made it
+        }
+    }
+    ASSERT_GT(cubeMap, 0.0) << glass.dump(2);
+    const nlohmann::json& frame = glass["gpu_frame_ms"];
+    // Four frames of six without the cube map: the median frame is one of those, and the
+    // sum of the medians too leaves the cube map out; the mean has a third of it.
+    EXPECT_LT(frame["median"].get<double>(), sumOfMedians + 0.5 * cubeMap) << frame.dump();
+    EXPECT_GT(frame["mean"].get<double>(), frame["median"].get<double>() + cubeMap / 4.0)
+        << frame.dump();
+    EXPECT_EQ(frame["samples"].get<int>(), 6) << frame.dump();
+    EXPECT_TRUE(mentions(r, "(gpu frame, mean)"));
+}
+
 TEST_F(Cli, BenchWithoutTimerQueriesReportsCpuTimesAndNoGpuTimes) {
     const RunResult r = runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames",
                                    "2", "--warmup", "1", "--json", path("bench.json")},
