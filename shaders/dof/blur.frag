@@ -42,7 +42,9 @@ void main() {
         if (uReject == 1 && c <= 0.5 * centre) { // "at least half smaller" (the brief)
             continue;
         }
-        sum += texture(uScene, q).rgb;
+        // Level 0 named: a tap some pixels skip has no implicit derivatives (and the
+        // scene's colour has no other level).
+        sum += textureLod(uScene, q, 0.0).rgb;
         count += 1.0;
     }
     vec3 color = sum / count;

@@ -39,8 +39,10 @@ float planarDepth(ivec2 p) { return texelFetch(uGPlanar, p, 0).r; }
 
 // The height map between pixel centres (bilinear): far from the camera, the
 // ground's depth changes by metres from one row to the next, and a ray point
-// compared with its nearest pixel would see false steps.
-float planarDepthAt(vec2 p, ivec2 size) { return texture(uGPlanar, p / vec2(size)).r; }
+// compared with its nearest pixel would see false steps. Level 0 named: the reads
+// sit in the march's loop, whose rays end pixel by pixel, where implicit
+// derivatives are undefined (the target has no other level).
+float planarDepthAt(vec2 p, ivec2 size) { return textureLod(uGPlanar, p / vec2(size), 0.0).r; }
 
 // A rotation angle per block (the rays' random directions differ block to block).
 float blockAngle(ivec2 b) {
