@@ -522,11 +522,16 @@ TEST_F(Cli, BenchFrameTimeCountsAPassMadeEveryNthFrameAsOftenAsItRuns) {
     }
     ASSERT_GT(cubeMap, 0.0) << glass.dump(2);
     const nlohmann::json& frame = glass["gpu_frame_ms"];
-    // Four frames of six without the cube map: the median frame is one of those, and the
-    // sum of the medians too leaves the cube map out; the mean has a third of it.
-    EXPECT_LT(frame["median"].get<double>(), sumOfMedians + 0.5 * cubeMap) << frame.dump();
-    EXPECT_GT(frame["mean"].get<double>(), frame["median"].get<double>() + cubeMap / 4.0)
-        << frame.dump();
+    // Four frames of six without the cube map (which on this rasteriser costs many times
+    // the rest): the median frame is one of those, as the sum of the medians leaves the
+    // cube map out too; the mean has its two makings in; the p95 frame is one of them.
+    const double median = frame["median"].get<double>();
+    const double mean = frame["mean"].get<double>();
+    const double p95 = frame["p95"].get<double>();
+    EXPECT_LT(median, sumOfMedians + 0.5 * cubeMap) << frame.dump();
+    EXPECT_LT(median, 0.5 * p95) << frame.dump();
+    EXPECT_GT(mean, 1.5 * median) << frame.dump();
+    EXPECT_LT(mean, p95) << frame.dump();
     EXPECT_EQ(frame["samples"].get<int>(), 6) << frame.dump();
     EXPECT_TRUE(mentions(r, "(gpu frame, mean)"));
 }
