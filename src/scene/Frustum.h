@@ -16,6 +16,11 @@
 
 namespace pfx {
 
+/// Row `i` of `m` (glm's matrices are column-major: m[column][row]).
+inline glm::vec4 matrixRow(const glm::mat4& m, int i) {
+    return {m[0][i], m[1][i], m[2][i], m[3][i]};
+}
+
 struct Sphere {
     glm::vec3 centre{0.0f};
     float radius = 0.0f;
@@ -27,10 +32,10 @@ public:
     /// pointing inwards, normalised so distances are in world units.
     static Frustum fromViewProj(const glm::mat4& viewProj) {
         Frustum f;
-        const glm::vec4 row0{viewProj[0][0], viewProj[1][0], viewProj[2][0], viewProj[3][0]};
-        const glm::vec4 row1{viewProj[0][1], viewProj[1][1], viewProj[2][1], viewProj[3][1]};
-        const glm::vec4 row2{viewProj[0][2], viewProj[1][2], viewProj[2][2], viewProj[3][2]};
-        const glm::vec4 row3{viewProj[0][3], viewProj[1][3], viewProj[2][3], viewProj[3][3]};
+        const glm::vec4 row0 = matrixRow(viewProj, 0);
+        const glm::vec4 row1 = matrixRow(viewProj, 1);
+        const glm::vec4 row2 = matrixRow(viewProj, 2);
+        const glm::vec4 row3 = matrixRow(viewProj, 3);
         f.m_planes = {row3 + row0, row3 - row0, row3 + row1, row3 - row1, row3 + row2, row3 - row2};
         f.m_count = 6;
         for (glm::vec4& p : f.m_planes) {

@@ -30,9 +30,9 @@ class LodView {
 public:
     /// The view of `viewProj` (perspective or orthographic) onto `size` pixels.
     static LodView fromViewProj(const glm::mat4& viewProj, glm::ivec2 size) {
-        const glm::vec4 row0{viewProj[0][0], viewProj[1][0], viewProj[2][0], viewProj[3][0]};
-        const glm::vec4 row1{viewProj[0][1], viewProj[1][1], viewProj[2][1], viewProj[3][1]};
-        const glm::vec4 row3{viewProj[0][3], viewProj[1][3], viewProj[2][3], viewProj[3][3]};
+        const glm::vec4 row0 = matrixRow(viewProj, 0);
+        const glm::vec4 row1 = matrixRow(viewProj, 1);
+        const glm::vec4 row3 = matrixRow(viewProj, 3);
         LodView v;
         // Pixels per unit of x / w and y / w: per metre (orthographic) or per unit of
         // tangent (perspective).
