@@ -53,16 +53,15 @@ float blockAngle(ivec2 b) {
     return float(h & 0xffffu) / 65536.0 * 2.0 * kPi;
 }
 
-// The kernel direction k in the frame (t, b, n), turned by angle a round n.
-vec3 orient(vec3 k, vec3 t, vec3 b, vec3 n, float a) {
-    float c = cos(a);
-    float s = sin(a);
-    vec2 xy = vec2(c * k.x - s * k.y, s * k.x + c * k.y);
+// The kernel direction k in the frame (t, b, n), turned round n by the angle
+// whose cosine and sine are cs.
+vec3 orient(vec3 k, vec3 t, vec3 b, vec3 n, vec2 cs) {
+    vec2 xy = vec2(cs.x * k.x - cs.y * k.y, cs.y * k.x + cs.x * k.y);
     return t * xy.x + b * xy.y + n * k.z;
 }
 
 // Height-field AO (brief and distance-weighted).
-float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angle) {
+float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs) {
     // Focal lengths in pixels, and the pixel's offset from the image centre.
     vec2 f = vec2(uProj[0][0], uProj[1][1]) * vec2(size) * 0.5;
     vec2 c = vec2(rep) + 0.5 - vec2(size) * 0.5;
@@ -78,7 +77,7 @@ float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angl
     vec3 p = vec3(vec2(rep) + 0.5, -z * uDepthScale);
     float occlusion = 0.0;
     for (int i = 0; i < uRays; ++i) {
-        vec3 w = orient(uKernel[i], t, b, n, angle);
+        vec3 w = orient(uKernel[i], t, b, n, cs);
         // The march, kAoBatch steps at a time: their reads are issued together
         // (they do not depend on each other), then the steps are taken in order,
         // exactly as one at a time would (same points, same first hit).
@@ -93,9 +92,10 @@ float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angl
                 h[k] = -planarDepthAt(q[k].xy, size) * uDepthScale;
             }
             for (int k = 0; k < kAoBatch && !done; ++k) {
-                ivec2 qp = ivec2(floor(q[k].xy));
-                if (s0 + k > uSteps || any(lessThan(qp, ivec2(0))) ||
-                    any(greaterThanEqual(qp, size))) {
+                // Off the screen: floor(q) outside 0..size-1, compared as floats (the
+                // same test without a rounding and a conversion a step).
+                if (s0 + k > uSteps || any(lessThan(q[k].xy, vec2(0.0))) ||
+                    any(greaterThanEqual(q[k].xy, vec2(size)))) {
                     done = true; // the ray's end, or it left the screen: nothing known, no hit
                 } else if (h[k] - q[k].z > uBias) {
                     if (uMethod == 1) {
@@ -115,7 +115,7 @@ float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angl
 }
 
 // Normal-oriented hemisphere in view space (the improved comparison).
-float viewSpaceAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angle) {
+float viewSpaceAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs) {
     vec2 ndc = (vec2(rep) + 0.5) / vec2(size) * 2.0 - 1.0;
     vec3 p = vec3(ndc.x * z / uProj[0][0], ndc.y * z / uProj[1][1], -z);
     vec3 t = normalize(tV - nV * dot(nV, tV));
@@ -123,7 +123,7 @@ float viewSpaceAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, float angle)
     float occlusion = 0.0;
     for (int i = 0; i < uRays; ++i) {
         float scale = mix(0.15, 1.0, pow(float(i + 1) / float(uRays), 2.0));
-        vec3 s = p + orient(uKernel[i], t, b, nV, angle) * uWorldRadius * scale;
+        vec3 s = p + orient(uKernel[i], t, b, nV, cs) * uWorldRadius * scale;
         vec4 clip = uProj * vec4(s, 1.0);
         vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
         ivec2 sp = ivec2(uv * vec2(size));
@@ -149,7 +149,8 @@ void main() {
     vec3 nV = texelFetch(uGNormal, rep, 0).xyz;
     vec3 tV = texelFetch(uGTangent, rep, 0).xyz;
     float angle = blockAngle(block);
-    float ao = uMethod == 2 ? viewSpaceAo(rep, z, nV, tV, size, angle)
-                            : heightFieldAo(rep, z, nV, tV, size, angle);
+    vec2 cs = vec2(cos(angle), sin(angle)); // once a block, not once a ray
+    float ao = uMethod == 2 ? viewSpaceAo(rep, z, nV, tV, size, cs)
+                            : heightFieldAo(rep, z, nV, tV, size, cs);
     fragAo = vec2(ao, z);
 }

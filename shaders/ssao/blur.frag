@@ -30,22 +30,33 @@ void main() {
         return;
     }
     float sigma = max(float(uRadius) * 0.5, 0.5);
-    // exp(-0.5 i^2 / sigma^2) as one exp2 (the blocks are powers of two, so the
-    // block of a pixel is a shift, not an integer division: both cost far more
-    // than the taps on a GPU).
-    float gaussK = -0.5 * 1.4426950408889634 / (sigma * sigma);
+    // Each tap's weight as one exp2 of a sum of logarithms (two transcendentals a tap,
+    // not five: they, not the taps, bound this loop on a GPU):
+    //   Gaussian exp(-0.5 i^2 / sigma^2) = exp2(i^2 gaussK),
+    //   depth similarity exp(-dz^2) = exp2(-dz^2 log2(e)),
+    //   normal similarity max(n.n0, 0)^(4 sharpness) = exp2(4 sharpness log2(n.n0)), 0 at or
+    //   under 90 degrees.
+    // (The blocks are powers of two, so the block of a pixel is a shift, not an integer
+    // division.)
+    const float kLog2E = 1.4426950408889634;
+    float gaussK = -0.5 * kLog2E / (sigma * sigma);
+    float depthK = 1.0 / max(z0 * 0.02 / uSharpness, 1e-4); // dz per metre of depth
+    float normalK = 4.0 * uSharpness;
     float sum = 0.0;
     float weights = 0.0;
     for (int i = -uRadius; i <= uRadius; ++i) {
         ivec2 q = clamp(p + uDirection * i, ivec2(0), size - 1);
         vec2 v = texelFetch(uAo, q >> uInputShift, 0).rg;
-        float w = exp2(float(i * i) * gaussK);
+        float exponent = float(i * i) * gaussK;
+        bool facing = true;
         if (uMode == 2) {
             // The value's own depth (its block's representative in the first pass).
-            float dz = (v.g - z0) / max(z0 * 0.02 / uSharpness, 1e-4);
-            vec3 n = texelFetch(uGNormal, q, 0).xyz;
-            w *= exp(-dz * dz) * pow(max(dot(n, n0), 0.0), 4.0 * uSharpness);
+            float dz = (v.g - z0) * depthK;
+            float c = dot(texelFetch(uGNormal, q, 0).xyz, n0);
+            facing = c > 0.0;
+            exponent += normalK * log2(max(c, 1e-30)) - dz * dz * kLog2E;
         }
+        float w = facing ? exp2(exponent) : 0.0;
         sum += v.r * w;
         weights += w;
     }
