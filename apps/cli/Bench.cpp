@@ -487,12 +487,12 @@ int runBench(const Options& o) {
     for (const Size2 size : sizes) {
         gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     }
-    const auto t1 = Clock::now();
-    Renderer r(*ctx, shaderFiles(o.shaderDir));
-    const double shadersMs = msSince(t1);
-    const auto t2 = Clock::now();
-    r.prepare(); // the park and its textures
-    const double parkMs = msSince(t2);
+    // The park and its textures are made while the driver compiles the programs: "shaders"
+    // is the rest of the renderer's start (starting the programs, then waiting for them).
+    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
+    const double parkMs = r.startUpTimes().parkMs;
+    const double shadersMs = r.startUpTimes().programsMs - parkMs;
+    r.prepare(); // nothing left to do at the default settings
 
     nlohmann::json sizesJson = nlohmann::json::array();
     std::string sizesText;
@@ -547,9 +547,11 @@ int runBench(const Options& o) {
     out["startup_ms"] = startup.ms;
     const nlohmann::json& startupMs = startup.ms;
     std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "
-                "%.1f ms, first frame %.1f ms\n",
+                "%.1f ms (made while the shaders compiled), first frame %.1f ms; %.1f ms to the "
+                "first frame\n",
                 startupMs["context"].get<double>(), startupMs["shaders"].get<double>(),
-                startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0));
+                startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0),
+                startupMs.value("total_to_first_frame", 0.0));
     if (!o.benchJson.empty()) {
         ensureParentDirectory(o.benchJson);
         std::ofstream f(o.benchJson);

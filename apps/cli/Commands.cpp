@@ -97,7 +97,7 @@ int runRender(const Options& o) {
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
-    Renderer r(*ctx, files);
+    Renderer r(*ctx, files, StartUp::ProgramsAndPark);
     configure(r, preset, o.sets);
     renderFrames(r, o, preset, size, o.frames.value_or(preset.frames));
     savePng(o.output, r.readOutput());
@@ -122,7 +122,7 @@ int runGallery(const Options& o) {
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
-    Renderer r(*ctx, files);
+    Renderer r(*ctx, files, StartUp::ProgramsAndPark);
     std::cout << "gallery: rendering " << presets.size() << " presets at " << size.width << "x"
               << size.height << " on " << ctx->info().renderer << "\n";
     for (const Preset& p : presets) {

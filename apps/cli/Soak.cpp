@@ -182,7 +182,7 @@ int runSoak(const Options& o) {
     for (const glm::ivec2 s : lapSizes) {
         gl::checkTargetSize(ctx->info(), s, "soak size");
     }
-    Renderer r(*ctx, shaderFiles(o.shaderDir));
+    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
     configure(r, preset, base);
 
     std::vector<const Param*> everyFrame;

@@ -156,7 +156,7 @@ int run(const cli::Options& o) {
                                                         : reloadFiles->describe()) +
                       (reloadFiles ? "; reload reads " + reloadFiles->describe()
                                    : "; no shader directory to reload from");
-    Renderer renderer(*window, cli::shaderFiles(o.shaderDir));
+    Renderer renderer(*window, cli::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
     for (auto& effect : renderer.settings().effects) {
         for (EffectAction& a : effect->actions()) {
             ui.actions.push_back(std::move(a));

@@ -170,11 +170,16 @@ void FrameContext::drawQuad() {
     ++draws.calls;
 }
 
-Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders)
+Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
+                   StartUp startUp)
     : m_context(context), m_shaders(std::move(shaders)),
       m_settings(std::make_unique<Settings>()), m_frameBlock(gl::kFrameBlock),
       m_lightsBlock(gl::kLightsBlock) {
-
+    const auto started = std::chrono::steady_clock::now();
+    const auto msSince = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
+            .count();
+    };
     const auto align =
         static_cast<std::size_t>(std::max(m_context.info().uniformBufferOffsetAlignment, 16));
     m_viewStride = (sizeof(FrameBlock) + align - 1) / align * align;
@@ -240,11 +245,18 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
     m_viewProgram = &m_shaders.get(targetViewProgramDesc());
+    if (startUp == StartUp::ProgramsAndPark) {
+        // CPU work (and uploads) while the driver's threads compile the batch.
+        const auto park = std::chrono::steady_clock::now();
+        rebuildSceneIfNeeded();
+        m_startUpTimes.parkMs = msSince(park);
+    }
     m_shaders.endBatch();
     // Cube maps filter across face edges (OpenGL 3.3 clamps at each face otherwise).
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
     m_viewSampler = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
     m_viewSampler.setDepthCompare(false);
+    m_startUpTimes.programsMs = msSince(started);
 }
 
 Renderer::~Renderer() = default;

@@ -142,10 +142,24 @@ struct FrameStats {
     std::uint64_t frameIndex = 0;
 };
 
+/// What a Renderer does before its constructor returns.
+enum class StartUp {
+    Programs,        ///< builds its programs; the park waits for prepare() or render()
+    ProgramsAndPark, ///< also makes the park of the default settings while the driver
+                     ///< compiles them (the first frame's wait: the longer, not the sum)
+};
+
+/// Where a Renderer's constructor spent its time (the benchmark's start-up report).
+struct StartUpTimes {
+    double programsMs = 0.0; ///< the programs: started, then waited for
+    double parkMs = 0.0;     ///< of which the park and its textures (StartUp::ProgramsAndPark)
+};
+
 class Renderer {
 public:
     /// `shaders` is where programs come from (embedded copy or a directory).
-    Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders);
+    Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
+             StartUp startUp = StartUp::Programs);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -196,6 +210,7 @@ public:
     const gl::Context& context() const { return m_context; }
     /// Builds the park (or uploads the custom scene) now if the settings changed.
     void prepare();
+    const StartUpTimes& startUpTimes() const { return m_startUpTimes; }
     /// Replaces the park with `scene` (test scenes); scene.* settings stop applying.
     void setCustomScene(std::unique_ptr<Scene> scene);
     /// The scene being drawn; prepare() or render() builds it first.
@@ -283,6 +298,7 @@ private:
     std::size_t m_keptSamples = 0; ///< keepTimerSamples()
     std::vector<PassStats> m_passStats;
     FrameStats m_frameStats;
+    StartUpTimes m_startUpTimes;
 
     gl::Framebuffer m_viewFbo;
     gl::Sampler m_viewSampler; ///< reads depth targets as values, whatever their compare mode

@@ -5,8 +5,10 @@
 #include "GlTestSupport.h"
 
 #include "core/Error.h"
+#include "render/Embedded.h"
 #include "render/Presets.h"
 #include "render/Uniforms.h"
+#include "scene/Park.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -187,6 +189,22 @@ TEST_F(RendererTest, TimersReportEveryPass) {
             EXPECT_GE(ms, 0.0) << name;
         }
     }
+}
+
+// StartUp::ProgramsAndPark makes the park inside the constructor, while the driver
+// compiles (the viewer's and the commands' start); the default start leaves it for later.
+TEST_F(RendererTest, StartingWithTheParkMakesItWhileTheProgramsCompile) {
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    const Renderer plain(context(), files);
+    EXPECT_EQ(plain.startUpTimes().parkMs, 0.0);
+    EXPECT_GT(plain.startUpTimes().programsMs, 0.0);
+
+    Renderer r(context(), files, StartUp::ProgramsAndPark);
+    const StartUpTimes times = r.startUpTimes();
+    EXPECT_GT(times.parkMs, 0.0) << "the park was not made in the constructor";
+    EXPECT_GE(times.programsMs, times.parkMs) << "the park's time is a part of the start's";
+    EXPECT_EQ(r.scene().instances.size(), buildPark({}).instances.size())
+        << "not the park of the default settings";
 }
 
 TEST_F(RendererTest, ParkLooksLikeALitPark) {
