@@ -11,6 +11,7 @@
 
 #include "core/Error.h"
 #include "gl/Context.h"
+#include "gl/GpuTimer.h"
 #include "render/LimitReference.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
@@ -325,10 +326,14 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
     in.size = {size.width, size.height};
     in.dt = 1.0f / 60.0f;
     in.camera = presetCamera(p);
+    // Two frames on the GPU at most, as a window's swaps allow: every frame timed (the
+    // timers' rings never fill) and the CPU's time not the driver's wait for room.
+    gl::FramePacer pacer(2);
     const auto tf = Clock::now();
     for (int i = 0; i < std::max(o.warmup, 1); ++i) {
         in.time = static_cast<double>(i) * in.dt;
         r.render(in);
+        pacer.frameSubmitted();
         if (!startup.firstFrameDone) {
             r.finishTimers();
             startup.ms["first_frame"] = msSince(tf);
@@ -346,6 +351,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
         in.time = static_cast<double>(o.warmup + i) * in.dt;
         r.render(in);
         cpu.push_back(r.frameStats().cpuMs);
+        pacer.frameSubmitted();
     }
     r.finishTimers();
     nlohmann::json passes = nlohmann::json::array();
@@ -376,7 +382,11 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
         }
         gpuFrame += median;
         passMedians[name] = median;
-        std::printf("  %-24s %10.3f %10.3f\n", name.c_str(), median, s["p95"].get<double>());
+        std::printf("  %-24s %10.3f %10.3f", name.c_str(), median, s["p95"].get<double>());
+        if (samples.size() != static_cast<std::size_t>(frames)) {
+            std::printf("  (timed on %zu of %d frames)", samples.size(), frames);
+        }
+        std::printf("\n");
         passes.push_back({{"name", name}, {"gpu_ms", s}});
     }
     nlohmann::json stats = nlohmann::json::object();

@@ -2,6 +2,8 @@
 
 #include "core/Error.h"
 
+#include <string>
+
 namespace pfx::gl {
 
 Query Query::create() {
@@ -163,6 +165,37 @@ std::vector<double> GpuTimer::takeSamples() {
         out.push_back(static_cast<double>(ns) * 1e-6);
     }
     return out;
+}
+
+FramePacer::FramePacer(int limit) : m_limit(limit) {
+    if (limit < 1 || limit > kMaxLimit) {
+        throw UsageError("frames in flight: " + std::to_string(limit) + ", allowed 1.." +
+                         std::to_string(kMaxLimit));
+    }
+}
+
+FramePacer::~FramePacer() {
+    for (int k = 0; k < m_count; ++k) {
+        glDeleteSync(m_fences[static_cast<std::size_t>((m_first + k) % (kMaxLimit + 1))]);
+    }
+}
+
+void FramePacer::frameSubmitted() {
+    constexpr int kSlots = kMaxLimit + 1;
+    m_fences[static_cast<std::size_t>((m_first + m_count) % kSlots)] =
+        glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    ++m_count;
+    while (m_count > m_limit) {
+        GLsync& oldest = m_fences[static_cast<std::size_t>(m_first)];
+        // Flushed, so the wait ends; a second at a time, as long as the GPU takes.
+        while (glClientWaitSync(oldest, GL_SYNC_FLUSH_COMMANDS_BIT, 1'000'000'000u) ==
+               GL_TIMEOUT_EXPIRED) {
+        }
+        glDeleteSync(oldest);
+        oldest = nullptr;
+        m_first = (m_first + 1) % kSlots;
+        --m_count;
+    }
 }
 
 } // namespace pfx::gl

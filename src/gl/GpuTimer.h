@@ -96,4 +96,32 @@ private:
     std::optional<QueryRing> m_ring;
 };
 
+/// Keeps at most `limit` frames on the GPU at once, as a swap chain does: after
+/// each frame is submitted, waits (on a fence) until the one `limit` frames back has
+/// finished. Without it a program that never swaps (headless) runs many frames ahead
+/// of the GPU, every QueryRing fills, and most frames go untimed; with a limit under
+/// QueryRing::kRing none does. The wait is between frames, not inside one.
+class FramePacer {
+public:
+    static constexpr int kMaxLimit = QueryRing::kRing - 1;
+
+    /// `limit` in 1..kMaxLimit (a UsageError otherwise).
+    explicit FramePacer(int limit = 2);
+    ~FramePacer();
+    FramePacer(const FramePacer&) = delete;
+    FramePacer& operator=(const FramePacer&) = delete;
+
+    /// After a frame's last command: fences it, then waits for the oldest frame while
+    /// more than the limit are unfinished.
+    void frameSubmitted();
+    /// Frames submitted whose fences have not been seen signalled.
+    int inFlight() const { return m_count; }
+
+private:
+    int m_limit;
+    std::array<GLsync, kMaxLimit + 1> m_fences{};
+    int m_first = 0; ///< the oldest fence's slot
+    int m_count = 0;
+};
+
 } // namespace pfx::gl

@@ -195,6 +195,35 @@ TEST_F(GlObjectsTest, ABatchFinishesItsProgramsAndNamesTheBrokenOne) {
     EXPECT_THROW(lib.get(bad), gl::ShaderError) << "after the batch, get() builds at once";
 }
 
+// The bench's pacing: at most `limit` frames unfinished, so a frame's timer result is
+// there `limit` frames later (and the timers' rings never fill).
+TEST_F(GlObjectsTest, FramePacerKeepsItsLimitOfFramesOnTheGpu) {
+    EXPECT_THROW(gl::FramePacer(0), UsageError);
+    EXPECT_THROW(gl::FramePacer(gl::FramePacer::kMaxLimit + 1), UsageError);
+    gl::Texture2D t({64, 64}, GL_RGBA8);
+    gl::Framebuffer fb = gl::Framebuffer::create("pacer target");
+    fb.attachColor(0, t);
+    fb.setDrawBuffers(1);
+    fb.bindWithViewport({64, 64});
+    for (int limit = 1; limit <= gl::FramePacer::kMaxLimit; ++limit) {
+        gl::FramePacer pacer(limit);
+        gl::GpuTimer timer;
+        int arrived = 0;
+        for (int frame = 0; frame < 8; ++frame) {
+            timer.begin();
+            glClear(GL_COLOR_BUFFER_BIT);
+            timer.end();
+            pacer.frameSubmitted();
+            EXPECT_LE(pacer.inFlight(), limit);
+            arrived += timer.poll();
+            // Every frame but the last `limit` has finished, so its result has come.
+            EXPECT_GE(arrived, frame + 1 - limit) << "limit " << limit << ", frame " << frame;
+        }
+        timer.finish();
+    }
+    gl::Framebuffer::bindDefault();
+}
+
 TEST_F(GlObjectsTest, GpuTimerMeasuresWithoutWaiting) {
     gl::GpuTimer timer;
     timer.keepSamples(8);
