@@ -31,11 +31,12 @@ void main() {
     }
     float sigma = max(float(uRadius) * 0.5, 0.5);
     // Each tap's weight as one exp2 of a sum of logarithms (two transcendentals a tap,
-    // not five: they, not the taps, bound this loop on a GPU):
+    // not four, and the depth scale divided once a pixel: they, not the taps, bound this
+    // loop on a GPU):
     //   Gaussian exp(-0.5 i^2 / sigma^2) = exp2(i^2 gaussK),
     //   depth similarity exp(-dz^2) = exp2(-dz^2 log2(e)),
-    //   normal similarity max(n.n0, 0)^(4 sharpness) = exp2(4 sharpness log2(n.n0)), 0 at or
-    //   under 90 degrees.
+    //   normal similarity max(n.n0, 0)^(4 sharpness) = exp2(4 sharpness log2(n.n0)), 0 where
+    //   the normals are 90 degrees or more apart.
     // (The blocks are powers of two, so the block of a pixel is a shift, not an integer
     // division.)
     const float kLog2E = 1.4426950408889634;
