@@ -25,13 +25,19 @@ uniform float uWorldRadius;  // metres (view-space method)
 uniform float uDepthScale;   // s: pixels per metre of depth
 uniform float uBias;         // pixels of height (metres for the view-space method)
 uniform int uMethod;         // 0 brief, 1 distance-weighted, 2 view-space hemisphere
-uniform vec3 uKernel[128];   // unit directions round +Z
+uniform vec3 uKernel[128];   // unit directions round +Z; by azimuth for the height field
 
 // March steps read at once (a pure speed-up: the result is the same for any value).
 #ifndef AO_BATCH
 #define AO_BATCH 4
 #endif
 const int kAoBatch = AO_BATCH;
+// The height field's rays from each pixel's own start in the kernel (sorted by azimuth),
+// so that neighbouring pixels march nearly the same way at each turn of the loop (a pure
+// speed-up: the hits are counted, and a count does not depend on the order).
+#ifndef AO_COHERENT
+#define AO_COHERENT 1
+#endif
 
 out vec2 fragAo; // r: AO (occluded fraction), g: planar depth of the representative pixel
 
@@ -61,7 +67,8 @@ vec3 orient(vec3 k, vec3 t, vec3 b, vec3 n, vec2 cs) {
 }
 
 // Height-field AO (brief and distance-weighted).
-float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs) {
+// first: the pixel's first ray (AO_COHERENT).
+float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs, int first) {
     // Focal lengths in pixels, and the pixel's offset from the image centre.
     vec2 f = vec2(uProj[0][0], uProj[1][1]) * vec2(size) * 0.5;
     vec2 c = vec2(rep) + 0.5 - vec2(size) * 0.5;
@@ -76,7 +83,12 @@ float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs) {
     vec3 b = cross(n, t);
     vec3 p = vec3(vec2(rep) + 0.5, -z * uDepthScale);
     float occlusion = 0.0;
-    for (int i = 0; i < uRays; ++i) {
+    for (int j = 0; j < uRays; ++j) {
+#if AO_COHERENT
+        int i = j - first < 0 ? j - first + uRays : j - first;
+#else
+        int i = j;
+#endif
         vec3 w = orient(uKernel[i], t, b, n, cs);
         // The march, kAoBatch steps at a time: their reads are issued together
         // (they do not depend on each other), then the steps are taken in order,
@@ -150,7 +162,11 @@ void main() {
     vec3 tV = texelFetch(uGTangent, rep, 0).xyz;
     float angle = blockAngle(block);
     vec2 cs = vec2(cos(angle), sin(angle)); // once a block, not once a ray
+    // Ray k of the kernel (azimuths from -pi up, about evenly spaced) points at about
+    // angle - pi + 2 pi (k + 1/2) / N here; taken at turn j = k + first of the loop, it
+    // points within pi / N of -pi + 2 pi (j + 1/2) / N at every pixel.
+    int first = int(angle / (2.0 * kPi) * float(uRays) + 0.5) % max(uRays, 1);
     float ao = uMethod == 2 ? viewSpaceAo(rep, z, nV, tV, size, cs)
-                            : heightFieldAo(rep, z, nV, tV, size, cs);
+                            : heightFieldAo(rep, z, nV, tV, size, cs, first);
     fragAo = vec2(ao, z);
 }

@@ -7,10 +7,13 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pfx::ssao {
 namespace {
+
+constexpr float kPi = 3.14159265358979f;
 
 TEST(SsaoMathTest, KernelDirectionsAreUnitAndInTheHemisphere) {
     for (Distribution d : {Distribution::Poisson, Distribution::Normal}) {
@@ -44,6 +47,36 @@ TEST(SsaoMathTest, DirectionsFollowTheirDistribution) {
         EXPECT_LT(std::hypot(mean.x, mean.y), 0.12f); // no side preferred
         for (int q : quadrants) {
             EXPECT_GT(q, 16); // every quadrant of azimuth used
+        }
+    }
+}
+
+// The height-field march takes the rays by azimuth, each pixel from its own start: the
+// same directions (the count of hits is the same), ascending, and spread round the circle
+// about evenly (what makes neighbouring pixels march alike).
+TEST(SsaoMathTest, ByAzimuthReordersTheSameDirectionsRoundTheCircle) {
+    for (Distribution d : {Distribution::Poisson, Distribution::Normal}) {
+        for (int n : {1, 16, 128}) {
+            const auto k = kernel(n, d, 0x55a0u);
+            const auto sorted = byAzimuth(k);
+            ASSERT_EQ(sorted.size(), k.size());
+            for (const glm::vec3& v : k) {
+                EXPECT_EQ(std::count(sorted.begin(), sorted.end(), v),
+                          std::count(k.begin(), k.end(), v));
+            }
+            float worst = 0.0f;
+            for (std::size_t i = 0; i < sorted.size(); ++i) {
+                const float azimuth = std::atan2(sorted[i].y, sorted[i].x);
+                if (i > 0) {
+                    EXPECT_GE(azimuth, std::atan2(sorted[i - 1].y, sorted[i - 1].x));
+                }
+                const float even = -kPi + 2.0f * kPi * (static_cast<float>(i) + 0.5f) /
+                                               static_cast<float>(sorted.size());
+                worst = std::max(worst, std::abs(azimuth - even));
+            }
+            if (n > 1) { // within 60 degrees of an even spread (unsorted: up to 180)
+                EXPECT_LT(worst, kPi / 3.0f) << "n " << n;
+            }
         }
     }
 }

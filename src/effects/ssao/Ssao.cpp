@@ -17,6 +17,7 @@
 #include "render/TextureUnits.h"
 
 #include <array>
+#include <utility>
 
 namespace pfx {
 namespace {
@@ -196,13 +197,21 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
 
 void Ssao::aoPass(FrameContext& ctx) {
     ensureTargets(ctx.targets.size);
-    if (m_kernelRays != m_params.rays || m_kernelDistribution != m_params.distribution) {
+    // The height-field march takes its rays by azimuth (ao.frag; the brief's count of hits
+    // does not depend on their order); the view-space method scales each ray by its index.
+    const bool byAzimuth = m_params.method != kViewSpace;
+    if (m_kernelRays != m_params.rays || m_kernelDistribution != m_params.distribution ||
+        m_kernelByAzimuth != byAzimuth) {
         m_kernel = ssao::kernel(m_params.rays,
                                 m_params.distribution == 0 ? ssao::Distribution::Poisson
                                                            : ssao::Distribution::Normal,
                                 0x55a0u);
+        if (byAzimuth) {
+            m_kernel = ssao::byAzimuth(std::move(m_kernel));
+        }
         m_kernelRays = m_params.rays;
         m_kernelDistribution = m_params.distribution;
+        m_kernelByAzimuth = byAzimuth;
         m_kernelUploadedTo = 0;
     }
     if (m_params.view == kLit) {

@@ -88,6 +88,7 @@ private:
     std::vector<glm::vec3> m_kernel;
     int m_kernelRays = -1;
     int m_kernelDistribution = -1;
+    bool m_kernelByAzimuth = false;
     std::uint64_t m_kernelUploadedTo = 0; ///< the build of the program holding the kernel
 };
 

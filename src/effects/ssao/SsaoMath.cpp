@@ -70,6 +70,14 @@ std::vector<glm::vec3> kernel(int count, Distribution distribution, std::uint32_
     return out;
 }
 
+std::vector<glm::vec3> byAzimuth(std::vector<glm::vec3> directions) {
+    std::stable_sort(directions.begin(), directions.end(),
+                     [](const glm::vec3& a, const glm::vec3& b) {
+                         return std::atan2(a.y, a.x) < std::atan2(b.y, b.x);
+                     });
+    return directions;
+}
+
 glm::ivec2 blockGridSize(glm::ivec2 frame, glm::ivec2 block) {
     return (frame + block - glm::ivec2(1)) / block;
 }

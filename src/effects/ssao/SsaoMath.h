@@ -19,6 +19,11 @@ enum class Distribution { Poisson, Normal };
 /// distributed (sigma 30 degrees), so the rays gather round the normal.
 std::vector<glm::vec3> kernel(int count, Distribution distribution, std::uint32_t seed);
 
+/// The same directions ordered by azimuth, atan2(y, x) from -pi up: the order the
+/// height-field march takes them in (each pixel from its own start), so that at each
+/// step of its loop neighbouring pixels march nearly the same way.
+std::vector<glm::vec3> byAzimuth(std::vector<glm::vec3> directions);
+
 /// Size of the AO target for blocks of dX x dY pixels (each block one texel).
 glm::ivec2 blockGridSize(glm::ivec2 frame, glm::ivec2 block);
 
