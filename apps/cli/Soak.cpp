@@ -182,7 +182,7 @@ int runSoak(const Options& o) {
     for (const glm::ivec2 s : lapSizes) {
         gl::checkTargetSize(ctx->info(), s, "soak size");
     }
-    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
+    Renderer r(*ctx, shaderFiles(o.shaderDir)); // its own scene settings: the park later
     configure(r, preset, base);
 
     std::vector<const Param*> everyFrame;

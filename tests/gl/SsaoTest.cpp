@@ -9,12 +9,16 @@
 #include "GlTestSupport.h"
 
 #include "effects/ssao/Ssao.h"
+#include "render/Embedded.h"
 #include "scene/MeshGen.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <string>
 
 namespace pfx::test {
 namespace {
@@ -69,9 +73,9 @@ AoImage readGreen(const gl::Texture& t) {
     return a;
 }
 
-AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
-             const std::vector<std::pair<std::string, std::string>>& sets) {
-    auto r = makeRenderer();
+AoRun renderAoOn(std::unique_ptr<Renderer> r, std::unique_ptr<Scene> scene,
+                 const CameraPose& pose,
+                 const std::vector<std::pair<std::string, std::string>>& sets) {
     r->setCustomScene(std::move(scene));
     r->params().set("ssao.enabled", "true");
     r->params().set("ssao.view", "ao");
@@ -83,6 +87,11 @@ AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
             readGreen(*r->findTarget("ssao.raw")->texture()),
             readRed(*r->findTarget("ssao.ao")->texture()),
             readRed(*r->findTarget("gbuffer.planar")->texture())};
+}
+
+AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
+             const std::vector<std::pair<std::string, std::string>>& sets) {
+    return renderAoOn(makeRenderer(), std::move(scene), pose, sets);
 }
 
 /// Floor (y = 0) meeting a wall (z = -4) along a crease; the camera looks at it.
@@ -208,6 +217,36 @@ TEST_F(SsaoTest, FourByFourBlocksComputeOncePerBlock) {
     EXPECT_EQ(mismatched, 0) << "blocks were not computed at their centre pixels";
     const double atCrease = meanOver(run.full, 40, 215, creaseRow() - 3, creaseRow() - 1);
     EXPECT_GT(atCrease, 0.1) << "the blocks lost the AO";
+}
+
+// The height-field march takes the rays by azimuth, each pixel from its own start (a
+// speed-up): the brief's AO counts hits, so every block's value is the one the kernel's
+// plain order gives, bit for bit (a wrong start or wrap would skip or repeat rays).
+TEST_F(SsaoTest, TheMarchByAzimuthCountsTheSameHitsAsThePlainOrder) {
+    std::map<std::string, std::string> files = embeddedShaders();
+    std::string& ao = files.at("ssao/ao.frag");
+    const std::string on = "#define AO_COHERENT 1";
+    const auto at = ao.find(on);
+    ASSERT_NE(at, std::string::npos) << "ao.frag no longer has the switch";
+    ao.replace(at, on.size(), "#define AO_COHERENT 0");
+    for (const char* rays : {"16", "5", "1"}) {
+        const std::vector<std::pair<std::string, std::string>> sets = {
+            {"ssao.blur", "none"}, {"ssao.rays", rays}};
+        const AoRun byAzimuth = renderAo(cornerScene(), kCornerView, sets);
+        auto plainFiles = std::make_shared<gl::MemoryShaderFiles>(files, "plain order");
+        auto plain = std::make_unique<Renderer>(context(), plainFiles);
+        plain->params().set("scene.texture_size", "128");
+        const AoRun inOrder = renderAoOn(std::move(plain), cornerScene(), kCornerView, sets);
+        ASSERT_EQ(byAzimuth.raw.values.size(), inOrder.raw.values.size());
+        int differing = 0;
+        double occluded = 0.0;
+        for (std::size_t i = 0; i < inOrder.raw.values.size(); ++i) {
+            differing += byAzimuth.raw.values[i] != inOrder.raw.values[i] ? 1 : 0;
+            occluded += inOrder.raw.values[i];
+        }
+        EXPECT_EQ(differing, 0) << rays << " rays";
+        EXPECT_GT(occluded, 0.0) << "nothing occluded: the comparison shows nothing";
+    }
 }
 
 TEST_F(SsaoTest, MoreRaysLowerTheNoise) {
