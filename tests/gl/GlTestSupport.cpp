@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
 
 namespace pfx::test {
 
@@ -16,8 +17,12 @@ gl::HeadlessContext& context() {
 }
 
 std::unique_ptr<Renderer> makeRenderer() {
-    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
-    auto r = std::make_unique<Renderer>(context(), files);
+    return makeRenderer(
+        std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders"));
+}
+
+std::unique_ptr<Renderer> makeRenderer(std::shared_ptr<const gl::ShaderFiles> files) {
+    auto r = std::make_unique<Renderer>(context(), std::move(files));
     r->params().set("scene.texture_size", "128");
     return r;
 }

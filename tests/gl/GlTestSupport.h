@@ -24,6 +24,9 @@ gl::HeadlessContext& context();
 /// A renderer on the test context with small surface textures (fast to build).
 std::unique_ptr<Renderer> makeRenderer();
 
+/// The same with its programs from `files` (a changed copy of the built-in shaders).
+std::unique_ptr<Renderer> makeRenderer(std::shared_ptr<const gl::ShaderFiles> files);
+
 /// A renderer with `preset` applied, small surface textures again, then each of `sets`.
 std::unique_ptr<Renderer> makeRenderer(const Preset& preset,
                                        const std::vector<std::pair<std::string, std::string>>& sets);

@@ -233,10 +233,9 @@ TEST_F(SsaoTest, TheMarchByAzimuthCountsTheSameHitsAsThePlainOrder) {
         const std::vector<std::pair<std::string, std::string>> sets = {
             {"ssao.blur", "none"}, {"ssao.rays", rays}};
         const AoRun byAzimuth = renderAo(cornerScene(), kCornerView, sets);
-        auto plainFiles = std::make_shared<gl::MemoryShaderFiles>(files, "plain order");
-        auto plain = std::make_unique<Renderer>(context(), plainFiles);
-        plain->params().set("scene.texture_size", "128");
-        const AoRun inOrder = renderAoOn(std::move(plain), cornerScene(), kCornerView, sets);
+        const AoRun inOrder =
+            renderAoOn(makeRenderer(std::make_shared<gl::MemoryShaderFiles>(files, "plain order")),
+                       cornerScene(), kCornerView, sets);
         ASSERT_EQ(byAzimuth.raw.values.size(), inOrder.raw.values.size());
         int differing = 0;
         double occluded = 0.0;
