@@ -54,11 +54,15 @@ void requireDrawingDriver(const gl::Context& ctx) {
     }
 }
 
-void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
-    r.applyPreset(preset);
+void configure(Settings& settings, const Preset& preset, const std::vector<std::string>& sets) {
+    settings.applyPreset(preset);
     for (const std::string& s : sets) {
-        r.params().assign(s);
+        settings.params().assign(s);
     }
+}
+
+void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
+    configure(r.settings(), preset, sets);
 }
 
 void reportGlErrors(gl::Context& ctx) {
@@ -74,10 +78,7 @@ void reportGlErrors(gl::Context& ctx) {
 
 void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
     Settings settings;
-    settings.applyPreset(preset);
-    for (const std::string& s : sets) {
-        settings.params().assign(s);
-    }
+    configure(settings, preset, sets);
 }
 
 std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {
@@ -97,8 +98,9 @@ int runRender(const Options& o) {
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
-    Renderer r(*ctx, files, StartUp::ProgramsAndPark);
-    configure(r, preset, o.sets);
+    // The park of the preset and --set is made while the programs compile.
+    Renderer r(*ctx, files, StartUp::ProgramsAndPark,
+               [&](Settings& s) { configure(s, preset, o.sets); });
     renderFrames(r, o, preset, size, o.frames.value_or(preset.frames));
     savePng(o.output, r.readOutput());
     std::cout << o.output << "\n";
@@ -122,7 +124,9 @@ int runGallery(const Options& o) {
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
-    Renderer r(*ctx, files, StartUp::ProgramsAndPark);
+    // The first preset's park (every preset's, unless a preset or --set changes scene.*).
+    Renderer r(*ctx, files, StartUp::ProgramsAndPark,
+               [&](Settings& s) { configure(s, presets.front(), o.sets); });
     std::cout << "gallery: rendering " << presets.size() << " presets at " << size.width << "x"
               << size.height << " on " << ctx->info().renderer << "\n";
     for (const Preset& p : presets) {

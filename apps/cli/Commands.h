@@ -12,6 +12,7 @@
 namespace pfx {
 struct Preset;
 class Renderer;
+class Settings;
 namespace gl {
 class Context;
 }
@@ -29,7 +30,9 @@ int runSoak(const Options& o);
 /// so bad input is reported (UsageError) before a context is opened.
 void validateSettings(const Preset& preset, const std::vector<std::string>& sets);
 
-/// Applies the preset, then each key=value of `sets` in order.
+/// Resets every parameter to its default, applies the preset, then each key=value of
+/// `sets` in order.
+void configure(Settings& settings, const Preset& preset, const std::vector<std::string>& sets);
 void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets);
 /// Throws RuntimeError listing the GL errors the context has seen (polls glGetError first).
 void reportGlErrors(gl::Context& ctx);

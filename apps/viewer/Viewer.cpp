@@ -156,7 +156,9 @@ int run(const cli::Options& o) {
                                                         : reloadFiles->describe()) +
                       (reloadFiles ? "; reload reads " + reloadFiles->describe()
                                    : "; no shader directory to reload from");
-    Renderer renderer(*window, cli::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
+    // The first preset's park is made while the programs compile.
+    Renderer renderer(*window, cli::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
+                      [&](Settings& s) { cli::configure(s, first, o.sets); });
     for (auto& effect : renderer.settings().effects) {
         for (EffectAction& a : effect->actions()) {
             ui.actions.push_back(std::move(a));
@@ -166,10 +168,7 @@ int run(const cli::Options& o) {
     Camera camera;
     Preset preset = first;
     const auto applyPreset = [&](const Preset& p) {
-        renderer.applyPreset(p);
-        for (const std::string& s : o.sets) {
-            renderer.params().assign(s);
-        }
+        cli::configure(renderer, p, o.sets);
         camera.setPose(presetCamera(p));
         preset = p;
         ui.presetName = p.name;

@@ -171,7 +171,7 @@ void FrameContext::drawQuad() {
 }
 
 Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
-                   StartUp startUp)
+                   StartUp startUp, const ConfigureSettings& configure)
     : m_context(context), m_shaders(std::move(shaders)),
       m_settings(std::make_unique<Settings>()), m_frameBlock(gl::kFrameBlock),
       m_lightsBlock(gl::kLightsBlock) {
@@ -245,6 +245,9 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     m_skyProgram = &m_shaders.get(skyProgramDesc());
     m_presentProgram = &m_shaders.get(presentProgramDesc());
     m_viewProgram = &m_shaders.get(targetViewProgramDesc());
+    if (configure) {
+        configure(*m_settings);
+    }
     if (startUp == StartUp::ProgramsAndPark) {
         // CPU work (and uploads) while the driver's threads compile the batch.
         const auto park = std::chrono::steady_clock::now();

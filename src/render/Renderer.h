@@ -26,6 +26,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -145,9 +146,15 @@ struct FrameStats {
 /// What a Renderer does before its constructor returns.
 enum class StartUp {
     Programs,        ///< builds its programs; the park waits for prepare() or render()
-    ProgramsAndPark, ///< also makes the park of the default settings while the driver
-                     ///< compiles them (the first frame's wait: the longer, not the sum)
+    ProgramsAndPark, ///< also makes the park of its settings (the defaults, or what the
+                     ///< constructor's configure made of them) while the driver compiles
+                     ///< them (the first frame's wait: the longer, not the sum)
 };
+
+/// Changes a Renderer's settings before it makes its park (the preset and --set a
+/// command starts with, so that StartUp::ProgramsAndPark makes that park, not the
+/// default one to throw away).
+using ConfigureSettings = std::function<void(Settings&)>;
 
 /// Where a Renderer's constructor spent its time (the benchmark's start-up report).
 struct StartUpTimes {
@@ -157,9 +164,10 @@ struct StartUpTimes {
 
 class Renderer {
 public:
-    /// `shaders` is where programs come from (embedded copy or a directory).
+    /// `shaders` is where programs come from (embedded copy or a directory); `configure`,
+    /// when given, runs once the programs are started, before the park is made.
     Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
-             StartUp startUp = StartUp::Programs);
+             StartUp startUp = StartUp::Programs, const ConfigureSettings& configure = {});
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;

@@ -207,6 +207,21 @@ TEST_F(RendererTest, StartingWithTheParkMakesItWhileTheProgramsCompile) {
         << "not the park of the default settings";
 }
 
+TEST_F(RendererTest, AConfiguredStartMakesTheParkOfItsSettings) {
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    Renderer r(context(), files, StartUp::ProgramsAndPark, [](Settings& s) {
+        s.params().set("scene.trees", "5");
+        s.params().set("scene.seed", "3");
+    });
+    EXPECT_EQ(r.settings().scene.trees, 5) << "the configure step was not kept";
+    ParkOptions options;
+    options.seed = 3;
+    options.trees = 5;
+    ASSERT_NE(buildPark(options).instances.size(), buildPark({}).instances.size());
+    EXPECT_EQ(r.scene().instances.size(), buildPark(options).instances.size())
+        << "the constructor made the default park, not the configured one";
+}
+
 TEST_F(RendererTest, ParkLooksLikeALitPark) {
     auto r = makeRenderer();
     r->applyPreset(findPreset("park"));
