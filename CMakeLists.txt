@@ -9,6 +9,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PARKFX_BUILD_TESTS "Build the unit and GL tests" ON)
 option(PARKFX_BUILD_VIEWER "Build the GLFW + ImGui viewer" ON)
 option(PARKFX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the sanitize preset)" OFF)
+option(PARKFX_PCH "Precompile the headers most files include (OFF: check each file's includes)"
+       ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -28,6 +30,17 @@ endif()
 add_library(parkfx_warnings INTERFACE)
 target_compile_options(parkfx_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
+
+# The headers most files include, compiled once per target: the JSON library comes with
+# core/Params.h into most of them, and was the largest part of the build (a third less
+# time for the release build and half for the sanitizers' on two cores).
+function(parkfx_precompile target)
+    if(PARKFX_PCH)
+        target_precompile_headers(${target} PRIVATE <algorithm> <array> <cmath> <filesystem>
+            <memory> <string> <vector> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
+            <nlohmann/json.hpp> ${ARGN})
+    endif()
+endfunction()
 
 add_subdirectory(src)
 add_subdirectory(apps)

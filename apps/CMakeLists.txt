@@ -2,6 +2,7 @@
 # binary: parkfx.
 
 add_library(parkfx_cli STATIC cli/CliOptions.cpp cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
+parkfx_precompile(parkfx_cli)
 target_include_directories(parkfx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_cli PUBLIC parkfx_engine CLI11::CLI11 PRIVATE parkfx_warnings)
 

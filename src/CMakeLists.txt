@@ -20,6 +20,7 @@ add_custom_command(
     VERBATIM)
 
 add_library(parkfx_engine STATIC ${PARKFX_ENGINE_SOURCES} "${PARKFX_EMBEDDED}")
+parkfx_precompile(parkfx_engine)
 target_include_directories(parkfx_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_engine
     PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json Threads::Threads

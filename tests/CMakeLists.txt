@@ -4,12 +4,14 @@ include(GoogleTest)
 # Unit tests: no GL.
 file(GLOB PARKFX_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(parkfx_unit_tests ${PARKFX_UNIT_TESTS})
+parkfx_precompile(parkfx_unit_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_unit_tests PRIVATE parkfx_cli GTest::gtest_main parkfx_warnings)
 gtest_discover_tests(parkfx_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # GL tests: headless EGL (llvmpipe in CI), small sizes.
 file(GLOB PARKFX_GL_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp")
 add_executable(parkfx_gl_tests ${PARKFX_GL_TESTS})
+parkfx_precompile(parkfx_gl_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_gl_tests PRIVATE
     PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
@@ -57,6 +59,7 @@ endif()
 
 # The real parkfx binary run with good and bad command lines.
 add_executable(parkfx_cli_tests cli/CliTest.cpp cli/BadInputTest.cpp support/Process.cpp)
+parkfx_precompile(parkfx_cli_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_cli_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_cli_tests PRIVATE PARKFX_BINARY="$<TARGET_FILE:parkfx>")
 add_dependencies(parkfx_cli_tests parkfx)
