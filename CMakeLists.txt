@@ -9,8 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(PARKFX_BUILD_TESTS "Build the unit and GL tests" ON)
 option(PARKFX_BUILD_VIEWER "Build the GLFW + ImGui viewer" ON)
 option(PARKFX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the sanitize preset)" OFF)
-option(PARKFX_PCH "Precompile the headers most files include (OFF: check each file's includes)"
-       ON)
+option(PARKFX_PCH "Precompile the headers most files include (the sanitize preset's)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -32,8 +31,8 @@ target_compile_options(parkfx_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
                        -Wno-sign-conversion)
 
 # The headers most files include, compiled once per target: the JSON library comes with
-# core/Params.h into most of them, and was the largest part of the build (a third less
-# time for the release build and half for the sanitizers' on two cores).
+# core/Params.h into most of them. With clang this halves the sanitizers' build on two
+# cores (276 -> 147 s); GCC's builds take longer with it (258 -> 277 s), so it is off there.
 function(parkfx_precompile target)
     if(PARKFX_PCH)
         target_precompile_headers(${target} PRIVATE <algorithm> <array> <cmath> <filesystem>
