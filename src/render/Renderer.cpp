@@ -311,6 +311,7 @@ void Renderer::rebuildSceneIfNeeded() {
     m_scene = std::make_unique<Scene>(buildPark(options));
     m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_context.info(), vertexCache);
     m_builtScene = s;
+    ++m_parksBuilt;
 }
 
 void Renderer::prepare() { rebuildSceneIfNeeded(); }

@@ -224,6 +224,8 @@ public:
     /// The scene being drawn; prepare() or render() builds it first.
     const Scene& scene();
     const GpuScene& gpuScene();
+    /// How many times the park has been generated (a change of scene.* makes it again).
+    int parksBuilt() const { return m_parksBuilt; }
     const LightsBlock& lights() const { return m_lightsData; }
     const FrameBlock& frame() const { return m_frameData; }
     const GpuMesh& skyDome() const { return m_skyDome; }
@@ -281,6 +283,7 @@ private:
     std::unique_ptr<GpuScene> m_gpuScene;
     bool m_customScene = false;
     SceneSettings m_builtScene{-1, -1, -1, -1};
+    int m_parksBuilt = 0;
     gl::Texture2DArray m_surfaces;
     int m_surfaceSide = 0;
     float m_surfaceAnisotropy = 0.0f;

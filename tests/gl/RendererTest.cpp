@@ -197,6 +197,7 @@ TEST_F(RendererTest, StartingWithTheParkMakesItWhileTheProgramsCompile) {
     auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
     const Renderer plain(context(), files);
     EXPECT_EQ(plain.startUpTimes().parkMs, 0.0);
+    EXPECT_EQ(plain.parksBuilt(), 0);
     EXPECT_GT(plain.startUpTimes().programsMs, 0.0);
 
     Renderer r(context(), files, StartUp::ProgramsAndPark);
@@ -214,12 +215,14 @@ TEST_F(RendererTest, AConfiguredStartMakesTheParkOfItsSettings) {
         s.params().set("scene.seed", "3");
     });
     EXPECT_EQ(r.settings().scene.trees, 5) << "the configure step was not kept";
+    EXPECT_EQ(r.parksBuilt(), 1);
     ParkOptions options;
     options.seed = 3;
     options.trees = 5;
     ASSERT_NE(buildPark(options).instances.size(), buildPark({}).instances.size());
     EXPECT_EQ(r.scene().instances.size(), buildPark(options).instances.size())
-        << "the constructor made the default park, not the configured one";
+        << "not the configured park";
+    EXPECT_EQ(r.parksBuilt(), 1) << "the constructor made the default park, then this one";
 }
 
 TEST_F(RendererTest, ParkLooksLikeALitPark) {
