@@ -180,6 +180,17 @@ public:
     virtual const gl::Program* sceneProgram(const SceneShading& /*shading*/) { return nullptr; }
     /// A program that replaces the sky dome's (same vertex stage); nullptr keeps the sky.
     virtual const gl::Program* skyProgram() { return nullptr; }
+    // The start's program building: with the settings it starts with, the renderer
+    // starts in its shader batch every program the first frame will draw with.
+    /// Views other than the camera's in which this effect's passes draw the lit scene
+    /// (their kind and fromCameraEye set: its cube faces).
+    virtual void sceneViews(std::vector<SceneView>& /*views*/) const {}
+    /// Starts the programs this effect draws the scene with under `shading` (its
+    /// sceneProgram()'s, its own objects' lit ones); true when it replaces the park's lit
+    /// program (sceneProgram() would not return nullptr).
+    virtual bool startScenePrograms(const SceneShading& /*shading*/) { return false; }
+    /// Starts the programs it fills the G-buffer with (called when the G-buffer is filled).
+    virtual void startGBufferPrograms() {}
     /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
     virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
     /// Timers of parts of a pass, shown under the passes and reported by the benchmark,

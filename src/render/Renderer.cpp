@@ -248,6 +248,7 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     if (configure) {
         configure(*m_settings);
     }
+    startFramePrograms();
     if (startUp == StartUp::ProgramsAndPark) {
         // CPU work (and uploads) while the driver's threads compile the batch.
         const auto park = std::chrono::steady_clock::now();
@@ -638,6 +639,42 @@ void Renderer::gbufferPass(FrameContext& ctx) {
 
 const gl::Program& Renderer::sceneProgramFor(const SceneShading& shading) {
     return m_sceneVariants.get(m_shaders, &shading, sceneProgramDesc);
+}
+
+void Renderer::startFramePrograms() {
+    std::vector<Effect*> enabled;
+    for (auto& e : m_settings->effects) {
+        if (e->enabled()) {
+            enabled.push_back(e.get());
+        }
+    }
+    std::vector<SceneView> views;
+    if (std::none_of(enabled.begin(), enabled.end(),
+                     [](const Effect* e) { return e->replacesMainPass(); })) {
+        views.emplace_back(); // the camera's
+    }
+    for (const Effect* e : enabled) {
+        e->sceneViews(views);
+    }
+    for (const SceneView& view : views) {
+        SceneShading shading; // as mainPass and the cube faces make it
+        for (const Effect* e : enabled) {
+            e->shadeScene(shading, view);
+        }
+        bool replaced = false;
+        for (Effect* e : enabled) {
+            replaced = e->startScenePrograms(shading) || replaced;
+        }
+        if (!replaced) {
+            sceneProgramFor(shading);
+        }
+    }
+    if (std::any_of(enabled.begin(), enabled.end(),
+                    [](const Effect* e) { return e->needsGBuffer(); })) {
+        for (Effect* e : enabled) {
+            e->startGBufferPrograms();
+        }
+    }
 }
 
 const gl::Program& Renderer::activeSkyProgram() const {

@@ -272,6 +272,10 @@ private:
     void gbufferPass(FrameContext& ctx);
     void allocateGBuffer(glm::ivec2 size);
     const gl::Program& sceneProgramFor(const SceneShading& shading);
+    /// In the start-up's shader batch: the lit-scene programs (and the G-buffer's of the
+    /// effects' own objects) that the enabled effects' views will use, as the frame picks
+    /// them, so that the first frame builds none.
+    void startFramePrograms();
     void presentPass(FrameContext& ctx);
     void addPass(PassDesc desc);
 

@@ -14,6 +14,10 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace pfx::test {
 namespace {
@@ -224,6 +228,63 @@ TEST_F(RendererTest, AConfiguredStartMakesTheParkOfItsSettings) {
         << "not the configured park";
     EXPECT_EQ(r.parksBuilt(), 1) << "the constructor made the default park, then this one";
 }
+
+/// A start with a preset (and sets) as `render` makes it, then its first frame.
+struct StartCase {
+    const char* preset;
+    std::vector<std::pair<std::string, std::string>> sets;
+};
+
+void PrintTo(const StartCase& c, std::ostream* os) {
+    *os << c.preset;
+    for (const auto& [key, value] : c.sets) {
+        *os << " " << key << "=" << value;
+    }
+}
+
+class FirstFrameProgramsTest : public GlTest, public ::testing::WithParamInterface<StartCase> {};
+
+// The start-up builds every program the first frame of its settings draws with (the
+// scene-shading variants of the camera's view and of the effects' cube faces, the
+// G-buffer's of the effects' objects), in its shader batch: the first frame builds none.
+TEST_P(FirstFrameProgramsTest, TheStartBuildsTheProgramsOfTheFirstFrameAndNoOthers) {
+    const StartCase& c = GetParam();
+    const Preset& preset = findPreset(c.preset);
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    Renderer r(context(), files, StartUp::ProgramsAndPark, [&](Settings& s) {
+        s.applyPreset(preset);
+        s.params().set("scene.texture_size", "128");
+        for (const auto& [key, value] : c.sets) {
+            s.params().set(key, value);
+        }
+    });
+    const std::size_t started = r.shaders().size();
+    renderImage(r, {96, 64}, presetCamera(preset));
+    EXPECT_EQ(r.shaders().size(), started) << "the first frame built programs of its own";
+    // And none that the frame does not use: a plain start, then the settings, builds
+    // the rest at the first frame (the plain start's own variants besides).
+    auto late = makeRenderer(preset, c.sets);
+    renderImage(*late, {96, 64}, presetCamera(preset));
+    EXPECT_LE(started, late->shaders().size()) << "the start built programs nothing uses";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Presets, FirstFrameProgramsTest,
+    ::testing::Values(StartCase{"park", {}}, StartCase{"dusk", {}}, StartCase{"fisheye", {}},
+                      StartCase{"glass", {}}, StartCase{"dof", {}}, StartCase{"ssao", {}},
+                      StartCase{"shadows-vsm", {}}, StartCase{"shadows-pcf", {}},
+                      StartCase{"shadows-csm", {}}, StartCase{"relief", {}},
+                      StartCase{"hatching", {}}, StartCase{"paint", {}}, StartCase{"all", {}},
+                      // the per-pixel lens's panorama (cube faces from the camera's eye)
+                      // with the AO through the lens, and the scene-lit hatching
+                      StartCase{"all", {{"fisheye.mode", "pixel"}}},
+                      StartCase{"hatching", {{"hatching.light", "scene"}, {"ssao.enabled", "true"},
+                                             {"ssao.view", "lit"}, {"shadows.enabled", "true"}}}),
+    [](const ::testing::TestParamInfo<StartCase>& test) {
+        std::string name = std::string(test.param.preset) + "_" + std::to_string(test.index);
+        std::replace(name.begin(), name.end(), '-', '_');
+        return name;
+    });
 
 TEST_F(RendererTest, ParkLooksLikeALitPark) {
     auto r = makeRenderer();

@@ -76,6 +76,15 @@ void Fisheye::init(EffectSetup& setup) {
                      "the pixel mode's cube map round the camera (linear colour)"});
 }
 
+void Fisheye::sceneViews(std::vector<SceneView>& views) const {
+    if (m_params.mode == kPixel) {
+        SceneView face; // the panorama's cube faces, from the camera's eye
+        face.kind = SceneView::Kind::CubeFace;
+        face.fromCameraEye = true;
+        views.push_back(face);
+    }
+}
+
 void Fisheye::adjustCamera(FrameBlock& frame, glm::ivec2 /*size*/) const {
     // In both modes: the vertex mode draws the picture through it; in the pixel mode the
     // picture comes from the cube map, and the camera's other passes (the G-buffer, the

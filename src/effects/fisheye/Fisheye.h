@@ -34,6 +34,7 @@ public:
     bool enabled() const override { return m_params.enabled; }
     void adjustCamera(FrameBlock& frame, glm::ivec2 size) const override;
     bool replacesMainPass() const override { return m_params.mode == kPixel; }
+    void sceneViews(std::vector<SceneView>& views) const override;
 
     const Params& params() const { return m_params; }
     static std::vector<gl::ProgramDesc> programVariants();

@@ -140,6 +140,12 @@ void Glass::renderEnvironment(FrameContext& ctx) {
                   false);
 }
 
+void Glass::sceneViews(std::vector<SceneView>& views) const {
+    SceneView face; // the environment's cube faces (CubeMapRenderer)
+    face.kind = SceneView::Kind::CubeFace;
+    views.push_back(face);
+}
+
 void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {
     if ((view.exclude & kTagGlass) != 0) {
         return; // the glass's own cube map

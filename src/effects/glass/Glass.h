@@ -41,6 +41,7 @@ public:
     std::uint32_t ownedTags() const override { return kTagGlass; }
     bool replacesOwnedMesh(MeshReplacement& out) const override;
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
+    void sceneViews(std::vector<SceneView>& views) const override;
 
     const Params& params() const { return m_params; }
     const CubeMapRenderer& cubeMap() const { return m_cube; }

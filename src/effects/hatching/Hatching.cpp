@@ -180,6 +180,13 @@ void Hatching::ensureAnisotropy() {
     }
 }
 
+bool Hatching::startScenePrograms(const SceneShading& shading) {
+    if (m_params.light == kSceneLights) {
+        m_sceneLight.get(*m_shaders, &shading, hatchingProgram, "SCENE_LIGHT");
+    }
+    return true; // sceneProgram() draws every view
+}
+
 const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
     ensureMaps();
     ensureAnisotropy();

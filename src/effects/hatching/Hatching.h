@@ -49,6 +49,7 @@ public:
     bool needsGBuffer() const override { return m_params.outline; }
     const gl::Program* sceneProgram(const SceneShading& shading) override;
     const gl::Program* skyProgram() override;
+    bool startScenePrograms(const SceneShading& shading) override;
     void bindShading(const SceneView& view) const override;
 
     const Params& params() const { return m_params; }

@@ -216,6 +216,18 @@ const gl::Program& Paint::wallProgram(const SceneShading* shading) {
     return m_wallPrograms.get(*m_shaders, shading, wallProgramDesc);
 }
 
+bool Paint::startScenePrograms(const SceneShading& shading) {
+    wallProgram(&shading);
+    return false;
+}
+
+const gl::Program& Paint::gbufferWallProgram() {
+    if (m_gbufferWall == nullptr) {
+        m_gbufferWall = &m_shaders->get(wallProgramDesc({"GBUFFER"}));
+    }
+    return *m_gbufferWall;
+}
+
 void Paint::useWall(FrameContext& ctx, const gl::Program& p) const {
     p.use();
     p.set(kPaintColor, m_params.paintColor);
@@ -237,10 +249,7 @@ void Paint::drawInScene(FrameContext& ctx, const SceneView& /*view*/) {
 
 bool Paint::drawInGBuffer(FrameContext& ctx) {
     prepare();
-    if (m_gbufferWall == nullptr) {
-        m_gbufferWall = &m_shaders->get(wallProgramDesc({"GBUFFER"}));
-    }
-    useWall(ctx, *m_gbufferWall);
+    useWall(ctx, gbufferWallProgram());
     DrawFilter only;
     only.only = kTagPaintWall;
     ctx.drawScene(only);

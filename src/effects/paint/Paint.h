@@ -46,6 +46,8 @@ public:
     std::uint32_t ownedTags() const override;
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
     bool drawInGBuffer(FrameContext& ctx) override;
+    bool startScenePrograms(const SceneShading& shading) override;
+    void startGBufferPrograms() override { gbufferWallProgram(); }
     std::vector<std::pair<std::string, double>> stats() const override;
     std::span<const PartTimer> partTimers() const override;
 
@@ -66,6 +68,7 @@ private:
     void reset();
     void simulate(FrameContext& ctx);
     const gl::Program& wallProgram(const SceneShading* shading);
+    const gl::Program& gbufferWallProgram();
     void useWall(FrameContext& ctx, const gl::Program& p) const;
 
     Params m_params;

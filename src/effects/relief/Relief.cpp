@@ -142,6 +142,18 @@ const gl::Program& Relief::programFor(const SceneShading* shading) {
     return m_programs.get(*m_shaders, shading, reliefProgram);
 }
 
+bool Relief::startScenePrograms(const SceneShading& shading) {
+    programFor(&shading);
+    return false;
+}
+
+const gl::Program& Relief::gbufferProgram() {
+    if (m_gbufferProgram == nullptr) {
+        m_gbufferProgram = &m_shaders->get(reliefProgram({"GBUFFER"}));
+    }
+    return *m_gbufferProgram;
+}
+
 void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const {
     const ParkLayout& layout = ctx.scene.layout;
     const glm::mat4& model = layout.reliefWalls[static_cast<std::size_t>(wall)];
@@ -202,13 +214,11 @@ void Relief::useProgram(FrameContext& ctx, const gl::Program& p) {
 bool Relief::drawInGBuffer(FrameContext& ctx) {
     // The opaque walls as the search finds them; the semi-transparent ones stay
     // out of the G-buffer (screen-space effects see what is behind them).
-    if (m_gbufferProgram == nullptr) {
-        m_gbufferProgram = &m_shaders->get(reliefProgram({"GBUFFER"}));
-    }
-    useProgram(ctx, *m_gbufferProgram);
+    const gl::Program& p = gbufferProgram();
+    useProgram(ctx, p);
     for (int wall = 0; wall < 3; ++wall) {
         if (m_params.opacity[wall] >= 0.999f) {
-            drawWall(ctx, *m_gbufferProgram, wall);
+            drawWall(ctx, p, wall);
         }
     }
     return true;

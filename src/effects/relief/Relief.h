@@ -54,6 +54,8 @@ public:
     void drawInScene(FrameContext& ctx, const SceneView& view) override;
     bool drawInGBuffer(FrameContext& ctx) override;
     void drawTransparent(FrameContext& ctx, const SceneView& view) override;
+    bool startScenePrograms(const SceneShading& shading) override;
+    void startGBufferPrograms() override { gbufferProgram(); }
     std::vector<std::pair<std::string, double>> stats() const override;
     std::span<const PartTimer> partTimers() const override {
         if (!m_timer) {
@@ -70,6 +72,7 @@ private:
     /// Makes `p` current with the uniforms and maps every wall shares.
     void useProgram(FrameContext& ctx, const gl::Program& p);
     const gl::Program& programFor(const SceneShading* shading);
+    const gl::Program& gbufferProgram();
     void drawWall(FrameContext& ctx, const gl::Program& p, int wall);
     void setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const;
 
