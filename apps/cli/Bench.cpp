@@ -499,10 +499,12 @@ int runBench(const Options& o) {
     }
     // The park and its textures are made while the driver compiles the programs: "shaders"
     // is the rest of the renderer's start (starting the programs, then waiting for them).
-    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark);
+    // A start with the first run's settings, as `render` and the viewer start with theirs.
+    const BenchRun& first = runs.front();
+    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
+               [&first](Settings& s) { configure(s, *first.preset, first.sets); });
     const double parkMs = r.startUpTimes().parkMs;
     const double shadersMs = r.startUpTimes().programsMs - parkMs;
-    r.prepare(); // nothing left to do at the default settings
 
     nlohmann::json sizesJson = nlohmann::json::array();
     std::string sizesText;

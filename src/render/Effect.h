@@ -191,6 +191,10 @@ public:
     virtual bool startScenePrograms(const SceneShading& /*shading*/) { return false; }
     /// Starts the programs it fills the G-buffer with (called when the G-buffer is filled).
     virtual void startGBufferPrograms() {}
+    /// Starts making, on threads of their own, what its first frame makes on the CPU (maps
+    /// of its settings), so that they are made while the park is built; the frame that
+    /// needs them waits for them, or makes its own if the settings changed meanwhile.
+    virtual void startResources() {}
     /// Figures the benchmark reports beside the timings (e.g. pixels a pass covered).
     virtual std::vector<std::pair<std::string, double>> stats() const { return {}; }
     /// Timers of parts of a pass, shown under the passes and reported by the benchmark,

@@ -249,6 +249,11 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
         configure(*m_settings);
     }
     startFramePrograms();
+    for (auto& e : m_settings->effects) {
+        if (e->enabled()) {
+            e->startResources();
+        }
+    }
     if (startUp == StartUp::ProgramsAndPark) {
         // CPU work (and uploads) while the driver's threads compile the batch.
         const auto park = std::chrono::steady_clock::now();

@@ -5,6 +5,8 @@
 #include "GlTestSupport.h"
 
 #include "core/Error.h"
+#include "effects/hatching/Hatching.h"
+#include "effects/relief/Relief.h"
 #include "render/Embedded.h"
 #include "render/Presets.h"
 #include "render/Uniforms.h"
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -285,6 +288,62 @@ INSTANTIATE_TEST_SUITE_P(
         std::replace(name.begin(), name.end(), '-', '_');
         return name;
     });
+
+template <typename E>
+const E& effectOf(Renderer& r) {
+    for (const auto& e : r.settings().effects) {
+        if (const auto* found = dynamic_cast<const E*>(e.get())) {
+            return *found;
+        }
+    }
+    throw std::logic_error("no such effect");
+}
+
+/// A configured start of `preset` with `sets` (small surface textures).
+std::unique_ptr<Renderer> configuredStart(const Preset& preset,
+                                          const std::vector<std::pair<std::string, std::string>>& sets) {
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    return std::make_unique<Renderer>(context(), files, StartUp::ProgramsAndPark,
+                                      [&](Settings& s) {
+                                          s.applyPreset(preset);
+                                          s.params().set("scene.texture_size", "128");
+                                          for (const auto& [key, value] : sets) {
+                                              s.params().set(key, value);
+                                          }
+                                      });
+}
+
+// The relief walls' and the hatching's procedural maps are made on threads while the park
+// is built, and the first frame takes them: the same image as maps made at the first frame.
+TEST_F(RendererTest, TheStartMakesTheFirstFramesMaps) {
+    const std::vector<std::pair<std::string, std::string>> sets = {
+        {"hatching.enabled", "true"}, {"relief.map_size", "128"}, {"hatching.map_size", "128"}};
+    const Preset& preset = findPreset("relief");
+    auto started = configuredStart(preset, sets);
+    const Image a = renderImage(*started, kSmall, presetCamera(preset));
+    EXPECT_EQ(effectOf<Relief>(*started).mapsFromStart(), 1);
+    EXPECT_EQ(effectOf<Hatching>(*started).mapsFromStart(), 1);
+    auto late = makeRenderer(preset, sets); // a plain start: the maps made at the first frame
+    const Image b = renderImage(*late, kSmall, presetCamera(preset));
+    EXPECT_EQ(effectOf<Relief>(*late).mapsFromStart(), 0);
+    EXPECT_EQ(effectOf<Hatching>(*late).mapsFromStart(), 0);
+    EXPECT_EQ(differingFraction(a, b), 0.0) << saveForInspection(a, "maps-from-start");
+    // Settings changed after the start: the started maps are not the ones asked for.
+    started->params().set("relief.map_size", "256");
+    started->params().set("hatching.map_size", "256");
+    late->params().set("relief.map_size", "256");
+    late->params().set("hatching.map_size", "256");
+    EXPECT_EQ(differingFraction(renderImage(*started, kSmall, presetCamera(preset)),
+                                renderImage(*late, kSmall, presetCamera(preset))),
+              0.0);
+    auto changed = configuredStart(preset, sets);
+    changed->params().set("relief.map_size", "256");
+    changed->params().set("hatching.map_size", "256");
+    const Image c = renderImage(*changed, kSmall, presetCamera(preset));
+    EXPECT_EQ(effectOf<Relief>(*changed).mapsFromStart(), 0) << "maps of another size taken";
+    EXPECT_EQ(effectOf<Hatching>(*changed).mapsFromStart(), 0) << "maps of another size taken";
+    EXPECT_EQ(differingFraction(c, renderImage(*late, kSmall, presetCamera(preset))), 0.0);
+}
 
 TEST_F(RendererTest, ParkLooksLikeALitPark) {
     auto r = makeRenderer();

@@ -132,13 +132,26 @@ void Hatching::resize(glm::ivec2 /*size*/) {
     m_output = gl::Texture2D(); // re-made at the new size when the outline is next drawn
 }
 
+void Hatching::startResources() {
+    if (!m_params.tones.empty() || m_params.mapSide() == m_builtSide) {
+        return;
+    }
+    m_startedSide = m_params.mapSide();
+    m_startedMap = std::async(std::launch::async | std::launch::deferred, makeTonalArtMap,
+                              m_startedSide, kMapSeed);
+}
+
 void Hatching::ensureMaps() {
     if (m_params.mapSide() == m_builtSide && m_params.tones == m_builtTones) {
         return;
     }
     TonalArtMap map;
     if (m_params.tones.empty()) {
-        map = makeTonalArtMap(m_params.mapSide(), kMapSeed);
+        const bool started = m_startedSide == m_params.mapSide();
+        map = started ? m_startedMap.get() : makeTonalArtMap(m_params.mapSide(), kMapSeed);
+        m_mapsFromStart += started ? 1 : 0;
+        m_startedMap = {}; // of another side: waited for and dropped
+        m_startedSide = 0;
     } else {
         try {
             map = loadTonalArtMap(m_params.tones);

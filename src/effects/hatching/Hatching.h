@@ -9,7 +9,9 @@
 #include "gl/Texture.h"
 #include "render/Effect.h"
 #include "render/ShadingVariants.h"
+#include "scene/TonalArtMaps.h"
 
+#include <future>
 #include <string>
 #include <unordered_map>
 
@@ -50,9 +52,12 @@ public:
     const gl::Program* sceneProgram(const SceneShading& shading) override;
     const gl::Program* skyProgram() override;
     bool startScenePrograms(const SceneShading& shading) override;
+    void startResources() override;
     void bindShading(const SceneView& view) const override;
 
     const Params& params() const { return m_params; }
+    /// How many times the tonal art maps were the ones startResources() made.
+    int mapsFromStart() const { return m_mapsFromStart; }
     static std::vector<gl::ProgramDesc> programVariants();
 
 private:
@@ -74,6 +79,9 @@ private:
     gl::Texture2D m_tonesB; ///< tones 3, 4, 5
     int m_builtSide = 0;
     std::string m_builtTones = "-";
+    std::future<TonalArtMap> m_startedMap; ///< procedural, m_startedSide
+    int m_startedSide = 0;
+    int m_mapsFromStart = 0;
     gl::Texture2D m_output;
     gl::Framebuffer m_outputFbo;
 };

@@ -102,16 +102,36 @@ void Relief::init(EffectSetup& setup) {
                      TargetChannels::Rgb, true, "colour maps, a layer a wall"});
 }
 
+void Relief::startResources() {
+    if (!m_params.maps.empty() || m_params.mapSide() == m_builtSide) {
+        return;
+    }
+    // The three walls' patterns at once (pure functions of their seed; made in turn
+    // where no thread can be started).
+    m_startedSide = m_params.mapSide();
+    for (int i = 0; i < 3; ++i) {
+        m_startedMaps[static_cast<std::size_t>(i)] =
+            std::async(std::launch::async | std::launch::deferred, makeReliefMaps,
+                       static_cast<ReliefPattern>(i), m_startedSide, kMapSeed);
+    }
+}
+
 void Relief::ensureMaps() {
     if (m_params.mapSide() == m_builtSide && m_params.maps == m_builtMaps) {
         return;
     }
     std::array<ReliefMaps, 3> sets;
     if (m_params.maps.empty()) {
+        const bool started = m_startedSide == m_params.mapSide();
         for (int i = 0; i < 3; ++i) {
-            sets[static_cast<std::size_t>(i)] =
-                makeReliefMaps(static_cast<ReliefPattern>(i), m_params.mapSide(), kMapSeed);
+            const auto k = static_cast<std::size_t>(i);
+            sets[k] = started ? m_startedMaps[k].get()
+                              : makeReliefMaps(static_cast<ReliefPattern>(i), m_params.mapSide(),
+                                               kMapSeed);
         }
+        m_mapsFromStart += started ? 1 : 0;
+        m_startedMaps = {}; // of another side: waited for and dropped
+        m_startedSide = 0;
     } else {
         try {
             sets[0] = loadReliefMaps(m_params.maps);

@@ -9,9 +9,11 @@
 #include "gl/Texture.h"
 #include "render/Effect.h"
 #include "render/ShadingVariants.h"
+#include "scene/ReliefMaps.h"
 #include "scene/Scene.h"
 
 #include <array>
+#include <future>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -56,6 +58,7 @@ public:
     void drawTransparent(FrameContext& ctx, const SceneView& view) override;
     bool startScenePrograms(const SceneShading& shading) override;
     void startGBufferPrograms() override { gbufferProgram(); }
+    void startResources() override;
     std::vector<std::pair<std::string, double>> stats() const override;
     std::span<const PartTimer> partTimers() const override {
         if (!m_timer) {
@@ -65,6 +68,8 @@ public:
     }
 
     const Params& params() const { return m_params; }
+    /// How many times the walls' maps were the ones startResources() made.
+    int mapsFromStart() const { return m_mapsFromStart; }
     static std::vector<gl::ProgramDesc> programVariants();
 
 private:
@@ -84,6 +89,9 @@ private:
     gl::Texture2DArray m_relief;
     int m_builtSide = 0;
     std::string m_builtMaps = "-";
+    std::array<std::future<ReliefMaps>, 3> m_startedMaps; ///< procedural, m_startedSide
+    int m_startedSide = 0;
+    int m_mapsFromStart = 0;
     /// Pixels the opaque walls cover in the camera view, and their GPU time.
     std::unique_ptr<gl::QueryRing> m_samples;
     std::unique_ptr<gl::GpuTimer> m_timer;
