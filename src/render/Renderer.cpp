@@ -249,6 +249,7 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
         configure(*m_settings);
     }
     startFramePrograms();
+    // The CPU-made maps of the first frame, on threads while the park is built.
     for (auto& e : m_settings->effects) {
         if (e->enabled()) {
             e->startResources();

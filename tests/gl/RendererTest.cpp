@@ -232,6 +232,20 @@ TEST_F(RendererTest, AConfiguredStartMakesTheParkOfItsSettings) {
     EXPECT_EQ(r.parksBuilt(), 1) << "the constructor made the default park, then this one";
 }
 
+/// A configured start of `preset` with `sets` (small surface textures), as `render` makes it.
+std::unique_ptr<Renderer> configuredStart(
+    const Preset& preset, const std::vector<std::pair<std::string, std::string>>& sets) {
+    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
+    return std::make_unique<Renderer>(context(), files, StartUp::ProgramsAndPark,
+                                      [&](Settings& s) {
+                                          s.applyPreset(preset);
+                                          s.params().set("scene.texture_size", "128");
+                                          for (const auto& [key, value] : sets) {
+                                              s.params().set(key, value);
+                                          }
+                                      });
+}
+
 /// A start with a preset (and sets) as `render` makes it, then its first frame.
 struct StartCase {
     const char* preset;
@@ -253,17 +267,10 @@ class FirstFrameProgramsTest : public GlTest, public ::testing::WithParamInterfa
 TEST_P(FirstFrameProgramsTest, TheStartBuildsTheProgramsOfTheFirstFrameAndNoOthers) {
     const StartCase& c = GetParam();
     const Preset& preset = findPreset(c.preset);
-    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
-    Renderer r(context(), files, StartUp::ProgramsAndPark, [&](Settings& s) {
-        s.applyPreset(preset);
-        s.params().set("scene.texture_size", "128");
-        for (const auto& [key, value] : c.sets) {
-            s.params().set(key, value);
-        }
-    });
-    const std::size_t started = r.shaders().size();
-    renderImage(r, {96, 64}, presetCamera(preset));
-    EXPECT_EQ(r.shaders().size(), started) << "the first frame built programs of its own";
+    auto r = configuredStart(preset, c.sets);
+    const std::size_t started = r->shaders().size();
+    renderImage(*r, {96, 64}, presetCamera(preset));
+    EXPECT_EQ(r->shaders().size(), started) << "the first frame built programs of its own";
     // And none that the frame does not use: a plain start, then the settings, builds
     // the rest at the first frame (the plain start's own variants besides).
     auto late = makeRenderer(preset, c.sets);
@@ -297,20 +304,6 @@ const E& effectOf(Renderer& r) {
         }
     }
     throw std::logic_error("no such effect");
-}
-
-/// A configured start of `preset` with `sets` (small surface textures).
-std::unique_ptr<Renderer> configuredStart(const Preset& preset,
-                                          const std::vector<std::pair<std::string, std::string>>& sets) {
-    auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
-    return std::make_unique<Renderer>(context(), files, StartUp::ProgramsAndPark,
-                                      [&](Settings& s) {
-                                          s.applyPreset(preset);
-                                          s.params().set("scene.texture_size", "128");
-                                          for (const auto& [key, value] : sets) {
-                                              s.params().set(key, value);
-                                          }
-                                      });
 }
 
 // The relief walls' and the hatching's procedural maps are made on threads while the park
