@@ -390,11 +390,9 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
         passes.push_back({{"name", name}, {"gpu_ms", s}});
     }
     nlohmann::json stats = nlohmann::json::object();
-    for (const Effect* e : r.enabledEffects()) {
-        for (const auto& [name, value] : e->stats()) {
-            stats[name] = value;
-            std::printf("  %-24s %10.0f\n", name.c_str(), value);
-        }
+    for (const auto& [name, value] : r.stats()) {
+        stats[name] = value;
+        std::printf("  %-24s %10.0f\n", name.c_str(), value);
     }
     nlohmann::json parts = nlohmann::json::array();
     for (auto& [name, samples] : r.takePartSamples()) {

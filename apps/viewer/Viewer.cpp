@@ -159,11 +159,7 @@ int run(const cli::Options& o) {
     // The first preset's park is made while the programs compile.
     Renderer renderer(*window, cli::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
                       [&](Settings& s) { cli::configure(s, first, o.sets); });
-    for (auto& effect : renderer.settings().effects) {
-        for (EffectAction& a : effect->actions()) {
-            ui.actions.push_back(std::move(a));
-        }
-    }
+    ui.actions = renderer.actions();
 
     Camera camera;
     Preset preset = first;

@@ -15,15 +15,15 @@ namespace pfx {
 
 const std::vector<EffectInfo>& effectRegistry() {
     static const std::vector<EffectInfo> registry = {
-        {"shadows", [] { return std::make_unique<Shadows>(); }, &Shadows::programVariants},
+        effectEntry<Shadows>("shadows"),
         // The glass's environment before the fisheye's panorama, which shows the glass.
-        {"glass", [] { return std::make_unique<Glass>(); }, &Glass::programVariants},
-        {"fisheye", [] { return std::make_unique<Fisheye>(); }, &Fisheye::programVariants},
-        {"hatching", [] { return std::make_unique<Hatching>(); }, &Hatching::programVariants},
-        {"paint", [] { return std::make_unique<Paint>(); }, &Paint::programVariants},
-        {"relief", [] { return std::make_unique<Relief>(); }, &Relief::programVariants},
-        {"ssao", [] { return std::make_unique<Ssao>(); }, &Ssao::programVariants},
-        {"dof", [] { return std::make_unique<DepthOfField>(); }, &DepthOfField::programVariants},
+        effectEntry<Glass>("glass"),
+        effectEntry<Fisheye>("fisheye"),
+        effectEntry<Hatching>("hatching"),
+        effectEntry<Paint>("paint"),
+        effectEntry<Relief>("relief"),
+        effectEntry<Ssao>("ssao"),
+        effectEntry<DepthOfField>("dof"),
     };
     return registry;
 }

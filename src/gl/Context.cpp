@@ -10,7 +10,8 @@ namespace pfx::gl {
 namespace {
 
 constexpr const char* kEmulationAllowed =
-    "allowed: no-debug, no-timer, no-anisotropy, max-size=N (1..65536), memory=N (MiB, 1..16777216)";
+    "allowed: no-debug, no-timer, no-anisotropy, no-polygon-mode, no-clip-distance, "
+    "no-float-linear, no-readback, max-size=N (1..65536), memory=N (MiB, 1..16777216)";
 
 long long emulationNumber(std::string_view item, std::string_view value, long long max) {
     long long n = 0;
@@ -43,6 +44,14 @@ DriverEmulation parseDriverEmulation(std::string_view text) {
             e.noTimerQuery = true;
         } else if (item == "no-anisotropy") {
             e.noAnisotropy = true;
+        } else if (item == "no-polygon-mode") {
+            e.noPolygonMode = true;
+        } else if (item == "no-clip-distance") {
+            e.noClipDistance = true;
+        } else if (item == "no-float-linear") {
+            e.noFloatLinear = true;
+        } else if (item == "no-readback") {
+            e.noTextureReadback = true;
         } else if (name == "max-size" && eq != std::string_view::npos) {
             e.maxTargetSize = static_cast<int>(emulationNumber(item, value, 65536));
         } else if (name == "memory" && eq != std::string_view::npos) {
@@ -59,6 +68,10 @@ void applyEmulation(GlInfo& info, const DriverEmulation& e) {
     info.hasDebugOutput = info.hasDebugOutput && !e.noDebugOutput;
     info.hasTimerQuery = info.hasTimerQuery && !e.noTimerQuery;
     info.hasAnisotropy = info.hasAnisotropy && !e.noAnisotropy;
+    info.hasPolygonMode = info.hasPolygonMode && !e.noPolygonMode;
+    info.hasClipDistance = info.hasClipDistance && !e.noClipDistance;
+    info.hasFloatLinear = info.hasFloatLinear && !e.noFloatLinear;
+    info.hasTextureReadback = info.hasTextureReadback && !e.noTextureReadback;
     if (e.maxTargetSize > 0) {
         info.maxTextureSize = std::min(info.maxTextureSize, e.maxTargetSize);
         info.maxRenderbufferSize = std::min(info.maxRenderbufferSize, e.maxTargetSize);

@@ -18,6 +18,12 @@ struct DriverEmulation {
     bool noDebugOutput = false; ///< "no-debug": as if KHR_debug (GL 4.3) were missing
     bool noTimerQuery = false;  ///< "no-timer": as if timer queries were missing
     bool noAnisotropy = false;  ///< "no-anisotropy": as if anisotropic filtering were missing
+    /// "no-polygon-mode", "no-clip-distance", "no-float-linear", "no-readback": as if the
+    /// feature of gl/Platform.h's table were missing (as on OpenGL ES 3.0 / WebGL2).
+    bool noPolygonMode = false;
+    bool noClipDistance = false;
+    bool noFloatLinear = false;
+    bool noTextureReadback = false;
     int maxTargetSize = 0;      ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
     long long memoryMiB = 0;    ///< "memory=N": N MiB of GPU memory
 };

@@ -36,13 +36,13 @@ long long freeSystemMiB() {
 
 void queryMemory(GlInfo& info) {
     // Both queries are only asked where the extension is listed: no GL error otherwise.
-    if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+    if (hasExtension("GL_NVX_gpu_memory_info")) {
         constexpr GLenum kDedicatedKiB = 0x9047; // GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX
         GLint kib = 0;
         glGetIntegerv(kDedicatedKiB, &kib);
         info.memoryMiB = kib / 1024;
         info.memorySource = "GL_NVX_gpu_memory_info";
-    } else if (epoxy_has_gl_extension("GL_ATI_meminfo")) {
+    } else if (hasExtension("GL_ATI_meminfo")) {
         constexpr GLenum kTextureFreeKiB = 0x87FC; // TEXTURE_FREE_MEMORY_ATI
         GLint kib[4] = {0, 0, 0, 0};
         glGetIntegerv(kTextureFreeKiB, kib);
@@ -76,7 +76,7 @@ GlInfo queryGlInfo() {
     info.vendor = glString(GL_VENDOR);
     info.renderer = glString(GL_RENDERER);
     info.version = glString(GL_VERSION);
-    const int v = epoxy_gl_version();
+    const int v = currentVersion();
     info.major = v / 10;
     info.minor = v % 10;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &info.maxTextureSize);
@@ -85,10 +85,17 @@ GlInfo queryGlInfo() {
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
     info.maxViewport = {dims[0], dims[1]};
     glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &info.uniformBufferOffsetAlignment);
-    info.hasDebugOutput = v >= 43 || epoxy_has_gl_extension("GL_KHR_debug");
-    info.hasTimerQuery = v >= 33 || epoxy_has_gl_extension("GL_ARB_timer_query");
-    info.hasAnisotropy = v >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
-                         epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
+    info.dialect = currentDialect();
+    const bool es = info.dialect == ShaderDialect::GlslEs300;
+    info.hasDebugOutput = (!es && v >= 43) || hasExtension("GL_KHR_debug");
+    info.hasTimerQuery = es ? hasExtension("GL_EXT_disjoint_timer_query")
+                            : v >= 33 || hasExtension("GL_ARB_timer_query");
+    info.hasAnisotropy = (!es && v >= 46) || hasExtension("GL_EXT_texture_filter_anisotropic") ||
+                         hasExtension("GL_ARB_texture_filter_anisotropic");
+    info.hasPolygonMode = !es || hasExtension("GL_NV_polygon_mode");
+    info.hasClipDistance = !es || hasExtension("GL_EXT_clip_cull_distance");
+    info.hasFloatLinear = !es || hasExtension("GL_OES_texture_float_linear");
+    info.hasTextureReadback = !es;
     queryMemory(info);
     return info;
 }
@@ -110,6 +117,16 @@ std::vector<std::string> driverNotes(const GlInfo& info) {
     if (!info.hasAnisotropy) {
         notes.emplace_back("no anisotropic filtering: textures seen at grazing angles use "
                            "trilinear filtering only");
+    }
+    if (!info.hasPolygonMode) {
+        notes.emplace_back("no polygon mode: render.wireframe draws filled triangles");
+    }
+    if (!info.hasClipDistance) {
+        notes.emplace_back("no clip distances: the fisheye lens does not cut what lies behind "
+                           "the eye");
+    }
+    if (!info.hasTextureReadback) {
+        notes.emplace_back("no texture read-back: targets are read through a framebuffer");
     }
     return notes;
 }

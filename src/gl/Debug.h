@@ -6,6 +6,7 @@
 /// the extension, checkErrors() falls back to glGetError.
 
 #include "gl/Gl.h"
+#include "gl/Platform.h"
 
 #include <glm/vec2.hpp>
 
@@ -25,9 +26,15 @@ struct GlInfo {
     int maxRenderbufferSize = 0;
     glm::ivec2 maxViewport{0};
     int uniformBufferOffsetAlignment = 256;
+    /// The shading language and the optional features of gl/Platform.h's table.
+    ShaderDialect dialect = ShaderDialect::Glsl330Core;
     bool hasDebugOutput = false;
     bool hasTimerQuery = false;
     bool hasAnisotropy = false;
+    bool hasPolygonMode = true;     ///< glPolygonMode (the wireframe view)
+    bool hasClipDistance = true;    ///< gl_ClipDistance (the fisheye's cut behind the eye)
+    bool hasFloatLinear = true;     ///< linear filtering of 32-bit float textures
+    bool hasTextureReadback = true; ///< glGetTexImage (else reads go through a framebuffer)
     /// Memory the render targets may use, in MiB; 0 where the driver does not say.
     /// NVIDIA (NVX_gpu_memory_info): dedicated memory; AMD (ATI_meminfo): free texture
     /// memory; software renderers: the free system memory.

@@ -143,4 +143,20 @@ std::string framebufferStatusName(GLenum status) {
     }
 }
 
+void Framebuffer::blitToDefault(glm::ivec2 size, glm::ivec2 windowSize) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, size.x, size.y, 0, 0, windowSize.x, windowSize.y, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    bindDefault();
+}
+
+void Framebuffer::readPixels(glm::ivec2 size, void* rgba) const {
+    bind();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    bindDefault();
+}
+
 } // namespace pfx::gl

@@ -54,6 +54,11 @@ public:
     /// Binds the framebuffer and sets the viewport to `size`.
     void bindWithViewport(glm::ivec2 size) const;
     static void bindDefault();
+    /// Copies colour attachment 0 (`size`) onto the window's framebuffer (`windowSize`).
+    void blitToDefault(glm::ivec2 size, glm::ivec2 windowSize) const;
+    /// Reads colour attachment 0 (`size`, RGBA8) into `rgba`, bottom row first (a
+    /// read-back: waits for the GPU). Leaves the default framebuffer bound.
+    void readPixels(glm::ivec2 size, void* rgba) const;
 
     const std::string& name() const { return m_name; }
 

@@ -1,5 +1,6 @@
 #include "gl/Program.h"
 
+#include "core/Error.h"
 #include "gl/ShaderError.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -43,8 +44,8 @@ struct StartedShader {
 };
 
 StartedShader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
-                      const ShaderFiles& files) {
-    ExpandedShader source = expandShader(files, path, desc.defines);
+                      const ShaderFiles& files, ShaderDialect dialect) {
+    ExpandedShader source = expandShader(files, path, desc.defines, dialect);
     Shader shader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -129,8 +130,8 @@ std::string ProgramDesc::key() const {
     for (const std::string& d : defines) {
         k += "|d:" + d;
     }
-    for (const auto& [sampler, unit] : samplers) {
-        k += "|s:" + sampler + "=" + std::to_string(unit);
+    for (const std::string& s : samplers) {
+        k += "|s:" + s;
     }
     for (const std::string& u : uniforms) {
         k += "|u:" + u;
@@ -138,29 +139,90 @@ std::string ProgramDesc::key() const {
     return k;
 }
 
-const std::vector<std::pair<std::string, GLuint>>& blockBindings() {
-    static const std::vector<std::pair<std::string, GLuint>> table = {
-        {"Frame", kFrameBlock},       {"Lights", kLightsBlock}, {"Effect", kEffectBlock},
-        {"Material", kMaterialBlock}, {"Shadow", kShadowBlock},   {"AoLens", kAoLensBlock},
-    };
-    return table;
+TextureUnit::TextureUnit(ProgramDesc& desc, std::string_view name)
+    : index(desc.addSampler(name)) {}
+
+GLuint ProgramDesc::addSampler(std::string_view sampler) {
+    if (std::find(samplers.begin(), samplers.end(), sampler) != samplers.end()) {
+        throw RuntimeError("internal error: program '" + name + "' lists sampler '" +
+                           std::string(sampler) + "' twice");
+    }
+    samplers.emplace_back(sampler);
+    return static_cast<GLuint>(samplers.size() - 1);
+}
+
+int ProgramDesc::addUniform(std::string_view uniform) {
+    if (std::find(uniforms.begin(), uniforms.end(), uniform) != uniforms.end()) {
+        throw RuntimeError("internal error: program '" + name + "' lists uniform '" +
+                           std::string(uniform) + "' twice");
+    }
+    uniforms.emplace_back(uniform);
+    return static_cast<int>(uniforms.size() - 1);
+}
+
+TextureUnit ProgramDesc::unitOf(std::string_view sampler) const {
+    const auto it = std::find(samplers.begin(), samplers.end(), sampler);
+    if (it == samplers.end()) {
+        throw RuntimeError("internal error: program '" + name + "' has no sampler '" +
+                           std::string(sampler) + "'");
+    }
+    return TextureUnit(static_cast<GLuint>(it - samplers.begin()));
+}
+
+GLuint BlockBindings::claim(std::string_view block, std::string_view owner) {
+    for (const Entry& e : m_entries) {
+        if (e.block == block) {
+            throw RuntimeError("internal error: uniform block '" + std::string(block) +
+                               "' is claimed by both " + e.owner + " and " + std::string(owner));
+        }
+    }
+    m_entries.push_back({std::string(block), std::string(owner)});
+    return static_cast<GLuint>(m_entries.size() - 1);
+}
+
+std::optional<GLuint> BlockBindings::find(std::string_view block) const {
+    for (std::size_t i = 0; i < m_entries.size(); ++i) {
+        if (m_entries[i].block == block) {
+            return static_cast<GLuint>(i);
+        }
+    }
+    return std::nullopt;
+}
+
+GLuint BlockBindings::at(std::string_view block) const {
+    if (const auto b = find(block)) {
+        return *b;
+    }
+    throw RuntimeError("internal error: uniform block '" + std::string(block) +
+                       "' has no binding point (claimed: " + names() + ")");
+}
+
+std::string BlockBindings::names() const {
+    std::string out;
+    for (const Entry& e : m_entries) {
+        out += (out.empty() ? "" : ", ") + e.block;
+    }
+    return out.empty() ? "none" : out;
 }
 
 struct Program::Pending {
     StartedShader vertex;
     StartedShader fragment;
+    BlockBindings blocks;
 };
 
-Program Program::build(const ProgramDesc& desc, const ShaderFiles& files) {
-    Program program = start(desc, files);
+Program Program::build(const ProgramDesc& desc, const ShaderFiles& files,
+                       const BlockBindings& blocks, ShaderDialect dialect) {
+    Program program = start(desc, files, blocks, dialect);
     program.finish();
     return program;
 }
 
-Program Program::start(const ProgramDesc& desc, const ShaderFiles& files) {
+Program Program::start(const ProgramDesc& desc, const ShaderFiles& files,
+                       const BlockBindings& blocks, ShaderDialect dialect) {
     auto pending = std::make_shared<Pending>(
-        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files),
-                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files)});
+        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files, dialect),
+                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files, dialect), blocks});
     Program program(glCreateProgram(), desc);
     const GLuint id = program.id();
     glAttachShader(id, pending->vertex.shader.id());
@@ -193,18 +255,23 @@ void Program::finish() {
     for (GLint b = 0; b < blockCount; ++b) {
         char name[128] = {};
         glGetActiveUniformBlockName(id, static_cast<GLuint>(b), sizeof(name), nullptr, name);
-        const auto& table = blockBindings();
-        const auto it = std::find_if(table.begin(), table.end(),
-                                     [&](const auto& e) { return e.first == name; });
-        if (it == table.end()) {
+        const std::optional<GLuint> binding = pending->blocks.find(name);
+        if (!binding) {
             throw ShaderError("program '" + desc.name + "': uniform block '" + name +
-                              "' has no binding point (known: Frame, Lights, Effect, Material, "
-                              "Shadow)");
+                              "' has no binding point (claimed: " + pending->blocks.names() +
+                              ")");
         }
-        glUniformBlockBinding(id, static_cast<GLuint>(b), it->second);
+        glUniformBlockBinding(id, static_cast<GLuint>(b), *binding);
     }
 
-    // Samplers: each active one must have a unit in the desc; set once.
+    // Samplers: each active one must be in the desc, and reads the unit of its place there.
+    GLint maxUnits = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &maxUnits);
+    if (static_cast<GLint>(desc.samplers.size()) > maxUnits) {
+        throw ShaderError("program '" + desc.name + "' reads " +
+                          std::to_string(desc.samplers.size()) + " textures; this GPU has " +
+                          std::to_string(maxUnits) + " texture units");
+    }
     const CurrentProgramGuard keepCurrent;
     glUseProgram(id);
     GLint uniformCount = 0;
@@ -217,13 +284,12 @@ void Program::finish() {
         if (!isSamplerType(type)) {
             continue;
         }
-        const auto it = std::find_if(desc.samplers.begin(), desc.samplers.end(),
-                                     [&](const auto& s) { return s.first == name; });
+        const auto it = std::find(desc.samplers.begin(), desc.samplers.end(), name);
         if (it == desc.samplers.end()) {
             throw ShaderError("program '" + desc.name + "': sampler '" + name +
-                              "' has no texture unit in its ProgramDesc");
+                              "' is not in its ProgramDesc");
         }
-        glUniform1i(glGetUniformLocation(id, name), it->second);
+        glUniform1i(glGetUniformLocation(id, name), static_cast<GLint>(it - desc.samplers.begin()));
     }
 
     m_locations.clear();
@@ -235,23 +301,23 @@ void Program::finish() {
 
 void Program::use() const { glUseProgram(id()); }
 
-void Program::set(int slot, float v) const { glUniform1f(location(slot), v); }
-void Program::set(int slot, int v) const { glUniform1i(location(slot), v); }
-void Program::set(int slot, glm::vec2 v) const { glUniform2fv(location(slot), 1, &v.x); }
-void Program::set(int slot, glm::vec3 v) const { glUniform3fv(location(slot), 1, &v.x); }
-void Program::set(int slot, glm::vec4 v) const { glUniform4fv(location(slot), 1, &v.x); }
-void Program::set(int slot, const glm::mat3& v) const {
-    glUniformMatrix3fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
+void Program::setValue(GLint location, float v) { glUniform1f(location, v); }
+void Program::setValue(GLint location, int v) { glUniform1i(location, v); }
+void Program::setValue(GLint location, glm::vec2 v) { glUniform2fv(location, 1, &v.x); }
+void Program::setValue(GLint location, glm::vec3 v) { glUniform3fv(location, 1, &v.x); }
+void Program::setValue(GLint location, glm::vec4 v) { glUniform4fv(location, 1, &v.x); }
+void Program::setValue(GLint location, glm::ivec2 v) { glUniform2iv(location, 1, &v.x); }
+void Program::setValue(GLint location, const glm::mat3& v) {
+    glUniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(v));
 }
-void Program::set(int slot, glm::ivec2 v) const { glUniform2iv(location(slot), 1, &v.x); }
-void Program::setArray(int slot, const glm::vec2* values, int count) const {
-    glUniform2fv(location(slot), count, &values->x);
+void Program::setValue(GLint location, const glm::mat4& v) {
+    glUniformMatrix4fv(location, 1, GL_FALSE, glm::value_ptr(v));
 }
-void Program::setArray(int slot, const glm::vec3* values, int count) const {
-    glUniform3fv(location(slot), count, &values->x);
+void Program::setValues(GLint location, const glm::vec2* values, int count) {
+    glUniform2fv(location, count, &values->x);
 }
-void Program::set(int slot, const glm::mat4& v) const {
-    glUniformMatrix4fv(location(slot), 1, GL_FALSE, glm::value_ptr(v));
+void Program::setValues(GLint location, const glm::vec3* values, int count) {
+    glUniform3fv(location, count, &values->x);
 }
 
 } // namespace pfx::gl

@@ -4,14 +4,16 @@
 
 namespace pfx::gl {
 
-ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files) : m_files(std::move(files)) {}
+ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files, ShaderDialect dialect)
+    : m_files(std::move(files)), m_dialect(dialect) {}
 
 const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     const std::string key = desc.key();
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
-        auto program = std::make_unique<Program>(m_batch ? Program::start(desc, *m_files)
-                                                          : Program::build(desc, *m_files));
+        auto program =
+            std::make_unique<Program>(m_batch ? Program::start(desc, *m_files, m_blocks, m_dialect)
+                                              : Program::build(desc, *m_files, m_blocks, m_dialect));
         program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }
@@ -20,11 +22,7 @@ const Program& ShaderLibrary::get(const ProgramDesc& desc) {
 
 void ShaderLibrary::beginBatch() {
     // Let the driver use as many compiler threads as it likes (its default may be one).
-    if (epoxy_has_gl_extension("GL_KHR_parallel_shader_compile")) {
-        glMaxShaderCompilerThreadsKHR(0xFFFFFFFFu);
-    } else if (epoxy_has_gl_extension("GL_ARB_parallel_shader_compile")) {
-        glMaxShaderCompilerThreadsARB(0xFFFFFFFFu);
-    }
+    allowParallelCompile();
     m_batch = true;
 }
 
@@ -58,7 +56,7 @@ ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFi
     ReloadResult result;
     for (auto& [key, program] : m_programs) {
         try {
-            *program = Program::build(program->desc(), *m_files);
+            *program = Program::build(program->desc(), *m_files, m_blocks, m_dialect);
             program->setGeneration(++m_builds);
             ++result.rebuilt;
         } catch (const ShaderError& e) {

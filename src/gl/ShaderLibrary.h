@@ -18,7 +18,8 @@ namespace pfx::gl {
 
 class ShaderLibrary {
 public:
-    explicit ShaderLibrary(std::shared_ptr<const ShaderFiles> files);
+    explicit ShaderLibrary(std::shared_ptr<const ShaderFiles> files,
+                           ShaderDialect dialect = ShaderDialect::Glsl330Core);
 
     /// Builds on first use; throws ShaderError when that first build fails.
     const Program& get(const ProgramDesc& desc);
@@ -39,11 +40,17 @@ public:
     ReloadResult reload(std::shared_ptr<const ShaderFiles> files = nullptr);
 
     const ShaderFiles& files() const { return *m_files; }
+    /// The uniform blocks' binding points every program of the library links with; blocks
+    /// are claimed here before the first program that uses them is asked for.
+    BlockBindings& blocks() { return m_blocks; }
+    const BlockBindings& blocks() const { return m_blocks; }
     const std::vector<std::string>& lastErrors() const { return m_lastErrors; }
     std::size_t size() const { return m_programs.size(); }
 
 private:
     std::shared_ptr<const ShaderFiles> m_files;
+    ShaderDialect m_dialect;
+    BlockBindings m_blocks;
     std::map<std::string, std::unique_ptr<Program>> m_programs;
     std::uint64_t m_builds = 0; ///< numbers each build (Program::generation)
     std::vector<std::string> m_lastErrors;

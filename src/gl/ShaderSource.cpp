@@ -136,9 +136,9 @@ struct Expander {
 } // namespace
 
 ExpandedShader expandShader(const ShaderFiles& files, const std::string& path,
-                            const std::vector<std::string>& defines) {
+                            const std::vector<std::string>& defines, ShaderDialect dialect) {
     Expander e{files, {}, {}};
-    e.out.text = "#version 330 core\n";
+    e.out.text = shaderHeader(dialect);
     for (const std::string& d : defines) {
         e.out.text += "#define " + d + "\n";
     }

@@ -7,6 +7,8 @@
 /// replaced by that file's text (each file at most once per shader), with
 /// `#line` markers so that compiler messages can be mapped back to file:line.
 
+#include "gl/Platform.h"
+
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -62,8 +64,10 @@ struct ExpandedShader {
 };
 
 /// Throws ShaderError for a missing file or include.
+/// The text starts with `dialect`'s header (gl/Platform.h), then the defines.
 ExpandedShader expandShader(const ShaderFiles& files, const std::string& path,
-                            const std::vector<std::string>& defines);
+                            const std::vector<std::string>& defines,
+                            ShaderDialect dialect = ShaderDialect::Glsl330Core);
 
 /// Rewrites compiler messages of the forms "0:12(3): ..." (Mesa) and
 /// "0(12) : ..." (NVIDIA) to "common/lighting.glsl:12: ...".

@@ -112,8 +112,8 @@ void Texture::specifyLevels(const void* const* data) {
     }
 }
 
-void Texture::bind(GLuint unit) const {
-    glActiveTexture(GL_TEXTURE0 + unit);
+void Texture::bind(TextureUnit unit) const {
+    glActiveTexture(GL_TEXTURE0 + unit.index);
     glBindTexture(m_target, id());
 }
 
@@ -159,7 +159,7 @@ void Texture::generateMipmaps() {
     glGenerateMipmap(m_target);
 }
 
-std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type) const {
+std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type, ReadPath path) const {
     const FormatInfo& f = info();
     const GLenum fmt = format != 0 ? format : f.format;
     const GLenum typ = type != 0 ? type : f.type;
@@ -182,6 +182,34 @@ std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type) cons
     std::vector<std::byte> out(layerBytes * static_cast<std::size_t>(m_layers * faces));
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    if (path == ReadPath::Framebuffer) {
+        if (f.depth) {
+            throw RuntimeError("internal error: a depth texture cannot be read through a "
+                               "framebuffer here");
+        }
+        // Each layer or face as the colour attachment of a framebuffer of its own.
+        GLuint fbo = 0;
+        glGenFramebuffers(1, &fbo);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        const int count = m_layers * faces;
+        for (int i = 0; i < count; ++i) {
+            if (m_target == GL_TEXTURE_CUBE_MAP) {
+                glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                       static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i),
+                                       id(), level);
+            } else if (m_target == GL_TEXTURE_2D_ARRAY) {
+                glFramebufferTextureLayer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, id(), level, i);
+            } else {
+                glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_target, id(),
+                                       level);
+            }
+            glReadBuffer(GL_COLOR_ATTACHMENT0);
+            glReadPixels(0, 0, s.x, s.y, fmt, typ, out.data() + layerBytes * static_cast<std::size_t>(i));
+        }
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glDeleteFramebuffers(1, &fbo);
+        return out;
+    }
     glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
     if (m_target == GL_TEXTURE_CUBE_MAP) {
@@ -267,8 +295,8 @@ void Sampler::setBorderColor(glm::vec4 color) {
     glSamplerParameterfv(id(), GL_TEXTURE_BORDER_COLOR, &color.x);
 }
 
-void Sampler::bind(GLuint unit) const { glBindSampler(unit, id()); }
+void Sampler::bind(TextureUnit unit) const { glBindSampler(unit.index, id()); }
 
-void Sampler::unbind(GLuint unit) { glBindSampler(unit, 0); }
+void Sampler::unbind(TextureUnit unit) { glBindSampler(unit.index, 0); }
 
 } // namespace pfx::gl

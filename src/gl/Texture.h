@@ -5,6 +5,7 @@
 /// texture with fewer levels than a full chain is still complete.
 
 #include "gl/Object.h"
+#include "gl/TextureUnit.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -46,7 +47,7 @@ public:
     int layers() const { return m_layers; }
     int levels() const { return m_levels; }
 
-    void bind(GLuint unit) const;
+    void bind(TextureUnit unit) const;
     void setFilter(GLenum minFilter, GLenum magFilter);
     void setWrap(GLenum wrap);
     void setBorderColor(glm::vec4 color);
@@ -56,10 +57,14 @@ public:
     void setMaxAnisotropy(float amount);
     void generateMipmaps();
 
+    /// How read() gets the texels: glGetTexImage, or a framebuffer and glReadPixels where
+    /// the context has no glGetTexImage (OpenGL ES; colour formats only).
+    enum class ReadPath { GetTexImage, Framebuffer };
     /// Reads one level, every layer (arrays) or face (cube maps, +X first), as
     /// tightly packed pixels of `format` / `type` (0 = the format's own). A
     /// read-back: for tests and dumps, never in the frame loop.
-    std::vector<std::byte> read(int level = 0, GLenum format = 0, GLenum type = 0) const;
+    std::vector<std::byte> read(int level = 0, GLenum format = 0, GLenum type = 0,
+                                ReadPath path = ReadPath::GetTexImage) const;
 
 protected:
     Texture(GLenum target, glm::ivec2 size, int layers, GLenum internalFormat, int levels);
@@ -110,8 +115,8 @@ public:
     /// Anisotropic filtering (where the driver has it; `info.hasAnisotropy`).
     void setMaxAnisotropy(float amount);
     void setBorderColor(glm::vec4 color);
-    void bind(GLuint unit) const;
-    static void unbind(GLuint unit);
+    void bind(TextureUnit unit) const;
+    static void unbind(TextureUnit unit);
 
 private:
     explicit Sampler(GLuint id) : Object(id) {}

@@ -28,9 +28,9 @@ glm::mat4 CubeMapRenderer::faceView(int face, glm::vec3 center) {
 }
 
 SceneView CubeMapRenderer::faceSceneView(int face, glm::vec3 center, int size, float nearPlane,
-                                         float farPlane, std::uint32_t exclude) {
+                                         float farPlane, std::uint32_t exclude, ViewKind kind) {
     SceneView v;
-    v.kind = SceneView::Kind::CubeFace;
+    v.kind = kind;
     v.view = faceView(face, center);
     v.proj = glm::perspective(glm::radians(90.0f), 1.0f, nearPlane, farPlane);
     v.eye = center;
@@ -61,14 +61,12 @@ bool CubeMapRenderer::ensure(int size, bool mipmaps, const char* name) {
 }
 
 void CubeMapRenderer::render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,
-                             std::uint32_t exclude, bool fromCameraEye) {
+                             std::uint32_t exclude, ViewKind kind) {
     for (int face = 0; face < 6; ++face) {
         m_fbos[static_cast<std::size_t>(face)].bindWithViewport({m_size, m_size});
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        SceneView view = faceSceneView(face, center, m_size, nearPlane, farPlane, exclude);
-        view.fromCameraEye = fromCameraEye;
-        ctx.drawLitScene(view);
+        ctx.drawLitScene(faceSceneView(face, center, m_size, nearPlane, farPlane, exclude, kind));
     }
     if (m_mipmaps) {
         m_color.generateMipmaps();

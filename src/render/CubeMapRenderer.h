@@ -12,7 +12,7 @@
 
 #include "gl/Framebuffer.h"
 #include "gl/Texture.h"
-#include "render/Renderer.h"
+#include "render/FrameContext.h"
 
 #include <array>
 #include <cstdint>
@@ -23,18 +23,19 @@ class CubeMapRenderer {
 public:
     /// View matrix of face `face` (0..5 = +X, -X, +Y, -Y, +Z, -Z) seen from `center`.
     static glm::mat4 faceView(int face, glm::vec3 center);
-    /// The scene view of one face.
+    /// The scene view of one face (of kind CubeFace or EyeCubeFace).
     static SceneView faceSceneView(int face, glm::vec3 center, int size, float nearPlane,
-                                   float farPlane, std::uint32_t exclude);
+                                   float farPlane, std::uint32_t exclude,
+                                   ViewKind kind = ViewKind::CubeFace);
 
     /// Allocates faces of `size` x `size` (RGBA16F, linear colour) when the size or
     /// the mipmap choice changed (then true: the faces hold nothing yet); cheap otherwise.
     bool ensure(int size, bool mipmaps, const char* name);
 
-    /// Draws the lit scene seen from `center` onto every face, then the mip chain;
-    /// `fromCameraEye`: `center` is the camera's eye (SceneView::fromCameraEye).
+    /// Draws the lit scene seen from `center` onto every face, then the mip chain, as
+    /// views of `kind` (EyeCubeFace: `center` is the camera's eye).
     void render(FrameContext& ctx, glm::vec3 center, float nearPlane, float farPlane,
-                std::uint32_t exclude, bool fromCameraEye);
+                std::uint32_t exclude, ViewKind kind);
 
     const gl::TextureCube& texture() const { return m_color; }
     int size() const { return m_size; }

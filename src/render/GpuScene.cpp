@@ -54,8 +54,9 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
     return tex;
 }
 
-GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, bool vertexCache)
-    : m_scene(scene), m_vertexCache(vertexCache) {
+GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBinding,
+                   bool vertexCache)
+    : m_scene(scene), m_vertexCache(vertexCache), m_materialBinding(materialBinding) {
     // One vertex and one index buffer for every mesh.
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
@@ -179,7 +180,7 @@ void GpuScene::pointInstances(int firstInstance) const {
 }
 
 void GpuScene::bindMaterial(int index) const {
-    m_materials.bindRange(gl::kMaterialBlock, static_cast<std::size_t>(index) * m_materialStride,
+    m_materials.bindRange(m_materialBinding, static_cast<std::size_t>(index) * m_materialStride,
                           sizeof(MaterialBlock));
 }
 

@@ -98,8 +98,10 @@ public:
         int coarseMesh = -1;
     };
 
-    /// `vertexCache`: each mesh's triangles in vertex-cache order (VertexCache.h).
-    GpuScene(const Scene& scene, const gl::GlInfo& info, bool vertexCache = true);
+    /// `materialBinding`: the Material block's binding point; `vertexCache`: each mesh's
+    /// triangles in vertex-cache order (VertexCache.h).
+    GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBinding,
+             bool vertexCache = true);
 
     /// Draws the accepted batches with the program in use. With a frustum, each
     /// batch's instances (spatially sorted) are drawn as runs of visible ones. An
@@ -139,6 +141,7 @@ private:
     gl::Buffer m_instances;
     gl::Buffer m_materials;
     std::size_t m_materialStride = 256;
+    GLuint m_materialBinding = 0;
     mutable gl::VertexArray m_vao;
 };
 

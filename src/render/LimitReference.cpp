@@ -8,7 +8,6 @@
 
 #include "core/Error.h"
 #include "gl/GpuTimer.h"
-#include "render/TextureUnits.h"
 
 #include <cmath>
 #include <cstdint>
@@ -18,25 +17,8 @@
 namespace pfx {
 namespace {
 
-enum FetchSlot { kFetchTexel, kFetchShift };
-enum FillSlot { kFillValueSlot };
-
 constexpr int kSoftwareRepetitions = 3;
 constexpr int kHardwareRepetitions = 9;
-
-gl::ProgramDesc fetchProgram() {
-    return {"bench-fetch",
-            "common/fullscreen.vert",
-            "bench/fetch.frag",
-            {"TAP_SIDE " + std::to_string(LimitReference::kTapSide),
-             "TAP_FIRST " + std::to_string(LimitReference::kTapFirst)},
-            {{"uSource", kUnitSource}},
-            {"uTexel", "uShift"}};
-}
-
-gl::ProgramDesc fillProgram() {
-    return {"bench-fill", "common/fullscreen.vert", "bench/fill.frag", {}, {}, {"uValue"}};
-}
 
 /// 0..63 per texel and channel, without a pattern a small block could average out.
 std::uint32_t level(glm::ivec2 p, int channel) {
@@ -99,7 +81,7 @@ void prepareState() {
 } // namespace
 
 LimitReference::LimitReference(gl::ShaderLibrary& shaders, const gl::GlInfo& info)
-    : m_fetchProgram(&shaders.get(fetchProgram())), m_fillProgram(&shaders.get(fillProgram())),
+    : m_fetchProgram(&shaders.get(m_fetch.desc)), m_fillProgram(&shaders.get(m_fill.desc)),
       m_emptyVao(gl::VertexArray::create()),
       m_repetitions(info.softwareRenderer() ? kSoftwareRepetitions : kHardwareRepetitions),
       m_flushAfterBegin(info.softwareRenderer()) {}
@@ -144,8 +126,14 @@ std::vector<glm::ivec2> LimitReference::tapOffsets() {
     return out;
 }
 
-std::vector<gl::ProgramDesc> LimitReference::programVariants() {
-    return {fetchProgram(), fillProgram()};
+LimitReference::FetchProgram::FetchProgram()
+    : desc{"bench-fetch",
+           "common/fullscreen.vert",
+           "bench/fetch.frag",
+           {"TAP_SIDE " + std::to_string(kTapSide), "TAP_FIRST " + std::to_string(kTapFirst)}} {}
+
+std::vector<gl::ProgramDesc> LimitReference::programs() {
+    return {FetchProgram{}.desc, FillProgram{}.desc};
 }
 
 void LimitReference::ensureTarget(Target& t, TexelFormat f, glm::ivec2 size) {
@@ -191,10 +179,10 @@ void LimitReference::fetch() {
     m_fetchTarget.fbo.bindWithViewport(m_fetchTarget.texture.size());
     const gl::Program& p = *m_fetchProgram;
     p.use();
-    p.set(kFetchTexel, glm::vec2(1.0f) / glm::vec2(m_source.size()));
-    p.set(kFetchShift, tapShift(m_sourceFormat));
-    gl::Sampler::unbind(kUnitSource); // the texture's own filtering (nearest or linear)
-    m_source.bind(kUnitSource);
+    p.set(m_fetch.texel, glm::vec2(1.0f) / glm::vec2(m_source.size()));
+    p.set(m_fetch.shift, tapShift(m_sourceFormat));
+    gl::Sampler::unbind(m_fetch.source); // the texture's own filtering (nearest or linear)
+    m_source.bind(m_fetch.source);
     drawTriangle();
 }
 
@@ -208,7 +196,7 @@ void LimitReference::fill(TexelFormat f) {
     }
     const gl::Program& p = *m_fillProgram;
     p.use();
-    p.set(kFillValueSlot, kFillValue);
+    p.set(m_fill.value, kFillValue);
     drawTriangle();
     if (depth) {
         glDepthFunc(GL_LESS);

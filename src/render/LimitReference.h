@@ -71,11 +71,22 @@ public:
     /// 0.5 for a filtered format (a texel corner), else 0 (a texel centre).
     static float tapShift(TexelFormat f);
     /// Every program it uses (for the shader lint).
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
     /// The internal format it uses for `f`.
     static GLenum internalFormat(TexelFormat f);
 
 private:
+    struct FetchProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit source{desc, "uSource"};
+        gl::Uniform<glm::vec2> texel{desc, "uTexel"};
+        gl::Uniform<float> shift{desc, "uShift"};
+        FetchProgram();
+    };
+    struct FillProgram {
+        gl::ProgramDesc desc{"bench-fill", "common/fullscreen.vert", "bench/fill.frag"};
+        gl::Uniform<glm::vec4> value{desc, "uValue"};
+    };
     struct Target {
         gl::Texture2D texture;
         gl::Framebuffer fbo;
@@ -89,6 +100,8 @@ private:
     void fill(TexelFormat f);
     void drawTriangle() const;
 
+    FetchProgram m_fetch;
+    FillProgram m_fill;
     const gl::Program* m_fetchProgram = nullptr;
     const gl::Program* m_fillProgram = nullptr;
     gl::VertexArray m_emptyVao;

@@ -471,6 +471,50 @@ TEST_F(Cli, WithoutAnisotropicFilteringTheRenderSaysSo) {
     EXPECT_TRUE(fs::exists(path("out.png")));
 }
 
+// The platform seam (gl/Platform.h): where OpenGL ES lacks a feature, the desktop build
+// can be made to take the same fallback.
+TEST_F(Cli, WithoutPolygonModeTheWireframeViewDrawsFilledTrianglesAndSaysSo) {
+    const std::vector<std::string> wire = {"render", "--preset", "fisheye", "--size", "64x48",
+                                           "--set", "render.wireframe=true", "-o"};
+    auto args = wire;
+    args.push_back(path("wire.png"));
+    ASSERT_EQ(runParkfx(args).exitCode, 0);
+    args = {"render", "--preset", "fisheye", "--size", "64x48", "-o", path("filled.png")};
+    ASSERT_EQ(runParkfx(args).exitCode, 0);
+    args = wire;
+    args.push_back(path("emulated.png"));
+    const RunResult r = runParkfx(args, "no-polygon-mode");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "note: no polygon mode"));
+    const auto load = [&](const char* name) {
+        return pfx::loadImage(path(name), 4, "render output").pixels;
+    };
+    ASSERT_NE(load("wire.png"), load("filled.png")) << "the wireframe view shows nothing";
+    EXPECT_EQ(load("emulated.png"), load("filled.png"));
+}
+
+TEST_F(Cli, WithoutTextureReadBackTheDumpReadsThroughAFramebufferWithTheSameValues) {
+    const auto dump = [&](const std::string& into, const std::string& emulate) {
+        return runParkfx({"render", "--preset", "ssao", "--size", "64x48", "--dump-targets",
+                          path(into), "-o", path(into + ".png")},
+                         emulate);
+    };
+    ASSERT_EQ(dump("direct", "").exitCode, 0);
+    const RunResult r = dump("framebuffer", "no-readback");
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "note: no texture read-back"));
+    int compared = 0;
+    for (const auto& entry : fs::directory_iterator(path("direct"))) {
+        const std::string name = entry.path().filename().string();
+        if (entry.path().extension() != ".pfm" || name.find("depth") != std::string::npos) {
+            continue; // depth has no raw copy without glGetTexImage
+        }
+        EXPECT_EQ(readFile(entry.path()), readFile(fs::path(path("framebuffer")) / name)) << name;
+        ++compared;
+    }
+    EXPECT_GE(compared, 5) << "the colour targets' raw files (G-buffer, AO) were not compared";
+}
+
 TEST_F(Cli, MesasNoOpDriverMeasuresCpuTimesButWritesNoBlankImage) {
     // GALLIUM_NOOP=1 makes Mesa take every GL call and draw nothing: the benchmark's CPU
     // times are then parkfx's own (docs/performance.md); a render would be blank.

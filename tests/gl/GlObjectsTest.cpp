@@ -97,7 +97,9 @@ const char* kVert = "layout(location = 0) in vec3 aPosition;\n"
                     "void main() { gl_Position = vec4(aPosition, 1.0); }\n";
 
 gl::ProgramDesc testDesc() {
-    return {"test", "t.vert", "t.frag", {}, {}, {"uColor"}};
+    gl::ProgramDesc d{"test", "t.vert", "t.frag"};
+    d.addUniform("uColor");
+    return d;
 }
 
 TEST_F(GlObjectsTest, CompileErrorsNameTheFileAndLine) {
@@ -122,7 +124,7 @@ TEST_F(GlObjectsTest, SamplerWithoutAUnitIsRejected) {
                                 "test");
     EXPECT_THROW(gl::Program::build(testDesc(), files), gl::ShaderError);
     gl::ProgramDesc d = testDesc();
-    d.samplers = {{"uTex", 3}};
+    d.addSampler("uTex");
     EXPECT_NO_THROW(gl::Program::build(d, files));
 }
 

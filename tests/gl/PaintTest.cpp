@@ -84,15 +84,6 @@ float maxDifference(const paint::Grid& a, const paint::Grid& b) {
     return d;
 }
 
-Effect& paintEffect(Renderer& r) {
-    for (auto& e : r.settings().effects) {
-        if (e->name() == "paint") {
-            return *e;
-        }
-    }
-    throw RuntimeError("no paint effect");
-}
-
 using PaintTest = GlTest;
 
 TEST_F(PaintTest, AStepWithZeroTimeIsAnExactCopy) {
@@ -170,10 +161,12 @@ TEST_F(PaintTest, ResetRestoresTheImageExactly) {
     }
     const paint::Grid original = asGrid(file);
     ASSERT_GT(maxDifference(readState(*r, {40, 30}), original), 0.1f) << "nothing moved";
-    const auto actions = paintEffect(*r).actions();
-    ASSERT_EQ(actions.size(), 1u);
-    EXPECT_EQ(actions[0].key, 'R');
-    actions[0].run();
+    const auto& actions = r->actions();
+    const auto reset = std::find_if(actions.begin(), actions.end(),
+                                    [](const EffectAction& a) { return a.key == 'R'; });
+    ASSERT_NE(reset, actions.end()) << "no action on R";
+    EXPECT_EQ(reset->label, "reset paint");
+    reset->run();
     r->params().set("paint.paused", "true");
     frame(*r);
     EXPECT_EQ(maxDifference(readState(*r, {40, 30}), original), 0.0f);

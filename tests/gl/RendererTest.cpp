@@ -103,7 +103,7 @@ GLint offsetOf(GLuint program, const char* member) {
 
 TEST_F(RendererTest, UniformBlocksMatchTheirCppMirrors) {
     auto r = makeRenderer();
-    const gl::Program& p = r->shaders().get(Renderer::programVariants()[0]); // phong
+    const gl::Program& p = r->shaders().get(Renderer::programs()[0]); // phong
     const GLuint id = p.id();
     EXPECT_EQ(offsetOf(id, "uView"), static_cast<GLint>(offsetof(FrameBlock, view)));
     EXPECT_EQ(offsetOf(id, "uProj"), static_cast<GLint>(offsetof(FrameBlock, proj)));
@@ -129,7 +129,7 @@ TEST_F(RendererTest, UniformBlocksMatchTheirCppMirrors) {
     EXPECT_EQ(blockSize("Frame"), static_cast<GLint>(sizeof(FrameBlock)));
     EXPECT_EQ(blockSize("Material"), static_cast<GLint>(sizeof(MaterialBlock)));
     // The sky's Lights block is the whole struct (phong may drop unused trailing members).
-    const gl::Program& sky = r->shaders().get(Renderer::programVariants()[1]);
+    const gl::Program& sky = r->shaders().get(Renderer::programs()[1]);
     const GLuint lb = glGetUniformBlockIndex(sky.id(), "Lights");
     GLint lightsSize = 0;
     glGetActiveUniformBlockiv(sky.id(), lb, GL_UNIFORM_BLOCK_DATA_SIZE, &lightsSize);

@@ -91,25 +91,46 @@ std::vector<StageReport> lintProgram(const std::string& validator,
     return reports;
 }
 
+/// Every define the registered techniques' shading options add to a lit program.
+std::vector<std::string> shadingDefines() {
+    std::vector<std::string> defines;
+    for (const pfx::EffectInfo& e : pfx::effectRegistry()) {
+        for (const pfx::ShadingOption& option : e.shading) {
+            defines.push_back(option.define);
+        }
+    }
+    return defines;
+}
+
 /// Every program variant: the base renderer's, the benchmark's limit reference's and
-/// every registered effect's, once each.
+/// every registered technique's, once each; a shaded one (drawn in the lit scene) with
+/// every combination of the shading defines, in their registry order as the renderer
+/// appends them.
 std::vector<pfx::gl::ProgramDesc> allVariants() {
-    std::vector<pfx::gl::ProgramDesc> all = pfx::Renderer::programVariants();
-    for (pfx::gl::ProgramDesc& d : pfx::LimitReference::programVariants()) {
+    std::vector<pfx::gl::ProgramDesc> all = pfx::Renderer::programs();
+    for (pfx::gl::ProgramDesc& d : pfx::LimitReference::programs()) {
         all.push_back(std::move(d));
     }
     for (const pfx::EffectInfo& e : pfx::effectRegistry()) {
-        if (e.programVariants) {
-            for (pfx::gl::ProgramDesc& d : e.programVariants()) {
-                all.push_back(std::move(d));
-            }
+        for (pfx::gl::ProgramDesc& d : e.programs()) {
+            all.push_back(std::move(d));
         }
     }
+    const std::vector<std::string> defines = shadingDefines();
     std::set<std::string> seen;
     std::vector<pfx::gl::ProgramDesc> unique;
-    for (pfx::gl::ProgramDesc& d : all) {
-        if (seen.insert(d.key()).second) {
-            unique.push_back(std::move(d));
+    for (const pfx::gl::ProgramDesc& base : all) {
+        const std::size_t combinations = base.shaded ? std::size_t{1} << defines.size() : 1;
+        for (std::size_t mask = 0; mask < combinations; ++mask) {
+            pfx::gl::ProgramDesc d = base;
+            for (std::size_t i = 0; i < defines.size(); ++i) {
+                if ((mask >> i & 1u) != 0) {
+                    d.defines.push_back(defines[i]);
+                }
+            }
+            if (seen.insert(d.key()).second) {
+                unique.push_back(std::move(d));
+            }
         }
     }
     return unique;

@@ -14,18 +14,13 @@
 #include "effects/dof/DepthOfField.h"
 
 #include "gl/ShaderLibrary.h"
-#include "render/Renderer.h"
-#include "render/TextureUnits.h"
+#include "render/FrameContext.h"
+#include "gl/State.h"
 
 #include <cmath>
 
 namespace pfx {
 namespace {
-
-enum DistanceSlot { kDistanceRange };
-enum FocusSlot { kFocusRange, kFocusPixelSlot, kFocusMode, kFocusFixed, kFocusBlend, kFocusFirst };
-enum BlurSlot { kBlurRange, kBlurOffsets, kBlurScale, kBlurReject, kBlurAspect, kBlurMaxCoc,
-                kBlurFocusPlane };
 
 using Precision = DepthOfField::Precision;
 
@@ -41,30 +36,6 @@ std::vector<std::string> precisionDefines(Precision precision) {
 std::string programName(const char* base, Precision precision) {
     constexpr const char* kSuffix[] = {"", "-float", "-gbuffer"};
     return std::string(base) + kSuffix[precision];
-}
-
-gl::ProgramDesc distanceProgram(Precision precision) {
-    return {programName("dof-distance", precision),
-            "scene/scene.vert", "dof/distance.frag", precisionDefines(precision), {},
-            {"uRange"}};
-}
-
-gl::ProgramDesc focusProgram(Precision precision) {
-    return {programName("dof-focus", precision),
-            "common/fullscreen.vert",
-            "dof/focus.frag",
-            precisionDefines(precision),
-            {{"uDistance", kUnitEffect0}, {"uPrevious", kUnitEffect1}},
-            {"uRange", "uFocusPixel", "uMode", "uFixedDistance", "uBlend", "uFirst"}};
-}
-
-gl::ProgramDesc blurProgram(Precision precision) {
-    return {programName("dof-blur", precision),
-            "common/fullscreen.vert",
-            "dof/blur.frag",
-            precisionDefines(precision),
-            {{"uScene", kUnitSource}, {"uDistance", kUnitEffect0}, {"uFocus", kUnitEffect1}},
-            {"uRange", "uOffsets", "uScale", "uReject", "uAspect", "uMaxCoc", "uFocusPlaneView"}};
 }
 
 } // namespace
@@ -93,25 +64,38 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
            "debug view: in focus green, nearer red, farther blue");
 }
 
-std::vector<gl::ProgramDesc> DepthOfField::programVariants() {
+DepthOfField::DistanceProgram::DistanceProgram(Precision precision)
+    : desc{programName("dof-distance", precision), "scene/scene.vert", "dof/distance.frag",
+           precisionDefines(precision)} {}
+
+DepthOfField::FocusProgram::FocusProgram(Precision precision)
+    : desc{programName("dof-focus", precision), "common/fullscreen.vert", "dof/focus.frag",
+           precisionDefines(precision)} {}
+
+DepthOfField::BlurProgram::BlurProgram(Precision precision)
+    : desc{programName("dof-blur", precision), "common/fullscreen.vert", "dof/blur.frag",
+           precisionDefines(precision)} {}
+
+std::vector<gl::ProgramDesc> DepthOfField::programs() {
     std::vector<gl::ProgramDesc> v;
     for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
         if (p != kGBuffer) {
-            v.push_back(distanceProgram(p));
+            v.push_back(DistanceProgram(p).desc);
         }
-        v.push_back(focusProgram(p));
-        v.push_back(blurProgram(p));
+        v.push_back(FocusProgram(p).desc);
+        v.push_back(BlurProgram(p).desc);
     }
     return v;
 }
 
 void DepthOfField::init(EffectSetup& setup) {
+    gl::ShaderLibrary& shaders = setup.shaders();
     for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
         if (p != kGBuffer) {
-            m_distanceProgram[p] = &setup.shaders.get(distanceProgram(p));
+            m_distanceProgram[p] = &shaders.get(DistanceProgram(p).desc);
         }
-        m_focusProgram[p] = &setup.shaders.get(focusProgram(p));
-        m_blurProgram[p] = &setup.shaders.get(blurProgram(p));
+        m_focusProgram[p] = &shaders.get(FocusProgram(p).desc);
+        m_blurProgram[p] = &shaders.get(BlurProgram(p).desc);
     }
     for (int i = 0; i < 2; ++i) {
         m_focus[i] = gl::Texture2D({1, 1}, GL_R32F);
@@ -119,10 +103,12 @@ void DepthOfField::init(EffectSetup& setup) {
         m_focusFbo[i] = gl::Framebuffer::forColor("DoF focus " + std::to_string(i), m_focus[i]);
     }
     const auto on = [this] { return m_params.enabled; };
+    const auto readsGBuffer = [this] { return m_params.precision == kGBuffer; };
     setup.addPass({"dof.distance", Stage::GBuffer,
                    [this] { return m_params.enabled && m_params.precision != kGBuffer; },
                    [this](FrameContext& ctx) { distancePass(ctx); }});
-    setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }});
+    setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }, {},
+                   {}, false, readsGBuffer});
     setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); },
                    [this](glm::ivec2 size) {
                        // The centre and the 32 offsets: distance (nearest) and colour
@@ -135,7 +121,10 @@ void DepthOfField::init(EffectSetup& setup) {
                        return std::vector<FullscreenWork>{
                            {"blur", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
                             {{distance, 33.0}, {TexelFormat::Rgba16FLinear, 33.0}, {TexelFormat::R32F, 1.0}}}};
-                   }});
+                   },
+                   {},
+                   false,
+                   readsGBuffer});
     setup.addTarget({"dof.distance", [this] { return m_distanceRead; }, {0.0f, 1.0f},
                      TargetChannels::R, false,
                      "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin), or float "
@@ -183,16 +172,16 @@ void DepthOfField::distancePass(FrameContext& ctx) {
     const float clear[4] = {far, far, far, 1.0f};
     glClearBufferfv(GL_COLOR, 0, clear);
     glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_CLIP_DISTANCE0);
+    gl::setClipDistance(ctx.info, true);
     const gl::Program& p = *m_distanceProgram[static_cast<std::size_t>(m_params.precision)];
     p.use();
-    p.set(kDistanceRange, glm::vec2(m_range.dmin, m_range.dmax));
+    p.set(m_distanceHandles.range, glm::vec2(m_range.dmin, m_range.dmax));
     DrawFilter all;
     all.materials = false;
     all.fineMeshes = ctx.camera.lens();
     const ViewSelection selection = ctx.viewSelection(ctx.camera);
     ctx.drawScene(all.within(selection));
-    glDisable(GL_CLIP_DISTANCE0);
+    gl::setClipDistance(ctx.info, false);
 }
 
 void DepthOfField::focusPass(FrameContext& ctx) {
@@ -221,17 +210,18 @@ void DepthOfField::focusPass(FrameContext& ctx) {
         }
     }
     pixel = glm::clamp(pixel, glm::ivec2(0), m_size - glm::ivec2(1));
-    p.set(kFocusRange, glm::vec2(m_range.dmin, m_range.dmax));
-    p.set(kFocusPixelSlot, pixel);
-    p.set(kFocusMode, fixedDistance ? 2 : 0);
-    p.set(kFocusFixed, m_params.focusDistance);
+    const FocusProgram& h = m_focusHandles;
+    p.set(h.range, glm::vec2(m_range.dmin, m_range.dmax));
+    p.set(h.pixel, pixel);
+    p.set(h.mode, fixedDistance ? 2 : 0);
+    p.set(h.fixedDistance, m_params.focusDistance);
     const float blend = m_params.smoothing <= 0.0f
                             ? 1.0f
                             : 1.0f - std::exp(-ctx.input.dt * 3.0f / m_params.smoothing);
-    p.set(kFocusBlend, blend);
-    p.set(kFocusFirst, m_focusValid ? 0 : 1);
-    m_distanceRead->bind(kUnitEffect0);
-    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
+    p.set(h.blend, blend);
+    p.set(h.first, m_focusValid ? 0 : 1);
+    m_distanceRead->bind(h.distance);
+    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(h.previous);
     ctx.drawFullscreen();
     m_focusCurrent = next;
     m_focusValid = true;
@@ -242,20 +232,21 @@ void DepthOfField::blurPass(FrameContext& ctx) {
     glDisable(GL_DEPTH_TEST);
     const gl::Program& p = *m_blurProgram[static_cast<std::size_t>(m_params.precision)];
     p.use();
-    p.set(kBlurRange, glm::vec2(m_range.dmin, m_range.dmax));
+    const BlurProgram& h = m_blurHandles;
+    p.set(h.range, glm::vec2(m_range.dmin, m_range.dmax));
     std::uint64_t& uploaded = m_offsetsUploadedTo[static_cast<std::size_t>(m_params.precision)];
     if (uploaded != p.generation()) { // constant, but a rebuilt program starts without them
-        p.setArray(kBlurOffsets, dof::kOffsets.data(), static_cast<int>(dof::kOffsets.size()));
+        p.setArray(h.offsets, std::span<const glm::vec2>(dof::kOffsets));
         uploaded = p.generation();
     }
-    p.set(kBlurScale, m_params.s);
-    p.set(kBlurReject, m_params.reject ? 1 : 0);
-    p.set(kBlurAspect, m_params.aspect ? 1 : 0);
-    p.set(kBlurMaxCoc, m_params.maxCoc);
-    p.set(kBlurFocusPlane, m_params.focusPlane ? 1 : 0);
-    ctx.targets.presentSource->bind(kUnitSource);
-    m_distanceRead->bind(kUnitEffect0);
-    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(kUnitEffect1);
+    p.set(h.scale, m_params.s);
+    p.set(h.reject, m_params.reject ? 1 : 0);
+    p.set(h.aspect, m_params.aspect ? 1 : 0);
+    p.set(h.maxCoc, m_params.maxCoc);
+    p.set(h.focusPlane, m_params.focusPlane ? 1 : 0);
+    ctx.targets.presentSource->bind(h.scene);
+    m_distanceRead->bind(h.distance);
+    m_focus[static_cast<std::size_t>(m_focusCurrent)].bind(h.focus);
     ctx.drawFullscreen();
     ctx.targets.presentSource = &m_output;
 }

@@ -37,14 +37,46 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    bool needsGBuffer() const override { return m_params.precision == kGBuffer; }
 
     const Params& params() const { return m_params; }
     /// dmin / dmax of the last frame.
     dof::Range range() const { return m_range; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    /// Each program has a variant per precision (the distance texture it reads).
+    struct DistanceProgram {
+        gl::ProgramDesc desc;
+        gl::Uniform<glm::vec2> range{desc, "uRange"};
+        explicit DistanceProgram(Precision precision);
+    };
+    struct FocusProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit distance{desc, "uDistance"};
+        gl::TextureUnit previous{desc, "uPrevious"};
+        gl::Uniform<glm::vec2> range{desc, "uRange"};
+        gl::Uniform<glm::ivec2> pixel{desc, "uFocusPixel"};
+        gl::Uniform<int> mode{desc, "uMode"};
+        gl::Uniform<float> fixedDistance{desc, "uFixedDistance"};
+        gl::Uniform<float> blend{desc, "uBlend"};
+        gl::Uniform<int> first{desc, "uFirst"};
+        explicit FocusProgram(Precision precision);
+    };
+    struct BlurProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit scene{desc, "uScene"};
+        gl::TextureUnit distance{desc, "uDistance"};
+        gl::TextureUnit focus{desc, "uFocus"};
+        gl::Uniform<glm::vec2> range{desc, "uRange"};
+        gl::Uniform<glm::vec2> offsets{desc, "uOffsets"};
+        gl::Uniform<float> scale{desc, "uScale"};
+        gl::Uniform<int> reject{desc, "uReject"};
+        gl::Uniform<int> aspect{desc, "uAspect"};
+        gl::Uniform<float> maxCoc{desc, "uMaxCoc"};
+        gl::Uniform<int> focusPlane{desc, "uFocusPlaneView"};
+        explicit BlurProgram(Precision precision);
+    };
+
     void ensureTargets(glm::ivec2 size);
     void updateRange(const FrameContext& ctx);
     void distancePass(FrameContext& ctx);
@@ -52,6 +84,9 @@ private:
     void blurPass(FrameContext& ctx);
 
     Params m_params;
+    DistanceProgram m_distanceHandles{kBrief8Bit};
+    FocusProgram m_focusHandles{kBrief8Bit};
+    BlurProgram m_blurHandles{kBrief8Bit};
     std::array<const gl::Program*, 3> m_distanceProgram{}; ///< none for kGBuffer
     std::array<const gl::Program*, 3> m_focusProgram{};
     std::array<const gl::Program*, 3> m_blurProgram{};

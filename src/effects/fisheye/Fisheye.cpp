@@ -11,21 +11,11 @@
 
 #include "effects/fisheye/FisheyeMath.h"
 #include "gl/ShaderLibrary.h"
-#include "render/TextureUnits.h"
+#include "render/Uniforms.h"
 
 #include <array>
 
 namespace pfx {
-namespace {
-
-enum RemapSlot { kRemapA };
-
-gl::ProgramDesc remapProgram() {
-    return {"fisheye-remap", "common/fullscreen.vert", "fisheye/remap.frag", {},
-            {{"uPanorama", kUnitEnvironment}}, {"uLensA"}};
-}
-
-} // namespace
 
 void Fisheye::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "see the scene through the fisheye lens");
@@ -49,49 +39,42 @@ int Fisheye::Params::cubeSide() const {
     return kSides[static_cast<std::size_t>(cubeSize)];
 }
 
-std::vector<gl::ProgramDesc> Fisheye::programVariants() { return {remapProgram()}; }
+std::vector<gl::ProgramDesc> Fisheye::programs() { return {RemapProgram{}.desc}; }
 
 void Fisheye::init(EffectSetup& setup) {
-    m_remap = &setup.shaders.get(remapProgram());
+    m_remap = &setup.shaders().get(m_handles.desc);
+    const auto pixelMode = [this] { return m_params.enabled && m_params.mode == kPixel; };
     // In the main stage, just before the remap: after the G-buffer and SSAO, whose AO the
     // panorama's faces read (ssao.view = lit) where the lens shows their points.
-    setup.addPass({"fisheye.cubemap", Stage::Main,
-                   [this] { return m_params.enabled && m_params.mode == kPixel; },
+    setup.addPass({"fisheye.cubemap", Stage::Main, pixelMode,
                    [this](FrameContext& ctx) {
                        m_cube.ensure(m_params.cubeSide(), false, "fisheye panorama");
                        m_cube.render(ctx, ctx.camera.eye, ctx.camera.projection.x,
-                                     ctx.camera.projection.y, kTagNone, true);
-                   }});
-    setup.addPass({"fisheye.remap", Stage::Main,
-                   [this] { return m_params.enabled && m_params.mode == kPixel; },
+                                     ctx.camera.projection.y, kTagNone, ViewKind::EyeCubeFace);
+                   },
+                   {},
+                   {ViewKind::EyeCubeFace}});
+    setup.addPass({"fisheye.remap", Stage::Main, pixelMode,
                    [this](FrameContext& ctx) { remap(ctx); },
                    [](glm::ivec2 size) {
                        // One filtered tap of the panorama (an RGBA16F cube map) per pixel.
                        return std::vector<FullscreenWork>{{"remap", static_cast<double>(size.x) * size.y,
                                                            TexelFormat::Rgba16F,
                                                            {{TexelFormat::Rgba16FLinear, 1.0}}}};
-                   }});
+                   },
+                   {},
+                   true});
+    // In both modes: the vertex mode draws the picture through the lens; in the pixel mode
+    // the picture comes from the cube map, and the camera's other passes (the G-buffer, the
+    // depth of field's distances) are drawn through the lens per vertex so that the
+    // screen-space techniques' inputs lie where the remapped picture shows the scene.
+    setup.adjustCamera([this](FrameBlock& frame) {
+        frame.projection.z = m_params.lensA();
+        frame.projection.w = 1.0f; // kProjectionFisheye
+    });
     setup.addTarget({"fisheye.panorama", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true,
                      "the pixel mode's cube map round the camera (linear colour)"});
-}
-
-void Fisheye::sceneViews(std::vector<SceneView>& views) const {
-    if (m_params.mode == kPixel) {
-        SceneView face; // the panorama's cube faces, from the camera's eye
-        face.kind = SceneView::Kind::CubeFace;
-        face.fromCameraEye = true;
-        views.push_back(face);
-    }
-}
-
-void Fisheye::adjustCamera(FrameBlock& frame, glm::ivec2 /*size*/) const {
-    // In both modes: the vertex mode draws the picture through it; in the pixel mode the
-    // picture comes from the cube map, and the camera's other passes (the G-buffer, the
-    // depth of field's distances) are drawn through the lens per vertex so that the
-    // screen-space techniques' inputs lie where the remapped picture shows the scene.
-    frame.projection.z = m_params.lensA();
-    frame.projection.w = 1.0f; // kProjectionFisheye
 }
 
 void Fisheye::remap(FrameContext& ctx) {
@@ -101,8 +84,8 @@ void Fisheye::remap(FrameContext& ctx) {
     glDisable(GL_DEPTH_TEST);
     const gl::Program& p = *m_remap;
     p.use();
-    p.set(kRemapA, m_params.lensA());
-    m_cube.texture().bind(kUnitEnvironment);
+    p.set(m_handles.lensA, m_params.lensA());
+    m_cube.texture().bind(m_handles.panorama);
     ctx.drawFullscreen();
 }
 

@@ -32,18 +32,21 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    void adjustCamera(FrameBlock& frame, glm::ivec2 size) const override;
-    bool replacesMainPass() const override { return m_params.mode == kPixel; }
-    void sceneViews(std::vector<SceneView>& views) const override;
 
     const Params& params() const { return m_params; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    struct RemapProgram {
+        gl::ProgramDesc desc{"fisheye-remap", "common/fullscreen.vert", "fisheye/remap.frag"};
+        gl::TextureUnit panorama{desc, "uPanorama"};
+        gl::Uniform<float> lensA{desc, "uLensA"};
+    };
     void remap(FrameContext& ctx);
 
     Params m_params;
     CubeMapRenderer m_cube;
+    RemapProgram m_handles;
     const gl::Program* m_remap = nullptr;
 };
 

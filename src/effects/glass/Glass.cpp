@@ -14,7 +14,7 @@
 
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
-#include "render/TextureUnits.h"
+#include "render/FrameContext.h"
 #include "scene/MeshGen.h"
 #include "scene/ObjLoader.h"
 
@@ -23,30 +23,6 @@
 #include <array>
 
 namespace pfx {
-namespace {
-
-enum GlassSlot { kEta, kIor, kCenter };
-
-gl::ProgramDesc glassProgram(bool perPixel) {
-    gl::ProgramDesc d{perPixel ? "glass-improved" : "glass-brief",
-                      "glass/glass.vert",
-                      "glass/glass.frag",
-                      {},
-                      {{"uEnvironment", kUnitEnvironment}},
-                      {"uEta", "uIor", "uCenter"}};
-    if (perPixel) {
-        d.defines.push_back("GLASS_PER_PIXEL");
-    }
-    return d;
-}
-
-gl::ProgramDesc checkCubeProgram() {
-    return {"glass-check-cube", "glass/glass.vert", "glass/checkcube.frag", {},
-            {{"uEnvironment", kUnitEnvironment}}, {"uEta", "uIor", "uCenter"}};
-}
-
-} // namespace
-
 void Glass::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "draw the glass object with its dynamic environment map");
     b.choice("mode", mode, {"brief", "improved"},
@@ -76,17 +52,39 @@ int Glass::Params::cubeSide() const {
     return kSides[static_cast<std::size_t>(cubeSize)];
 }
 
-std::vector<gl::ProgramDesc> Glass::programVariants() {
-    return {glassProgram(false), glassProgram(true), checkCubeProgram()};
+Glass::GlassProgram::GlassProgram(int variant)
+    : desc(LitScene::programDesc(variant == kCheckCubeProgram ? "glass-check-cube"
+                                 : variant == kImproved       ? "glass-improved"
+                                                              : "glass-brief",
+                                 "glass/glass.vert",
+                                 variant == kCheckCubeProgram ? "glass/checkcube.frag"
+                                                              : "glass/glass.frag")) {
+    if (variant == kImproved) {
+        desc.defines.push_back("GLASS_PER_PIXEL");
+    }
+}
+
+std::vector<gl::ProgramDesc> Glass::programs() {
+    return {GlassProgram(kBrief).desc, GlassProgram(kImproved).desc,
+            GlassProgram(kCheckCubeProgram).desc};
 }
 
 void Glass::init(EffectSetup& setup) {
-    m_brief = &setup.shaders.get(glassProgram(false));
-    m_improved = &setup.shaders.get(glassProgram(true));
-    m_checkProgram = &setup.shaders.get(checkCubeProgram());
     m_checkCube = GpuMesh(meshgen::box(glm::vec3(1.0f), 0.05f));
     setup.addPass({"glass.cubemap", Stage::Environment, [this] { return m_params.enabled; },
-                   [this](FrameContext& ctx) { renderEnvironment(ctx); }});
+                   [this](FrameContext& ctx) { renderEnvironment(ctx); },
+                   {},
+                   {ViewKind::CubeFace}});
+    // The knot (or what replaces it), drawn by its own programs in every lit view but its
+    // own cube map's.
+    setup.addObject({kTagGlass,
+                     {[](int variant) { return GlassProgram(variant).desc; },
+                      [this] { return m_params.checkCube ? kCheckCubeProgram : m_params.mode; }},
+                     [this](const ObjectDraw& d) { draw(d); },
+                     {},
+                     {},
+                     {},
+                     [this](MeshReplacement& out) { return replacement(out); }});
     setup.addTarget({"glass.cubemap", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true,
                      "the glass's environment: the scene from its centre, one face per layer"});
@@ -118,7 +116,7 @@ void Glass::beginFrame(const Scene& scene) {
     loadModelIfChanged(scene.layout);
 }
 
-bool Glass::replacesOwnedMesh(MeshReplacement& out) const {
+bool Glass::replacement(MeshReplacement& out) const {
     const glm::mat4 at = glm::translate(glm::mat4(1.0f), m_center);
     if (m_params.checkCube) {
         out = {kTagGlass, &m_checkCube, glm::scale(at, glm::vec3(1.4f * m_radius))};
@@ -137,39 +135,27 @@ void Glass::renderEnvironment(FrameContext& ctx) {
         return; // the map of a recent frame: the park moves little (the paint)
     }
     m_cube.render(ctx, ctx.scene.layout.glassCenter, 0.05f, ctx.camera.projection.y, kTagGlass,
-                  false);
+                  ViewKind::CubeFace);
 }
 
-void Glass::sceneViews(std::vector<SceneView>& views) const {
-    SceneView face; // the environment's cube faces (CubeMapRenderer)
-    face.kind = SceneView::Kind::CubeFace;
-    views.push_back(face);
-}
-
-void Glass::drawInScene(FrameContext& ctx, const SceneView& view) {
-    if ((view.exclude & kTagGlass) != 0) {
-        return; // the glass's own cube map
-    }
-    const ParkLayout& layout = ctx.scene.layout;
-    const gl::Program& p = m_params.checkCube             ? *m_checkProgram
-                           : m_params.mode == kImproved ? *m_improved
-                                                        : *m_brief;
-    p.use();
+void Glass::draw(const ObjectDraw& d) const {
+    const gl::Program& p = d.program;
+    const GlassProgram& h = m_handles;
     if (m_params.mode == kImproved) {
-        const float d = m_params.dispersion * 0.5f;
-        p.set(kEta, glm::vec3(1.0f / (m_params.ior - d), 1.0f / m_params.ior,
-                              1.0f / (m_params.ior + d)));
+        const float dispersion = m_params.dispersion * 0.5f;
+        p.set(h.eta, glm::vec3(1.0f / (m_params.ior - dispersion), 1.0f / m_params.ior,
+                               1.0f / (m_params.ior + dispersion)));
     } else {
-        p.set(kEta, m_params.eta);
+        p.set(h.eta, m_params.eta);
     }
-    p.set(kIor, m_params.ior);
-    p.set(kCenter, layout.glassCenter);
-    m_cube.texture().bind(kUnitEnvironment);
+    p.set(h.ior, m_params.ior);
+    p.set(h.center, d.ctx.scene.layout.glassCenter);
+    m_cube.texture().bind(h.environment);
     // The knot, or what replaces it (drawn in its place in every pass).
     DrawFilter only;
     only.only = kTagGlass;
     only.materials = false;
-    ctx.drawScene(only);
+    d.ctx.drawScene(only);
 }
 
 } // namespace pfx

@@ -38,26 +38,34 @@ public:
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
     void beginFrame(const Scene& scene) override;
-    std::uint32_t ownedTags() const override { return kTagGlass; }
-    bool replacesOwnedMesh(MeshReplacement& out) const override;
-    void drawInScene(FrameContext& ctx, const SceneView& view) override;
-    void sceneViews(std::vector<SceneView>& views) const override;
 
     const Params& params() const { return m_params; }
     const CubeMapRenderer& cubeMap() const { return m_cube; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    /// The glass's programs: kBrief, kImproved (its mode), or the check cube (2).
+    struct GlassProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit environment{desc, "uEnvironment"};
+        gl::Uniform<glm::vec3> eta{desc, "uEta"};
+        gl::Uniform<float> ior{desc, "uIor"};
+        gl::Uniform<glm::vec3> center{desc, "uCenter"};
+        explicit GlassProgram(int variant);
+    };
+    static constexpr int kCheckCubeProgram = 2;
+
     void renderEnvironment(FrameContext& ctx);
+    /// Its model or the check cube in place of the park's knot, in every pass.
+    bool replacement(MeshReplacement& out) const;
+    void draw(const ObjectDraw& d) const;
     /// Loads glass.model when it changed; a file that fails keeps the last good model.
     void loadModelIfChanged(const ParkLayout& layout);
 
     Params m_params;
     CubeMapRenderer m_cube;
     UpdateCadence m_cubeCadence;
-    const gl::Program* m_brief = nullptr;
-    const gl::Program* m_improved = nullptr;
-    const gl::Program* m_checkProgram = nullptr;
+    GlassProgram m_handles{kBrief};
     std::unique_ptr<GpuMesh> m_model;
     std::string m_loadedModel;
     GpuMesh m_checkCube;

@@ -14,9 +14,8 @@
 
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
-#include "render/Renderer.h"
+#include "render/FrameContext.h"
 #include "render/Settings.h"
-#include "render/TextureUnits.h"
 #include "scene/TonalArtMaps.h"
 
 #include <glm/trigonometric.hpp>
@@ -27,41 +26,8 @@
 namespace pfx {
 namespace {
 
-// Uniform slots (prefixed: Hatching's own enums share names like kPerFragment).
-enum Slot {
-    kUScale, kUInk, kUPaper, kUExponent, kUSceneExponent, kUPerFragment, kUTint
-};
-enum PaperSlot { kPaperColor };
-enum OutlineSlot { kOutlineInk, kOutlineWidth, kOutlineDepth, kOutlineNormal };
-
 constexpr std::array<int, 3> kMapSides = {128, 256, 512};
 constexpr std::uint32_t kMapSeed = 11u;
-
-gl::ProgramDesc hatchingProgram(std::vector<std::string> defines) {
-    std::vector<std::pair<std::string, int>> samplers = Renderer::sceneSamplers();
-    samplers.emplace_back("uHatchA", kUnitHatchA);
-    samplers.emplace_back("uHatchB", kUnitHatchB);
-    return {"hatching",
-            "hatching/hatching.vert",
-            "hatching/hatching.frag",
-            std::move(defines),
-            samplers,
-            {"uScale", "uInk", "uPaper", "uExponent", "uSceneExponent", "uPerFragment",
-             "uTint"}};
-}
-
-gl::ProgramDesc paperProgram() {
-    return {"hatching-paper", "scene/sky.vert", "hatching/paper.frag", {}, {}, {"uPaper"}};
-}
-
-gl::ProgramDesc outlineProgram() {
-    return {"hatching-outline",
-            "common/fullscreen.vert",
-            "hatching/outline.frag",
-            {},
-            {{"uSource", kUnitSource}, {"uGDistance", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
-            {"uInk", "uWidth", "uDepthThreshold", "uNormalThreshold"}};
-}
 
 } // namespace
 
@@ -95,24 +61,25 @@ void Hatching::Params::describe(ParamBuilder& b) {
 
 int Hatching::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
 
-std::vector<gl::ProgramDesc> Hatching::programVariants() {
-    return {hatchingProgram({}),
-            hatchingProgram({"SCENE_LIGHT"}),
-            hatchingProgram({"SHADOWS", "SCENE_LIGHT"}),
-            hatchingProgram({"SSAO_LIGHTING", "SCENE_LIGHT"}),
-            hatchingProgram({"SHADOWS", "SSAO_LIGHTING", "SCENE_LIGHT"}),
-            paperProgram(),
-            outlineProgram()};
+Hatching::HatchingProgram::HatchingProgram(int light)
+    : desc(LitScene::programDesc("hatching", "hatching/hatching.vert", "hatching/hatching.frag")) {
+    // The camera light (the brief's) needs none of the scene's shading: one program.
+    if (light == kSceneLights) {
+        desc.defines.push_back("SCENE_LIGHT");
+        desc.shaded = true;
+    }
+}
+
+std::vector<gl::ProgramDesc> Hatching::programs() {
+    return {HatchingProgram(kCameraAxis).desc, HatchingProgram(kSceneLights).desc,
+            PaperProgram{}.desc, OutlineProgram{}.desc};
 }
 
 void Hatching::init(EffectSetup& setup) {
-    m_shaders = &setup.shaders;
-    m_settings = &setup.settings;
-    m_hasAnisotropy = setup.glInfo.hasAnisotropy;
-    m_software = setup.glInfo.softwareRenderer();
-    m_cameraLight = &setup.shaders.get(hatchingProgram({}));
-    m_paper = &setup.shaders.get(paperProgram());
-    m_outline = &setup.shaders.get(outlineProgram());
+    m_settings = &setup.settings();
+    m_hasAnisotropy = setup.glInfo().hasAnisotropy;
+    m_software = setup.glInfo().softwareRenderer();
+    m_outline = &setup.shaders().get(m_outlineHandles.desc);
     setup.addPass({"hatching.outline", Stage::Post,
                    [this] { return m_params.enabled && m_params.outline; },
                    [this](FrameContext& ctx) { outlinePass(ctx); },
@@ -121,7 +88,16 @@ void Hatching::init(EffectSetup& setup) {
                        return std::vector<FullscreenWork>{
                            {"outline", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
                             {{TexelFormat::R32F, 5.0}, {TexelFormat::Rgba16F, 6.0}}}};
-                   }});
+                   },
+                   {},
+                   false,
+                   [] { return true; }});
+    // The whole park, and the sky as paper, in every lit view.
+    setup.replaceParkShading(
+        {{[](int light) { return HatchingProgram(light).desc; }, [this] { return m_params.light; }},
+         [this](const gl::Program& p) { useHatching(p); },
+         {[](int) { return PaperProgram{}.desc; }},
+         [this](const gl::Program& p) { p.set(m_paperHandles.paper, m_params.paper); }});
     setup.addTarget({"hatching.tones_light", [this] { return &m_tonesA; }, {0.0f, 1.0f},
                      TargetChannels::Rgb, true, "tones 1, 2, 3 (lightest) in r, g, b"});
     setup.addTarget({"hatching.tones_dark", [this] { return &m_tonesB; }, {0.0f, 1.0f},
@@ -193,42 +169,19 @@ void Hatching::ensureAnisotropy() {
     }
 }
 
-bool Hatching::startScenePrograms(const SceneShading& shading) {
-    if (m_params.light == kSceneLights) {
-        m_sceneLight.get(*m_shaders, &shading, hatchingProgram, "SCENE_LIGHT");
-    }
-    return true; // sceneProgram() draws every view
-}
-
-const gl::Program* Hatching::sceneProgram(const SceneShading& shading) {
+void Hatching::useHatching(const gl::Program& p) {
     ensureMaps();
     ensureAnisotropy();
-    // The brief's camera light needs none of the scene's shading: one program.
-    const gl::Program* program = m_cameraLight;
-    if (m_params.light == kSceneLights) {
-        program = &m_sceneLight.get(*m_shaders, &shading, hatchingProgram, "SCENE_LIGHT");
-    }
-    const gl::Program& p = *program;
-    p.use();
-    p.set(kUScale, m_params.scale);
-    p.set(kUInk, m_params.ink);
-    p.set(kUPaper, m_params.paper);
-    p.set(kUExponent, m_params.exponent);
-    p.set(kUSceneExponent, m_params.sceneExponent);
-    p.set(kUPerFragment, m_params.weights == kPerFragment ? 1 : 0);
-    p.set(kUTint, m_params.tint ? 1 : 0);
-    return &p;
-}
-
-const gl::Program* Hatching::skyProgram() {
-    m_paper->use();
-    m_paper->set(kPaperColor, m_params.paper);
-    return m_paper;
-}
-
-void Hatching::bindShading(const SceneView& /*view*/) const {
-    m_tonesA.bind(kUnitHatchA);
-    m_tonesB.bind(kUnitHatchB);
+    const HatchingProgram& h = m_hatching;
+    p.set(h.scale, m_params.scale);
+    p.set(h.ink, m_params.ink);
+    p.set(h.paper, m_params.paper);
+    p.set(h.exponent, m_params.exponent);
+    p.set(h.sceneExponent, m_params.sceneExponent);
+    p.set(h.perFragment, m_params.weights == kPerFragment ? 1 : 0);
+    p.set(h.tint, m_params.tint ? 1 : 0);
+    m_tonesA.bind(h.tonesA);
+    m_tonesB.bind(h.tonesB);
 }
 
 void Hatching::outlinePass(FrameContext& ctx) {
@@ -238,14 +191,15 @@ void Hatching::outlinePass(FrameContext& ctx) {
     }
     m_outputFbo.bindWithViewport(ctx.targets.size);
     glDisable(GL_DEPTH_TEST);
+    const OutlineProgram& h = m_outlineHandles;
     m_outline->use();
-    m_outline->set(kOutlineInk, m_params.ink);
-    m_outline->set(kOutlineWidth, static_cast<float>(m_params.outlineWidth));
-    m_outline->set(kOutlineDepth, m_params.outlineDepth);
-    m_outline->set(kOutlineNormal, std::cos(glm::radians(m_params.outlineAngle)));
-    ctx.targets.presentSource->bind(kUnitSource);
-    ctx.targets.gbuffer.distance.bind(kUnitGDepth);
-    ctx.targets.gbuffer.normal.bind(kUnitGNormal);
+    m_outline->set(h.ink, m_params.ink);
+    m_outline->set(h.width, static_cast<float>(m_params.outlineWidth));
+    m_outline->set(h.depthThreshold, m_params.outlineDepth);
+    m_outline->set(h.normalThreshold, std::cos(glm::radians(m_params.outlineAngle)));
+    ctx.targets.presentSource->bind(h.source);
+    ctx.targets.gbuffer.distance.bind(h.distance);
+    ctx.targets.gbuffer.normal.bind(h.normal);
     ctx.drawFullscreen();
     ctx.targets.presentSource = &m_output;
 }

@@ -8,7 +8,6 @@
 #include "gl/Framebuffer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
-#include "render/ShadingVariants.h"
 #include "scene/TonalArtMaps.h"
 
 #include <future>
@@ -48,32 +47,59 @@ public:
     void init(EffectSetup& setup) override;
     void resize(glm::ivec2 size) override;
     bool enabled() const override { return m_params.enabled; }
-    bool needsGBuffer() const override { return m_params.outline; }
-    const gl::Program* sceneProgram(const SceneShading& shading) override;
-    const gl::Program* skyProgram() override;
-    bool startScenePrograms(const SceneShading& shading) override;
     void startResources() override;
-    void bindShading(const SceneView& view) const override;
 
     const Params& params() const { return m_params; }
     /// How many times the tonal art maps were the ones startResources() made.
     int mapsFromStart() const { return m_mapsFromStart; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    /// The park drawn hatched: variant kCameraAxis (one program) or kSceneLights (shaded
+    /// as its view, with SCENE_LIGHT).
+    struct HatchingProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit tonesA{desc, "uHatchA"};
+        gl::TextureUnit tonesB{desc, "uHatchB"};
+        gl::Uniform<float> scale{desc, "uScale"};
+        gl::Uniform<glm::vec3> ink{desc, "uInk"};
+        gl::Uniform<glm::vec3> paper{desc, "uPaper"};
+        gl::Uniform<float> exponent{desc, "uExponent"};
+        gl::Uniform<float> sceneExponent{desc, "uSceneExponent"};
+        gl::Uniform<int> perFragment{desc, "uPerFragment"};
+        gl::Uniform<int> tint{desc, "uTint"};
+        explicit HatchingProgram(int light);
+    };
+    /// The sky dome as plain paper.
+    struct PaperProgram {
+        gl::ProgramDesc desc{"hatching-paper", "scene/sky.vert", "hatching/paper.frag"};
+        gl::Uniform<glm::vec3> paper{desc, "uPaper"};
+    };
+    struct OutlineProgram {
+        gl::ProgramDesc desc{"hatching-outline", "common/fullscreen.vert", "hatching/outline.frag"};
+        gl::TextureUnit source{desc, "uSource"};
+        gl::TextureUnit distance{desc, "uGDistance"};
+        gl::TextureUnit normal{desc, "uGNormal"};
+        gl::Uniform<glm::vec3> ink{desc, "uInk"};
+        gl::Uniform<float> width{desc, "uWidth"};
+        gl::Uniform<float> depthThreshold{desc, "uDepthThreshold"};
+        gl::Uniform<float> normalThreshold{desc, "uNormalThreshold"};
+    };
+
     void ensureMaps();
     void ensureAnisotropy();
+    /// The park's program `p` set up for this frame's parameters and maps.
+    void useHatching(const gl::Program& p);
     void outlinePass(FrameContext& ctx);
 
     Params m_params;
-    gl::ShaderLibrary* m_shaders = nullptr;
     const Settings* m_settings = nullptr;
     bool m_hasAnisotropy = false;
     bool m_software = false;
     float m_anisotropy = 0.0f;
-    const gl::Program* m_cameraLight = nullptr; ///< light = camera (the brief)
-    ShadingVariants m_sceneLight; ///< light = scene, one per scene shading
-    const gl::Program* m_paper = nullptr;
+    HatchingProgram m_hatching{kCameraAxis};
+    PaperProgram m_paperHandles;
+    OutlineProgram m_outlineHandles;
     const gl::Program* m_outline = nullptr;
     gl::Texture2D m_tonesA; ///< tones 0, 1, 2 (lightest)
     gl::Texture2D m_tonesB; ///< tones 3, 4, 5

@@ -15,9 +15,9 @@
 #include "core/Error.h"
 #include "gl/Debug.h"
 #include "gl/ShaderLibrary.h"
+#include "gl/State.h"
 #include "render/Embedded.h"
-#include "render/Renderer.h"
-#include "render/TextureUnits.h"
+#include "render/FrameContext.h"
 #include "scene/ProceduralTextures.h"
 
 #include <array>
@@ -25,28 +25,9 @@
 namespace pfx {
 namespace {
 
-enum StepSlot { kTexel, kTime, kDt };
-enum WallSlot { kPaintColor, kWallColor, kPaintNormal, kLit };
-
 constexpr std::array<int, 4> kNoiseSides = {64, 128, 256, 512};
 constexpr std::uint32_t kNoiseSeed = 5u;
 constexpr const char* kDefaultImage = "paint/parkfx.png";
-
-gl::ProgramDesc stepProgram() {
-    return {"paint-step",
-            "paint/quad.vert",
-            "paint/step.frag",
-            {},
-            {{"uPrevious", kUnitEffect0}, {"uNoise", kUnitEffect1}},
-            {"uTexel", "uTime", "uDt"}};
-}
-
-gl::ProgramDesc wallProgramDesc(std::vector<std::string> defines) {
-    std::vector<std::pair<std::string, int>> samplers = Renderer::sceneSamplers();
-    samplers.emplace_back("uPaint", kUnitPaint);
-    return {"paint-wall", "scene/scene.vert", "paint/wall.frag", std::move(defines), samplers,
-            {"uPaintColor", "uWallColor", "uPaintNormal", "uLit"}};
-}
 
 /// The image as the simulation's start: grey 0..1, bottom row first (row 0 = the
 /// bottom of the wall, GL's texture row 0).
@@ -96,38 +77,45 @@ int Paint::Params::octaves() const {
     return n;
 }
 
-std::vector<gl::ProgramDesc> Paint::programVariants() {
-    return {stepProgram(),
-            wallProgramDesc({}),
-            wallProgramDesc({"SHADOWS"}),
-            wallProgramDesc({"SSAO_LIGHTING"}),
-            wallProgramDesc({"SHADOWS", "SSAO_LIGHTING"}),
-            wallProgramDesc({"GBUFFER"})};
+Paint::WallProgram::WallProgram(bool gbuffer)
+    : desc(LitScene::programDesc("paint-wall", "scene/scene.vert", "paint/wall.frag")) {
+    if (gbuffer) {
+        desc.defines.push_back("GBUFFER");
+    } else {
+        desc.shaded = true;
+    }
+}
+
+std::vector<gl::ProgramDesc> Paint::programs() {
+    return {StepProgram{}.desc, WallProgram(false).desc, WallProgram(true).desc};
 }
 
 void Paint::init(EffectSetup& setup) {
-    m_shaders = &setup.shaders;
-    m_maxTextureSize = setup.glInfo.maxTextureSize;
-    m_step = &setup.shaders.get(stepProgram());
-    m_wallPrograms.get(setup.shaders, nullptr, wallProgramDesc); // the plain one, built now
-    m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_BORDER);
-    m_nearest.setBorderColor(glm::vec4(0.0f));
-    m_trilinear = gl::Sampler::create(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE);
-    m_stepTimer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part, setup.glInfo.hasTimerQuery);
-    m_partTimers = {PartTimer{"paint.step", m_stepTimer.get()}};
+    m_maxTextureSize = setup.glInfo().maxTextureSize;
+    m_step = &setup.shaders().get(m_stepHandles.desc);
+    // Nearest, and no paint outside: the step's shader reads 0 beyond the edges itself.
+    m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
+    m_trilinear = gl::Sampler::create(gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR_MIPMAP_LINEAR),
+                                      gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR),
+                                      GL_CLAMP_TO_EDGE);
+    m_stepTimer = &setup.addPartTimer("paint.step");
+    setup.addStat("paint.step.texels", [this] { return static_cast<double>(m_size.x) * m_size.y; });
+    setup.addStat("paint.steps", [this] { return static_cast<double>(m_steps); });
+    setup.addAction({"reset paint", 'R', [this] { requestReset(); }});
     setup.addPass({"paint.simulate", Stage::Simulation, [this] { return m_params.enabled; },
                    [this](FrameContext& ctx) { simulate(ctx); }});
+    // The pavilion's back wall, drawn with the paint in the lit scene and the G-buffer.
+    setup.addObject({kTagPaintWall,
+                     {[](int) { return WallProgram(false).desc; }},
+                     [this](const ObjectDraw& d) { drawWall(d); },
+                     {},
+                     {[](int) { return WallProgram(true).desc; }},
+                     [this](const ObjectDraw& d) { drawWall(d); }});
     setup.addTarget({"paint.state", [this] { return &state(); }, {0.0f, 1.0f}, TargetChannels::R,
                      false, "the simulation's current state (1 = paint)"});
     setup.addTarget({"paint.noise", [this] { return &m_noise; }, {0.0f, 1.0f}, TargetChannels::R,
                      false, "the Perlin noise texture"});
 }
-
-std::vector<EffectAction> Paint::actions() {
-    return {{"reset paint", 'R', [this] { requestReset(); }}};
-}
-
-std::uint32_t Paint::ownedTags() const { return kTagPaintWall; }
 
 void Paint::ensureResources() {
     if (m_params.image != m_builtImage) {
@@ -195,78 +183,38 @@ void Paint::simulate(FrameContext& ctx) {
     m_stateFbo[static_cast<std::size_t>(next)].bindWithViewport(m_size);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
+    const StepProgram& h = m_stepHandles;
     m_step->use();
-    m_step->set(kTexel, 1.0f / glm::vec2(m_size));
-    m_step->set(kTime, static_cast<float>(m_time));
-    m_step->set(kDt, dt);
-    m_state[static_cast<std::size_t>(m_current)].bind(kUnitEffect0);
-    m_nearest.bind(kUnitEffect0);
-    m_noise.bind(kUnitEffect1);
+    m_step->set(h.texel, 1.0f / glm::vec2(m_size));
+    m_step->set(h.time, static_cast<float>(m_time));
+    m_step->set(h.dt, dt);
+    m_state[static_cast<std::size_t>(m_current)].bind(h.previous);
+    m_nearest.bind(h.previous);
+    m_noise.bind(h.noise);
     m_stepTimer->begin();
     ctx.drawQuad();
     m_stepTimer->end();
-    gl::Sampler::unbind(kUnitEffect0);
+    gl::Sampler::unbind(h.previous);
     m_state[static_cast<std::size_t>(next)].generateMipmaps(); // for the wall's trilinear view
     m_current = next;
     m_time += dt;
     ++m_steps;
 }
 
-const gl::Program& Paint::wallProgram(const SceneShading* shading) {
-    return m_wallPrograms.get(*m_shaders, shading, wallProgramDesc);
-}
-
-bool Paint::startScenePrograms(const SceneShading& shading) {
-    wallProgram(&shading);
-    return false;
-}
-
-const gl::Program& Paint::gbufferWallProgram() {
-    if (m_gbufferWall == nullptr) {
-        m_gbufferWall = &m_shaders->get(wallProgramDesc({"GBUFFER"}));
-    }
-    return *m_gbufferWall;
-}
-
-void Paint::useWall(FrameContext& ctx, const gl::Program& p) const {
-    p.use();
-    p.set(kPaintColor, m_params.paintColor);
-    p.set(kWallColor, m_params.wallColor);
-    p.set(kPaintNormal, glm::normalize(glm::vec3(ctx.scene.layout.paintWall[2])));
-    p.set(kLit, m_params.lit ? 1 : 0);
-    state().bind(kUnitPaint);
-    m_trilinear.bind(kUnitPaint);
-}
-
-void Paint::drawInScene(FrameContext& ctx, const SceneView& /*view*/) {
+void Paint::drawWall(const ObjectDraw& d) {
     prepare(); // a cube-map view may come before this frame's step
-    useWall(ctx, wallProgram(ctx.shading));
+    const gl::Program& p = d.program;
+    const WallProgram& h = m_wall;
+    p.set(h.paintColor, m_params.paintColor);
+    p.set(h.wallColor, m_params.wallColor);
+    p.set(h.paintNormal, glm::normalize(glm::vec3(d.ctx.scene.layout.paintWall[2])));
+    p.set(h.lit, m_params.lit ? 1 : 0);
+    state().bind(h.paint);
+    m_trilinear.bind(h.paint);
     DrawFilter only;
     only.only = kTagPaintWall;
-    ctx.drawScene(only);
-    gl::Sampler::unbind(kUnitPaint);
-}
-
-bool Paint::drawInGBuffer(FrameContext& ctx) {
-    prepare();
-    useWall(ctx, gbufferWallProgram());
-    DrawFilter only;
-    only.only = kTagPaintWall;
-    ctx.drawScene(only);
-    gl::Sampler::unbind(kUnitPaint);
-    return true;
-}
-
-std::vector<std::pair<std::string, double>> Paint::stats() const {
-    return {{"paint.step.texels", static_cast<double>(m_size.x) * m_size.y},
-            {"paint.steps", static_cast<double>(m_steps)}};
-}
-
-std::span<const PartTimer> Paint::partTimers() const {
-    if (!m_stepTimer) {
-        return {}; // before init(): no GL context yet
-    }
-    return m_partTimers;
+    d.ctx.drawScene(only);
+    gl::Sampler::unbind(h.paint);
 }
 
 } // namespace pfx

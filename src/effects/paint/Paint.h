@@ -7,7 +7,6 @@
 #include "gl/GpuTimer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
-#include "render/ShadingVariants.h"
 
 #include <array>
 #include <memory>
@@ -42,14 +41,6 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    std::vector<EffectAction> actions() override;
-    std::uint32_t ownedTags() const override;
-    void drawInScene(FrameContext& ctx, const SceneView& view) override;
-    bool drawInGBuffer(FrameContext& ctx) override;
-    bool startScenePrograms(const SceneShading& shading) override;
-    void startGBufferPrograms() override { gbufferWallProgram(); }
-    std::vector<std::pair<std::string, double>> stats() const override;
-    std::span<const PartTimer> partTimers() const override;
 
     const Params& params() const { return m_params; }
     /// Steps run since the last reset.
@@ -59,24 +50,41 @@ public:
     const gl::Texture2D& noise() const { return m_noise; }
     /// Asks for a reset before the next step (the R key, the UI button).
     void requestReset() { m_resetRequested = true; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    struct StepProgram {
+        gl::ProgramDesc desc{"paint-step", "paint/quad.vert", "paint/step.frag"};
+        gl::TextureUnit previous{desc, "uPrevious"};
+        gl::TextureUnit noise{desc, "uNoise"};
+        gl::Uniform<glm::vec2> texel{desc, "uTexel"};
+        gl::Uniform<float> time{desc, "uTime"};
+        gl::Uniform<float> dt{desc, "uDt"};
+    };
+    /// The wall in the lit scene (shaded as its view) or into the G-buffer.
+    struct WallProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit paint{desc, "uPaint"};
+        gl::Uniform<glm::vec3> paintColor{desc, "uPaintColor"};
+        gl::Uniform<glm::vec3> wallColor{desc, "uWallColor"};
+        gl::Uniform<glm::vec3> paintNormal{desc, "uPaintNormal"};
+        gl::Uniform<int> lit{desc, "uLit"};
+        explicit WallProgram(bool gbuffer);
+    };
+
     void ensureResources();
     /// The textures made and a requested reset done (before a step or a draw).
     void prepare();
     void reset();
     void simulate(FrameContext& ctx);
-    const gl::Program& wallProgram(const SceneShading* shading);
-    const gl::Program& gbufferWallProgram();
-    void useWall(FrameContext& ctx, const gl::Program& p) const;
+    /// Draws the wall with `d.program` (the lit scene's or the G-buffer's).
+    void drawWall(const ObjectDraw& d);
 
     Params m_params;
-    gl::ShaderLibrary* m_shaders = nullptr;
     int m_maxTextureSize = 0;
+    StepProgram m_stepHandles;
+    WallProgram m_wall{false};
     const gl::Program* m_step = nullptr;
-    const gl::Program* m_gbufferWall = nullptr;
-    ShadingVariants m_wallPrograms;
 
     std::vector<float> m_original; ///< the image, bottom row first, 0..1
     glm::ivec2 m_size{0};
@@ -91,8 +99,8 @@ private:
     bool m_resetRequested = true;
     int m_steps = 0;
     double m_time = 0.0;           ///< simulation time (s)
-    std::unique_ptr<gl::GpuTimer> m_stepTimer;
-    std::array<PartTimer, 1> m_partTimers{};
+    gl::GpuTimer* m_stepTimer = nullptr; ///< the renderer's
+
 };
 
 } // namespace pfx

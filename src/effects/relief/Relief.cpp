@@ -14,8 +14,7 @@
 
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
-#include "render/Renderer.h"
-#include "render/TextureUnits.h"
+#include "render/FrameContext.h"
 #include "scene/ReliefMaps.h"
 
 #include <glm/trigonometric.hpp>
@@ -27,28 +26,8 @@
 namespace pfx {
 namespace {
 
-enum Slot {
-    kLayer, kDepthScale, kLinearSteps, kBinarySteps, kMode, kSplit, kLighting, kOwnType, kOwnOn,
-    kOwnPosition, kOwnDirection, kOwnColor, kOwnCone, kOwnAmbient, kOpacity, kSelfShadow,
-    kDepthCorrection
-};
-
 constexpr std::array<int, 4> kMapSides = {128, 256, 512, 1024};
 constexpr std::uint32_t kMapSeed = 7u;
-
-gl::ProgramDesc reliefProgram(std::vector<std::string> defines) {
-    std::vector<std::pair<std::string, int>> samplers = Renderer::sceneSamplers();
-    samplers.emplace_back("uReliefColor", kUnitReliefColor);
-    samplers.emplace_back("uReliefMap", kUnitReliefMap);
-    return {"relief",
-            "relief/relief.vert",
-            "relief/relief.frag",
-            std::move(defines),
-            samplers,
-            {"uLayer", "uDepthScale", "uLinearSteps", "uBinarySteps", "uMode", "uSplit",
-             "uLighting", "uOwnType", "uOwnOn", "uOwnPosition", "uOwnDirection", "uOwnColor",
-             "uOwnCone", "uOwnAmbient", "uOpacity", "uSelfShadow", "uDepthCorrection"}};
-}
 
 glm::vec3 column(const glm::mat4& m, int c) { return glm::vec3(m[c]); }
 
@@ -84,17 +63,34 @@ void Relief::Params::describe(ParamBuilder& b) {
 
 int Relief::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
 
-std::vector<gl::ProgramDesc> Relief::programVariants() {
-    return {reliefProgram({}), reliefProgram({"SHADOWS"}), reliefProgram({"SSAO_LIGHTING"}),
-            reliefProgram({"SHADOWS", "SSAO_LIGHTING"}), reliefProgram({"GBUFFER"})};
+Relief::ReliefProgram::ReliefProgram(bool gbuffer)
+    : desc(LitScene::programDesc("relief", "relief/relief.vert", "relief/relief.frag")) {
+    if (gbuffer) {
+        desc.defines.push_back("GBUFFER");
+    } else {
+        desc.shaded = true;
+    }
+}
+
+std::vector<gl::ProgramDesc> Relief::programs() {
+    return {ReliefProgram(false).desc, ReliefProgram(true).desc};
 }
 
 void Relief::init(EffectSetup& setup) {
-    m_shaders = &setup.shaders;
-    m_programs.get(setup.shaders, nullptr, reliefProgram); // the plain one, built now
     m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
-    m_timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Part, setup.glInfo.hasTimerQuery);
-    m_partTimers = {PartTimer{"relief", m_timer.get()}};
+    m_timer = &setup.addPartTimer("relief");
+    setup.addStat("relief.covered_pixels", [this] {
+        const auto last = m_samples->last();
+        return last ? static_cast<double>(*last) : 0.0;
+    });
+    // The three walls, drawn with the search in the lit scene (the semi-transparent ones
+    // after the sky) and into the G-buffer.
+    setup.addObject({kTagRelief,
+                     {[](int) { return ReliefProgram(false).desc; }},
+                     [this](const ObjectDraw& d) { drawOpaque(d); },
+                     [this](const ObjectDraw& d) { drawTransparent(d); },
+                     {[](int) { return ReliefProgram(true).desc; }},
+                     [this](const ObjectDraw& d) { drawGBuffer(d); }});
     setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
                      TargetChannels::A, false,
                      "relief maps, a layer a wall: depth (alpha) shown; rgb holds the normal"});
@@ -158,22 +154,6 @@ void Relief::ensureMaps() {
     m_builtMaps = m_params.maps;
 }
 
-const gl::Program& Relief::programFor(const SceneShading* shading) {
-    return m_programs.get(*m_shaders, shading, reliefProgram);
-}
-
-bool Relief::startScenePrograms(const SceneShading& shading) {
-    programFor(&shading);
-    return false;
-}
-
-const gl::Program& Relief::gbufferProgram() {
-    if (m_gbufferProgram == nullptr) {
-        m_gbufferProgram = &m_shaders->get(reliefProgram({"GBUFFER"}));
-    }
-    return *m_gbufferProgram;
-}
-
 void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const {
     const ParkLayout& layout = ctx.scene.layout;
     const glm::mat4& model = layout.reliefWalls[static_cast<std::size_t>(wall)];
@@ -181,27 +161,27 @@ void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) 
     const glm::vec3 front = glm::normalize(column(model, 2));
     const glm::vec3 right = glm::normalize(column(model, 0));
     const glm::vec3 up{0.0f, 1.0f, 0.0f};
-    p.set(kLayer, static_cast<float>(wall));
-    p.set(kOpacity, m_params.opacity[wall]);
-    p.set(kOwnType, wall);
+    p.set(m_handles.layer, static_cast<float>(wall));
+    p.set(m_handles.opacity, m_params.opacity[wall]);
+    p.set(m_handles.ownType, wall);
     const bool on = wall == 0 ? m_params.directional : wall == 1 ? m_params.point : m_params.spot;
-    p.set(kOwnOn, on ? 1 : 0);
+    p.set(m_handles.ownOn, on ? 1 : 0);
     const glm::vec3 color = glm::vec3(1.0f, 0.95f, 0.88f) * m_params.intensity;
-    p.set(kOwnColor, color);
+    p.set(m_handles.ownColor, color);
     if (wall == 0) {
         const glm::vec3 d = m_params.sunDirection;
-        p.set(kOwnDirection, glm::length(d) > 1e-6f ? glm::normalize(d) : front);
-        p.set(kOwnPosition, center);
+        p.set(m_handles.ownDirection, glm::length(d) > 1e-6f ? glm::normalize(d) : front);
+        p.set(m_handles.ownPosition, center);
     } else if (wall == 1) {
         // A point light a little in front of the wall, off to one side, at head height.
-        p.set(kOwnPosition, center + front * 1.6f + right * -1.2f + up * 0.7f);
-        p.set(kOwnDirection, front);
+        p.set(m_handles.ownPosition, center + front * 1.6f + right * -1.2f + up * 0.7f);
+        p.set(m_handles.ownDirection, front);
     } else {
         // A spot light aimed at the wall from the front right, above.
         const glm::vec3 pos = center + front * 2.6f + right * 1.6f + up * 1.6f;
-        p.set(kOwnPosition, pos);
-        p.set(kOwnDirection, glm::normalize(center - pos));
-        p.set(kOwnCone, glm::vec2(std::cos(glm::radians(34.0f)), std::cos(glm::radians(24.0f))));
+        p.set(m_handles.ownPosition, pos);
+        p.set(m_handles.ownDirection, glm::normalize(center - pos));
+        p.set(m_handles.ownCone, glm::vec2(std::cos(glm::radians(34.0f)), std::cos(glm::radians(24.0f))));
     }
     (void)ctx;
 }
@@ -215,41 +195,39 @@ void Relief::drawWall(FrameContext& ctx, const gl::Program& p, int wall) {
     ctx.drawScene(only);
 }
 
-void Relief::useProgram(FrameContext& ctx, const gl::Program& p) {
+void Relief::prepareProgram(FrameContext& ctx, const gl::Program& p) {
     ensureMaps();
-    p.use();
-    p.set(kDepthScale, m_params.depth);
-    p.set(kLinearSteps, m_params.linearSteps);
-    p.set(kBinarySteps, m_params.binarySteps);
-    p.set(kMode, m_params.mode);
-    p.set(kSplit, m_params.split ? 1 : 0);
-    p.set(kLighting, m_params.lighting);
-    p.set(kOwnAmbient, glm::vec3(ctx.renderer.lights().ambient) * 0.6f);
-    p.set(kSelfShadow, m_params.selfShadow ? 1 : 0);
-    p.set(kDepthCorrection, m_params.depthCorrection ? 1 : 0);
-    m_color.bind(kUnitReliefColor);
-    m_relief.bind(kUnitReliefMap);
+    p.set(m_handles.depthScale, m_params.depth);
+    p.set(m_handles.linearSteps, m_params.linearSteps);
+    p.set(m_handles.binarySteps, m_params.binarySteps);
+    p.set(m_handles.mode, m_params.mode);
+    p.set(m_handles.split, m_params.split ? 1 : 0);
+    p.set(m_handles.lighting, m_params.lighting);
+    p.set(m_handles.ownAmbient, glm::vec3(ctx.lights.ambient) * 0.6f);
+    p.set(m_handles.selfShadow, m_params.selfShadow ? 1 : 0);
+    p.set(m_handles.depthCorrection, m_params.depthCorrection ? 1 : 0);
+    m_color.bind(m_handles.color);
+    m_relief.bind(m_handles.relief);
 }
 
-bool Relief::drawInGBuffer(FrameContext& ctx) {
+void Relief::drawGBuffer(const ObjectDraw& d) {
     // The opaque walls as the search finds them; the semi-transparent ones stay
     // out of the G-buffer (screen-space effects see what is behind them).
-    const gl::Program& p = gbufferProgram();
-    useProgram(ctx, p);
+    prepareProgram(d.ctx, d.program);
     for (int wall = 0; wall < 3; ++wall) {
         if (m_params.opacity[wall] >= 0.999f) {
-            drawWall(ctx, p, wall);
+            drawWall(d.ctx, d.program, wall);
         }
     }
-    return true;
 }
 
-void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
-    const gl::Program& p = programFor(ctx.shading);
-    useProgram(ctx, p);
+void Relief::drawOpaque(const ObjectDraw& d) {
+    FrameContext& ctx = d.ctx;
+    const gl::Program& p = d.program;
+    prepareProgram(ctx, p);
     // The cost per covered pixel is measured on the opaque walls in the camera
     // view; semi-transparent ones are drawn later, after the sky.
-    const bool measure = view.kind == SceneView::Kind::Camera;
+    const bool measure = d.view.camera();
     if (measure) {
         m_samples->poll();
         m_samples->begin();
@@ -266,7 +244,9 @@ void Relief::drawInScene(FrameContext& ctx, const SceneView& view) {
     }
 }
 
-void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
+void Relief::drawTransparent(const ObjectDraw& d) {
+    FrameContext& ctx = d.ctx;
+    const SceneView& view = d.view;
     std::array<int, 3> order{};
     int count = 0;
     for (int wall = 0; wall < 3; ++wall) {
@@ -282,8 +262,8 @@ void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
         };
         std::sort(order.begin(), order.begin() + count,
                   [&](int a, int b) { return distance(a) > distance(b); });
-        const gl::Program& p = programFor(ctx.shading);
-        useProgram(ctx, p);
+        const gl::Program& p = d.program;
+        prepareProgram(ctx, p);
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         glDepthMask(GL_FALSE);
@@ -297,11 +277,6 @@ void Relief::drawTransparent(FrameContext& ctx, const SceneView& view) {
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
     }
-}
-
-std::vector<std::pair<std::string, double>> Relief::stats() const {
-    const auto last = m_samples ? m_samples->last() : std::nullopt;
-    return {{"relief.covered_pixels", last ? static_cast<double>(*last) : 0.0}};
 }
 
 } // namespace pfx

@@ -8,7 +8,6 @@
 #include "gl/GpuTimer.h"
 #include "gl/Texture.h"
 #include "render/Effect.h"
-#include "render/ShadingVariants.h"
 #include "scene/ReliefMaps.h"
 #include "scene/Scene.h"
 
@@ -52,39 +51,50 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    std::uint32_t ownedTags() const override { return kTagRelief; }
-    void drawInScene(FrameContext& ctx, const SceneView& view) override;
-    bool drawInGBuffer(FrameContext& ctx) override;
-    void drawTransparent(FrameContext& ctx, const SceneView& view) override;
-    bool startScenePrograms(const SceneShading& shading) override;
-    void startGBufferPrograms() override { gbufferProgram(); }
     void startResources() override;
-    std::vector<std::pair<std::string, double>> stats() const override;
-    std::span<const PartTimer> partTimers() const override {
-        if (!m_timer) {
-            return {}; // before init(): no GL context yet
-        }
-        return m_partTimers;
-    }
 
     const Params& params() const { return m_params; }
     /// How many times the walls' maps were the ones startResources() made.
     int mapsFromStart() const { return m_mapsFromStart; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
 
 private:
+    /// The walls in the lit scene (shaded as its view) or into the G-buffer.
+    struct ReliefProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit color{desc, "uReliefColor"};
+        gl::TextureUnit relief{desc, "uReliefMap"};
+        gl::Uniform<float> layer{desc, "uLayer"};
+        gl::Uniform<float> depthScale{desc, "uDepthScale"};
+        gl::Uniform<int> linearSteps{desc, "uLinearSteps"};
+        gl::Uniform<int> binarySteps{desc, "uBinarySteps"};
+        gl::Uniform<int> mode{desc, "uMode"};
+        gl::Uniform<int> split{desc, "uSplit"};
+        gl::Uniform<int> lighting{desc, "uLighting"};
+        gl::Uniform<int> ownType{desc, "uOwnType"};
+        gl::Uniform<int> ownOn{desc, "uOwnOn"};
+        gl::Uniform<glm::vec3> ownPosition{desc, "uOwnPosition"};
+        gl::Uniform<glm::vec3> ownDirection{desc, "uOwnDirection"};
+        gl::Uniform<glm::vec3> ownColor{desc, "uOwnColor"};
+        gl::Uniform<glm::vec2> ownCone{desc, "uOwnCone"};
+        gl::Uniform<glm::vec3> ownAmbient{desc, "uOwnAmbient"};
+        gl::Uniform<float> opacity{desc, "uOpacity"};
+        gl::Uniform<int> selfShadow{desc, "uSelfShadow"};
+        gl::Uniform<int> depthCorrection{desc, "uDepthCorrection"};
+        explicit ReliefProgram(bool gbuffer);
+    };
+
     void ensureMaps();
-    /// Makes `p` current with the uniforms and maps every wall shares.
-    void useProgram(FrameContext& ctx, const gl::Program& p);
-    const gl::Program& programFor(const SceneShading* shading);
-    const gl::Program& gbufferProgram();
+    /// Sets the uniforms and maps every wall shares on `p` (in use).
+    void prepareProgram(FrameContext& ctx, const gl::Program& p);
     void drawWall(FrameContext& ctx, const gl::Program& p, int wall);
     void setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) const;
+    void drawOpaque(const ObjectDraw& d);
+    void drawTransparent(const ObjectDraw& d);
+    void drawGBuffer(const ObjectDraw& d);
 
     Params m_params;
-    gl::ShaderLibrary* m_shaders = nullptr;
-    ShadingVariants m_programs;
-    const gl::Program* m_gbufferProgram = nullptr;
+    ReliefProgram m_handles{false};
     gl::Texture2DArray m_color;
     gl::Texture2DArray m_relief;
     int m_builtSide = 0;
@@ -94,8 +104,7 @@ private:
     int m_mapsFromStart = 0;
     /// Pixels the opaque walls cover in the camera view, and their GPU time.
     std::unique_ptr<gl::QueryRing> m_samples;
-    std::unique_ptr<gl::GpuTimer> m_timer;
-    std::array<PartTimer, 1> m_partTimers{};
+    gl::GpuTimer* m_timer = nullptr; ///< the renderer's
 };
 
 } // namespace pfx

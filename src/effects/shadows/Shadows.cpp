@@ -13,9 +13,8 @@
 #include "effects/shadows/Shadows.h"
 
 #include "gl/ShaderLibrary.h"
-#include "render/Renderer.h"
+#include "render/FrameContext.h"
 #include "render/Settings.h"
-#include "render/TextureUnits.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -25,29 +24,8 @@
 namespace pfx {
 namespace {
 
-enum CasterSlot { kLightViewProj, kLight };
-enum BlurSlot { kBlurDirection, kBlurRadius, kBlurLayer };
-
 constexpr std::array<int, 4> kMapSides = {512, 1024, 2048, 4096};
 constexpr float kSpotNear = 0.1f;
-
-gl::ProgramDesc casterProgram(const char* name, const char* frag,
-                              std::vector<std::string> defines) {
-    return {name, "shadows/caster.vert", frag, std::move(defines), {}, {"uLightViewProj", "uLight"}};
-}
-
-gl::ProgramDesc blurProgram(bool array) {
-    gl::ProgramDesc d{array ? "shadow-blur-array" : "shadow-blur",
-                      "common/fullscreen.vert",
-                      "shadows/blur.frag",
-                      {},
-                      {{"uMoments", kUnitEffect0}},
-                      {"uDirection", "uRadius", "uLayer"}};
-    if (array) {
-        d.defines.push_back("SHADOW_ARRAY");
-    }
-    return d;
-}
 
 /// What goes into a map. Depth maps: the casters (receivers that cast nothing,
 /// the lawn and the paths, are left out). Variance maps: everything, because
@@ -106,24 +84,41 @@ int Shadows::Params::cascadeSide() const {
     return kMapSides[static_cast<std::size_t>(cascadeSize)];
 }
 
-std::vector<gl::ProgramDesc> Shadows::programVariants() {
-    return {casterProgram("shadow-depth", "shadows/depth.frag", {}),
-            casterProgram("shadow-moments-radial", "shadows/moments.frag", {"SHADOW_RADIAL"}),
-            casterProgram("shadow-moments", "shadows/moments.frag", {}),
-            blurProgram(false),
-            blurProgram(true),
-            Renderer::sceneProgramDesc({"SHADOWS"})};
+Shadows::CasterProgram::CasterProgram(const char* name, const char* fragment,
+                                      std::vector<std::string> defines)
+    : desc{name, "shadows/caster.vert", fragment, std::move(defines)} {}
+
+Shadows::BlurProgram::BlurProgram(bool array)
+    : desc{array ? "shadow-blur-array" : "shadow-blur", "common/fullscreen.vert",
+           "shadows/blur.frag"} {
+    if (array) {
+        desc.defines.push_back("SHADOW_ARRAY");
+    }
+}
+
+std::vector<gl::ProgramDesc> Shadows::programs() {
+    return {CasterProgram("shadow-depth", "shadows/depth.frag", {}).desc,
+            CasterProgram("shadow-moments-radial", "shadows/moments.frag", {"SHADOW_RADIAL"}).desc,
+            CasterProgram("shadow-moments", "shadows/moments.frag", {}).desc,
+            BlurProgram(false).desc, BlurProgram(true).desc};
+}
+
+std::vector<ShadingOption> Shadows::shadingOptions() {
+    return {{"SHADOWS",
+             {"uSpotDepth", "uSpotCompare", "uSpotMoments", "uSunCompare", "uSunMoments"},
+             {"Shadow"}}};
 }
 
 void Shadows::init(EffectSetup& setup) {
-    m_settings = &setup.settings;
-    m_depthProgram = &setup.shaders.get(casterProgram("shadow-depth", "shadows/depth.frag", {}));
-    m_momentsRadialProgram = &setup.shaders.get(
-        casterProgram("shadow-moments-radial", "shadows/moments.frag", {"SHADOW_RADIAL"}));
+    m_settings = &setup.settings();
+    gl::ShaderLibrary& shaders = setup.shaders();
+    m_depthProgram = &shaders.get(m_caster.desc);
+    m_momentsRadialProgram = &shaders.get(
+        CasterProgram("shadow-moments-radial", "shadows/moments.frag", {"SHADOW_RADIAL"}).desc);
     m_momentsProgram =
-        &setup.shaders.get(casterProgram("shadow-moments", "shadows/moments.frag", {}));
-    m_blurProgram = &setup.shaders.get(blurProgram(false));
-    m_blurArrayProgram = &setup.shaders.get(blurProgram(true));
+        &shaders.get(CasterProgram("shadow-moments", "shadows/moments.frag", {}).desc);
+    m_blurProgram = &shaders.get(m_blur.desc);
+    m_blurArrayProgram = &shaders.get(BlurProgram(true).desc);
 
     const float one = 1.0f;
     const float far[2] = {1.0f, 1.0f};
@@ -137,7 +132,40 @@ void Shadows::init(EffectSetup& setup) {
     m_compareSampler.setDepthCompare(true);
     m_valueSampler = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
     m_valueSampler.setDepthCompare(false);
-    m_ubo = gl::UniformBlock<ShadowBlock>(gl::kShadowBlock);
+    m_ubo = gl::UniformBlock<ShadowBlock>(setup.blockBinding("Shadow"));
+    // What the lit programs read with SHADOWS: the maps (or 1x1 stand-ins while a map is
+    // not in use, so every declared sampler reads a valid texture) and the block.
+    const auto spotMap = [this]() -> const gl::Texture& {
+        if (spotActive() && m_spotDepth.id() != 0) {
+            return m_spotDepth;
+        }
+        return m_dummyDepth;
+    };
+    setup.addShading(
+        {"SHADOWS",
+         [this](const SceneView&) { return spotActive() || sunActive(); },
+         {{spotMap, &m_valueSampler},
+          {spotMap, &m_compareSampler},
+          {[this]() -> const gl::Texture& {
+               if (spotActive() && m_spotDepth.id() != 0 && m_spotMoments.id() != 0) {
+                   return m_spotMoments;
+               }
+               return m_dummyMoments;
+           }},
+          {[this]() -> const gl::Texture& {
+               if (sunActive() && m_sunDepth.id() != 0) {
+                   return m_sunDepth;
+               }
+               return m_dummyDepthArray;
+           },
+           &m_compareSampler},
+          {[this]() -> const gl::Texture& {
+              if (sunActive() && m_sunDepth.id() != 0 && m_sunMoments.id() != 0) {
+                  return m_sunMoments;
+              }
+              return m_dummyMomentsArray;
+          }}},
+         {&m_ubo.buffer()}});
 
     setup.addPass({"shadows.spot", Stage::ShadowMaps, [this] { return spotActive(); },
                    [this](FrameContext& ctx) { spotPass(ctx); }});
@@ -234,19 +262,20 @@ void Shadows::blurMoments(FrameContext& ctx, const gl::Texture& moments, int lay
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     // X: moments -> temp.
+    const BlurProgram& h = m_blur;
     const gl::Program& px = array ? *m_blurArrayProgram : *m_blurProgram;
     px.use();
-    px.set(kBlurRadius, m_params.vsmBlur);
-    px.set(kBlurDirection, glm::ivec2(1, 0));
-    px.set(kBlurLayer, layer);
+    px.set(h.radius, m_params.vsmBlur);
+    px.set(h.direction, glm::ivec2(1, 0));
+    px.set(h.layer, layer);
     m_blurTempFbo.bindWithViewport({size, size});
-    moments.bind(kUnitEffect0);
+    moments.bind(h.moments);
     ctx.drawFullscreen();
     // Y: temp -> moments (level 0 of the layer).
     const gl::Program& py = *m_blurProgram;
     py.use();
-    py.set(kBlurRadius, m_params.vsmBlur);
-    py.set(kBlurDirection, glm::ivec2(0, 1));
+    py.set(h.radius, m_params.vsmBlur);
+    py.set(h.direction, glm::ivec2(0, 1));
     if (array) {
         m_blurBackFbo.attachColorLayer(0, moments, layer);
     } else {
@@ -254,7 +283,7 @@ void Shadows::blurMoments(FrameContext& ctx, const gl::Texture& moments, int lay
     }
     m_blurBackFbo.setDrawBuffers(1);
     m_blurBackFbo.bindWithViewport({size, size});
-    m_blurTemp.bind(kUnitEffect0);
+    m_blurTemp.bind(h.moments);
     ctx.drawFullscreen();
     glEnable(GL_DEPTH_TEST);
 }
@@ -278,8 +307,8 @@ void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool mom
     glClear(GL_DEPTH_BUFFER_BIT);
     const gl::Program& p = moments ? *m_momentsRadialProgram : *m_depthProgram;
     p.use();
-    p.set(kLightViewProj, viewProj);
-    p.set(kLight, glm::vec4(layout.spotPosition, far));
+    p.set(m_caster.lightViewProj, viewProj);
+    p.set(m_caster.light, glm::vec4(layout.spotPosition, far));
     if (!moments) {
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
@@ -325,7 +354,7 @@ void Shadows::spotPass(FrameContext& ctx) {
     m_block.spotFilter = {static_cast<float>(m_params.pcfKernel), m_params.pcfRadius,
                           sigma * sigma, m_params.vsmBleed};
     m_block.spotPosition = glm::vec4(layout.spotPosition, m_params.vsmBias / far);
-    m_blockDirty = true;
+    uploadBlock();
 }
 
 void Shadows::sunPass(FrameContext& ctx) {
@@ -336,7 +365,7 @@ void Shadows::sunPass(FrameContext& ctx) {
     const int side = m_params.cascadeSide();
     const float farShadow = std::min(m_params.sunDistance, cam.farPlane);
     shadow::cascadeSplits(cam.nearPlane, farShadow, count, m_params.lambda, m_splits);
-    const glm::vec3 toSun = glm::vec3(ctx.renderer.lights().sunDirection);
+    const glm::vec3 toSun = glm::vec3(ctx.lights.sunDirection);
     const float aspect = static_cast<float>(ctx.targets.size.x) /
                          static_cast<float>(std::max(ctx.targets.size.y, 1));
     m_cascades.clear();
@@ -356,7 +385,7 @@ void Shadows::sunPass(FrameContext& ctx) {
         }
         glClear(GL_DEPTH_BUFFER_BIT);
         p.use();
-        p.set(kLightViewProj, c.viewProj);
+        p.set(m_caster.lightViewProj, c.viewProj);
         if (!moments) {
             glEnable(GL_POLYGON_OFFSET_FILL);
             glPolygonOffset(m_params.biasSlope, m_params.biasConstant);
@@ -383,46 +412,18 @@ void Shadows::sunPass(FrameContext& ctx) {
                          m_params.normalOffset, m_params.cascadeDebug ? 1.0f : 0.0f};
     m_block.sunFilter = {static_cast<float>(m_params.pcfKernel), m_params.pcfRadius, 0.0f,
                          m_params.vsmBleed};
-    m_blockDirty = true;
+    uploadBlock();
 }
 
-void Shadows::shadeScene(SceneShading& shading, const SceneView& /*view*/) const {
-    if (spotActive() || sunActive()) {
-        shading.define("SHADOWS");
+void Shadows::uploadBlock() {
+    ShadowBlock block = m_block;
+    if (!spotActive()) {
+        block.spotParams.x = 0.0f;
     }
-}
-
-void Shadows::bindShading(const SceneView& /*view*/) const {
-    if (!spotActive() && !sunActive()) {
-        return;
+    if (!sunActive()) {
+        block.sunParams.x = 0.0f;
     }
-    if (m_blockDirty) {
-        // Modes of lights that are off read as "no shadow".
-        ShadowBlock block = m_block;
-        if (!spotActive()) {
-            block.spotParams.x = 0.0f;
-        }
-        if (!sunActive()) {
-            block.sunParams.x = 0.0f;
-        }
-        m_ubo.upload(block);
-        m_blockDirty = false;
-    }
-    m_ubo.bind();
-    const bool spotMap = spotActive() && m_spotDepth.id() != 0;
-    const gl::Texture& spotDepth = spotMap ? static_cast<const gl::Texture&>(m_spotDepth)
-                                           : static_cast<const gl::Texture&>(m_dummyDepth);
-    spotDepth.bind(kUnitShadowSpotDepth);
-    spotDepth.bind(kUnitShadowSpotCompare);
-    const bool spotMoments = spotMap && m_spotMoments.id() != 0;
-    (spotMoments ? m_spotMoments : m_dummyMoments).bind(kUnitShadowSpotMoments);
-    const bool sunMap = sunActive() && m_sunDepth.id() != 0;
-    (sunMap ? m_sunDepth : m_dummyDepthArray).bind(kUnitShadowSunCompare);
-    (sunMap && m_sunMoments.id() != 0 ? m_sunMoments : m_dummyMomentsArray)
-        .bind(kUnitShadowSunMoments);
-    m_valueSampler.bind(kUnitShadowSpotDepth);
-    m_compareSampler.bind(kUnitShadowSpotCompare);
-    m_compareSampler.bind(kUnitShadowSunCompare);
+    m_ubo.upload(block);
 }
 
 } // namespace pfx

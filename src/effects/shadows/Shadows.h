@@ -17,7 +17,7 @@
 
 namespace pfx {
 
-/// shaders/common/shadow.glsl, block "Shadow" (binding 4).
+/// shaders/common/shadow.glsl, block "Shadow".
 struct ShadowBlock {
     glm::mat4 spotMatrix{1.0f};
     glm::vec4 spotParams{0.0f};   ///< mode, normal offset (texels), far (m), texel angle
@@ -69,16 +69,33 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    void shadeScene(SceneShading& shading, const SceneView& view) const override;
-    void bindShading(const SceneView& view) const override;
 
     const Params& params() const { return m_params; }
     const ShadowBlock& block() const { return m_block; }
     const std::vector<shadow::Cascade>& cascades() const { return m_cascades; }
     const std::vector<float>& splits() const { return m_splits; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
+    /// SHADOWS: the lit programs read the spot lamp's map and the sun's cascades.
+    static std::vector<ShadingOption> shadingOptions();
 
 private:
+    /// The casters' programs (depth, or moments of the radial or orthographic depth).
+    struct CasterProgram {
+        gl::ProgramDesc desc;
+        gl::Uniform<glm::mat4> lightViewProj{desc, "uLightViewProj"};
+        gl::Uniform<glm::vec4> light{desc, "uLight"};
+        CasterProgram(const char* name, const char* fragment, std::vector<std::string> defines);
+    };
+    /// The moments' separable blur, of a map or of one layer of the cascades.
+    struct BlurProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit moments{desc, "uMoments"};
+        gl::Uniform<glm::ivec2> direction{desc, "uDirection"};
+        gl::Uniform<int> radius{desc, "uRadius"};
+        gl::Uniform<int> layer{desc, "uLayer"};
+        explicit BlurProgram(bool array);
+    };
+
     bool spotActive() const;
     bool sunActive() const;
     void spotPass(FrameContext& ctx);
@@ -93,7 +110,12 @@ private:
     void ensureSun(bool moments);
 
     Params m_params;
+    /// Uploads the block, with the modes of lights that are off as "no shadow".
+    void uploadBlock();
+
     const Settings* m_settings = nullptr;
+    CasterProgram m_caster{"shadow-depth", "shadows/depth.frag", {}}; ///< handles of every caster
+    BlurProgram m_blur{false}; ///< handles of both blurs
     const gl::Program* m_depthProgram = nullptr;
     const gl::Program* m_momentsRadialProgram = nullptr;
     const gl::Program* m_momentsProgram = nullptr;
@@ -129,8 +151,7 @@ private:
     gl::Sampler m_valueSampler;
 
     ShadowBlock m_block;
-    mutable gl::UniformBlock<ShadowBlock> m_ubo;
-    mutable bool m_blockDirty = true; ///< m_block changed since the last upload
+    gl::UniformBlock<ShadowBlock> m_ubo;
     std::vector<shadow::Cascade> m_cascades;
     std::vector<float> m_splits;
     int m_filterApplied = -1;

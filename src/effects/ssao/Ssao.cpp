@@ -13,8 +13,7 @@
 #include "effects/ssao/Ssao.h"
 
 #include "gl/ShaderLibrary.h"
-#include "render/Renderer.h"
-#include "render/TextureUnits.h"
+#include "render/FrameContext.h"
 
 #include <array>
 #include <utility>
@@ -34,42 +33,6 @@ constexpr int log2Of(int size) {
     return shift;
 }
 static_assert(log2Of(1) == 0 && log2Of(2) == 1 && log2Of(8) == 3);
-
-enum AoSlot {
-    kAoBlock, kAoRays, kAoSteps, kAoRadius, kAoWorldRadius, kAoDepthScale, kAoBias, kAoMethod,
-    kAoKernel
-};
-enum BlurSlot { kBlurInputShift, kBlurDirection, kBlurRadius, kBlurMode, kBlurSharpness,
-                kBlurStrength };
-enum CompositeSlot { kCompositeAoOnly };
-
-gl::ProgramDesc aoProgram() {
-    return {"ssao-ao",
-            "common/fullscreen.vert",
-            "ssao/ao.frag",
-            {},
-            {{"uGPlanar", kUnitGDepth}, {"uGNormal", kUnitGNormal}, {"uGTangent", kUnitGTangent}},
-            {"uBlock", "uRays", "uSteps", "uRadius", "uWorldRadius", "uDepthScale", "uBias",
-             "uMethod", "uKernel"}};
-}
-
-gl::ProgramDesc blurProgram() {
-    return {"ssao-blur",
-            "common/fullscreen.vert",
-            "ssao/blur.frag",
-            {},
-            {{"uAo", kUnitEffect0}, {"uGPlanar", kUnitGDepth}, {"uGNormal", kUnitGNormal}},
-            {"uInputShift", "uDirection", "uRadius", "uMode", "uSharpness", "uStrength"}};
-}
-
-gl::ProgramDesc compositeProgram() {
-    return {"ssao-composite",
-            "common/fullscreen.vert",
-            "ssao/composite.frag",
-            {},
-            {{"uAo", kUnitEffect0}, {"uGDiffuse", kUnitGDiffuse}, {"uGPlanar", kUnitGDepth}},
-            {"uShowAoOnly"}};
-}
 
 } // namespace
 
@@ -105,23 +68,28 @@ glm::ivec2 Ssao::Params::block() const {
             kBlockSizes[static_cast<std::size_t>(blockY)]};
 }
 
-std::vector<gl::ProgramDesc> Ssao::programVariants() {
-    return {aoProgram(), blurProgram(), compositeProgram(),
-            Renderer::sceneProgramDesc({"SSAO_LIGHTING"}),
-            Renderer::sceneProgramDesc({"SSAO_LIGHTING", "SSAO_THROUGH_LENS"})};
+std::vector<gl::ProgramDesc> Ssao::programs() {
+    return {AoProgram{}.desc, BlurProgram{}.desc, CompositeProgram{}.desc};
+}
+
+std::vector<ShadingOption> Ssao::shadingOptions() {
+    return {{"SSAO_LIGHTING", {"uAmbientOcclusion"}, {}}, {"SSAO_THROUGH_LENS", {}, {"AoLens"}}};
 }
 
 void Ssao::init(EffectSetup& setup) {
-    m_lensBlock = gl::UniformBlock<AoLensBlock>(gl::kAoLensBlock);
-    m_aoProgram = &setup.shaders.get(aoProgram());
-    m_blurProgram = &setup.shaders.get(blurProgram());
-    m_compositeProgram = &setup.shaders.get(compositeProgram());
-    setup.addPass({"ssao.ao", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
+    m_lensBlock = gl::UniformBlock<AoLensBlock>(setup.blockBinding("AoLens"));
+    gl::ShaderLibrary& shaders = setup.shaders();
+    m_aoProgram = &shaders.get(m_ao.desc);
+    m_blurProgram = &shaders.get(m_blur.desc);
+    m_compositeProgram = &shaders.get(m_composite.desc);
+    const auto on = [this] { return m_params.enabled; };
+    const auto always = [] { return true; };
+    setup.addPass({"ssao.ao", Stage::AmbientOcclusion, on,
                    [this](FrameContext& ctx) { aoPass(ctx); },
-                   [this](glm::ivec2 size) { return aoWork(size); }});
-    setup.addPass({"ssao.blur", Stage::AmbientOcclusion, [this] { return m_params.enabled; },
+                   [this](glm::ivec2 size) { return aoWork(size); }, {}, false, always});
+    setup.addPass({"ssao.blur", Stage::AmbientOcclusion, on,
                    [this](FrameContext& ctx) { blurPass(ctx); },
-                   [this](glm::ivec2 size) { return blurWork(size); }});
+                   [this](glm::ivec2 size) { return blurWork(size); }, {}, false, always});
     setup.addPass({"ssao.composite", Stage::Main,
                    [this] { return m_params.enabled && m_params.view != kLit; },
                    [this](FrameContext& ctx) { compositePass(ctx); },
@@ -131,7 +99,20 @@ void Ssao::init(EffectSetup& setup) {
                            {"composite", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
                             {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rgba8, 1.0},
                              {TexelFormat::R32F, 1.0}}}};
-                   }});
+                   },
+                   {}, true, always});
+    // The AO is of the camera's image: it lights the camera's view, and the views from its
+    // eye (the per-pixel fisheye's panorama), which read it where the lens shows their points.
+    setup.addShading({"SSAO_LIGHTING",
+                      [this](const SceneView& view) { return lightsView(view); },
+                      {{[this]() -> const gl::Texture& { return *m_final; }}},
+                      {}});
+    setup.addShading({"SSAO_THROUGH_LENS",
+                      [this](const SceneView& view) {
+                          return lightsView(view) && view.kind == ViewKind::EyeCubeFace;
+                      },
+                      {},
+                      {&m_lensBlock.buffer()}});
     setup.addTarget({"ssao.raw", [this] { return &m_raw; }, {0.0f, 1.0f}, TargetChannels::R,
                      false, "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
     setup.addTarget({"ssao.ao", [this] { return m_final; }, {0.0f, 1.0f}, TargetChannels::R,
@@ -222,54 +203,56 @@ void Ssao::aoPass(FrameContext& ctx) {
     m_rawFbo.bindWithViewport(m_raw.size());
     glDisable(GL_DEPTH_TEST);
     const gl::Program& p = *m_aoProgram;
+    const AoProgram& h = m_ao;
     p.use();
-    p.set(kAoBlock, m_block);
-    p.set(kAoRays, m_params.rays);
-    p.set(kAoSteps, m_params.steps);
-    p.set(kAoRadius, m_params.radius);
-    p.set(kAoWorldRadius, m_params.worldRadius);
+    p.set(h.block, m_block);
+    p.set(h.rays, m_params.rays);
+    p.set(h.steps, m_params.steps);
+    p.set(h.radius, m_params.radius);
+    p.set(h.worldRadius, m_params.worldRadius);
     // The normalisation is given for 600 pixels of height; scale it with the frame.
-    p.set(kAoDepthScale, m_params.depthScale * static_cast<float>(ctx.targets.size.y) / 600.0f);
-    p.set(kAoBias, m_params.method == kViewSpace ? m_params.bias * 0.01f : m_params.bias);
-    p.set(kAoMethod, m_params.method);
+    p.set(h.depthScale, m_params.depthScale * static_cast<float>(ctx.targets.size.y) / 600.0f);
+    p.set(h.bias, m_params.method == kViewSpace ? m_params.bias * 0.01f : m_params.bias);
+    p.set(h.method, m_params.method);
     if (m_kernelUploadedTo != p.generation()) { // new kernel, or the program was rebuilt
-        p.setArray(kAoKernel, m_kernel.data(), static_cast<int>(m_kernel.size()));
+        p.setArray(h.kernel, std::span<const glm::vec3>(m_kernel));
         m_kernelUploadedTo = p.generation();
     }
-    g.planar.bind(kUnitGDepth);
-    g.normal.bind(kUnitGNormal);
-    g.tangent.bind(kUnitGTangent);
+    g.planar.bind(h.planar);
+    g.normal.bind(h.normal);
+    g.tangent.bind(h.tangent);
     ctx.drawFullscreen();
 }
 
 void Ssao::blurPass(FrameContext& ctx) {
     const GBuffer& g = ctx.targets.gbuffer;
     const gl::Program& p = *m_blurProgram;
+    const BlurProgram& h = m_blur;
     p.use();
     glDisable(GL_DEPTH_TEST);
-    g.planar.bind(kUnitGDepth);
-    g.normal.bind(kUnitGNormal);
+    g.planar.bind(h.planar);
+    g.normal.bind(h.normal);
     const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
-    p.set(kBlurRadius, m_params.blurRadius);
-    p.set(kBlurMode, smooth ? m_params.blur : kBlurNone);
-    p.set(kBlurSharpness, m_params.sharpness);
+    p.set(h.radius, m_params.blurRadius);
+    p.set(h.mode, smooth ? m_params.blur : kBlurNone);
+    p.set(h.sharpness, m_params.sharpness);
     // X (upsampling the blocks) into blurX; then Y into blurY. Unsmoothed:
     // one pass that only upsamples.
     m_blurXFbo.bindWithViewport(ctx.targets.size);
-    p.set(kBlurInputShift, glm::ivec2(log2Of(m_block.x), log2Of(m_block.y)));
-    p.set(kBlurDirection, glm::ivec2(1, 0));
-    p.set(kBlurStrength, smooth ? 1.0f : m_params.strength);
-    m_raw.bind(kUnitEffect0);
+    p.set(h.inputShift, glm::ivec2(log2Of(m_block.x), log2Of(m_block.y)));
+    p.set(h.direction, glm::ivec2(1, 0));
+    p.set(h.strength, smooth ? 1.0f : m_params.strength);
+    m_raw.bind(h.ao);
     ctx.drawFullscreen();
     if (!smooth) {
         m_final = &m_blurX;
         return;
     }
     m_blurYFbo.bindWithViewport(ctx.targets.size);
-    p.set(kBlurInputShift, glm::ivec2(0));
-    p.set(kBlurDirection, glm::ivec2(0, 1));
-    p.set(kBlurStrength, m_params.strength);
-    m_blurX.bind(kUnitEffect0);
+    p.set(h.inputShift, glm::ivec2(0));
+    p.set(h.direction, glm::ivec2(0, 1));
+    p.set(h.strength, m_params.strength);
+    m_blurX.bind(h.ao);
     ctx.drawFullscreen();
     m_final = &m_blurY;
 }
@@ -279,36 +262,17 @@ void Ssao::compositePass(FrameContext& ctx) {
     glClear(GL_DEPTH_BUFFER_BIT);
     glDisable(GL_DEPTH_TEST);
     const gl::Program& p = *m_compositeProgram;
+    const CompositeProgram& h = m_composite;
     p.use();
-    p.set(kCompositeAoOnly, m_params.view == kAoOnly ? 1 : 0);
-    m_final->bind(kUnitEffect0);
-    ctx.targets.gbuffer.diffuse.bind(kUnitGDiffuse);
-    ctx.targets.gbuffer.planar.bind(kUnitGDepth);
+    p.set(h.showAoOnly, m_params.view == kAoOnly ? 1 : 0);
+    m_final->bind(h.ao);
+    ctx.targets.gbuffer.diffuse.bind(h.diffuse);
+    ctx.targets.gbuffer.planar.bind(h.planar);
     ctx.drawFullscreen();
 }
 
-// The AO is of the camera's image: it lights the camera's view, and the views from its eye
-// (the per-pixel fisheye's panorama), which read it where the lens shows their points.
-void Ssao::shadeScene(SceneShading& shading, const SceneView& view) const {
-    if (m_params.view != kLit) {
-        return;
-    }
-    if (view.kind == SceneView::Kind::Camera) {
-        shading.define("SSAO_LIGHTING");
-    } else if (view.fromCameraEye) {
-        shading.define("SSAO_LIGHTING");
-        shading.define("SSAO_THROUGH_LENS");
-    }
-}
-
-void Ssao::bindShading(const SceneView& view) const {
-    if (m_params.view != kLit || (view.kind != SceneView::Kind::Camera && !view.fromCameraEye)) {
-        return;
-    }
-    m_final->bind(kUnitAmbientOcclusion);
-    if (view.kind != SceneView::Kind::Camera) {
-        m_lensBlock.bind();
-    }
+bool Ssao::lightsView(const SceneView& view) const {
+    return m_params.view == kLit && (view.camera() || view.kind == ViewKind::EyeCubeFace);
 }
 
 } // namespace pfx

@@ -45,19 +45,54 @@ public:
     void describe(ParamBuilder& b) override { m_params.describe(b); }
     void init(EffectSetup& setup) override;
     bool enabled() const override { return m_params.enabled; }
-    bool needsGBuffer() const override { return true; }
-    bool replacesMainPass() const override { return m_params.view != kLit; }
-    void shadeScene(SceneShading& shading, const SceneView& view) const override;
-    void bindShading(const SceneView& view) const override;
 
     const Params& params() const { return m_params; }
     /// The raw AO on the block grid (r: AO, g: depth of the block's pixel).
     const gl::Texture2D& rawAo() const { return m_raw; }
     /// The smoothed, full-resolution AO times the strength.
     const gl::Texture2D& ao() const { return *m_final; }
-    static std::vector<gl::ProgramDesc> programVariants();
+    static std::vector<gl::ProgramDesc> programs();
+    /// SSAO_LIGHTING: the lit programs darken the ambient and diffuse light by the AO
+    /// (ssao.view = lit); SSAO_THROUGH_LENS: a view from the camera's eye that is not its
+    /// image reads the AO where the lens shows its points (the AoLens block).
+    static std::vector<ShadingOption> shadingOptions();
 
 private:
+    struct AoProgram {
+        gl::ProgramDesc desc{"ssao-ao", "common/fullscreen.vert", "ssao/ao.frag"};
+        gl::TextureUnit planar{desc, "uGPlanar"};
+        gl::TextureUnit normal{desc, "uGNormal"};
+        gl::TextureUnit tangent{desc, "uGTangent"};
+        gl::Uniform<glm::ivec2> block{desc, "uBlock"};
+        gl::Uniform<int> rays{desc, "uRays"};
+        gl::Uniform<int> steps{desc, "uSteps"};
+        gl::Uniform<float> radius{desc, "uRadius"};
+        gl::Uniform<float> worldRadius{desc, "uWorldRadius"};
+        gl::Uniform<float> depthScale{desc, "uDepthScale"};
+        gl::Uniform<float> bias{desc, "uBias"};
+        gl::Uniform<int> method{desc, "uMethod"};
+        gl::Uniform<glm::vec3> kernel{desc, "uKernel"};
+    };
+    struct BlurProgram {
+        gl::ProgramDesc desc{"ssao-blur", "common/fullscreen.vert", "ssao/blur.frag"};
+        gl::TextureUnit ao{desc, "uAo"};
+        gl::TextureUnit planar{desc, "uGPlanar"};
+        gl::TextureUnit normal{desc, "uGNormal"};
+        gl::Uniform<glm::ivec2> inputShift{desc, "uInputShift"};
+        gl::Uniform<glm::ivec2> direction{desc, "uDirection"};
+        gl::Uniform<int> radius{desc, "uRadius"};
+        gl::Uniform<int> mode{desc, "uMode"};
+        gl::Uniform<float> sharpness{desc, "uSharpness"};
+        gl::Uniform<float> strength{desc, "uStrength"};
+    };
+    struct CompositeProgram {
+        gl::ProgramDesc desc{"ssao-composite", "common/fullscreen.vert", "ssao/composite.frag"};
+        gl::TextureUnit ao{desc, "uAo"};
+        gl::TextureUnit diffuse{desc, "uGDiffuse"};
+        gl::TextureUnit planar{desc, "uGPlanar"};
+        gl::Uniform<int> showAoOnly{desc, "uShowAoOnly"};
+    };
+
     void ensureTargets(glm::ivec2 size);
     std::vector<FullscreenWork> aoWork(glm::ivec2 size) const;
     std::vector<FullscreenWork> blurWork(glm::ivec2 size) const;
@@ -65,7 +100,13 @@ private:
     void blurPass(FrameContext& ctx);
     void compositePass(FrameContext& ctx);
 
+    /// The AO lights `view` (ssao.view = lit): the camera's, or one from its eye.
+    bool lightsView(const SceneView& view) const;
+
     Params m_params;
+    AoProgram m_ao;
+    BlurProgram m_blur;
+    CompositeProgram m_composite;
     const gl::Program* m_aoProgram = nullptr;
     const gl::Program* m_blurProgram = nullptr;
     const gl::Program* m_compositeProgram = nullptr;

@@ -1,0 +1,43 @@
+#pragma once
+/// The platform seam: what differs between desktop OpenGL 3.3 core and OpenGL
+/// ES 3.0 / WebGL2, in one place. The GL header and loader are gl/Gl.h, the
+/// contexts derive from gl::Context (headless EGL here, the GLFW window in the
+/// viewer); this file has the shader header of each dialect, the extension
+/// query, and the optional features GlInfo records (gl/Debug.h). Code above
+/// src/gl asks GlInfo or calls the wrappers of gl/State.h, never the loader.
+///
+/// | feature            | desktop 3.3 core | ES 3.0 / WebGL2                      | without it           |
+/// |--------------------|------------------|--------------------------------------|----------------------|
+/// | timer queries      | core             | EXT_disjoint_timer_query(_webgl2)    | no GPU times         |
+/// | polygon mode       | core             | WEBGL_polygon_mode / NV_polygon_mode | no wireframe view    |
+/// | CLAMP_TO_BORDER    | core             | ES 3.2, EXT_texture_border_clamp     | not used: shaders test their bounds |
+/// | gl_ClipDistance    | core             | EXT_clip_cull_distance               | the fisheye's cut behind the eye is skipped |
+/// | R32F linear filter | core             | OES_texture_float_linear             | nearest reads of R32F targets |
+/// | texture read-back  | glGetTexImage    | none: read through a framebuffer     | the framebuffer path |
+
+#include "gl/Gl.h"
+
+#include <string>
+
+namespace pfx::gl {
+
+enum class ShaderDialect {
+    Glsl330Core, ///< desktop OpenGL 3.3 core
+    GlslEs300,   ///< OpenGL ES 3.0 and WebGL2
+};
+
+/// The first lines of every shader of `dialect`: the #version line and, for GLSL ES, the
+/// default precisions (high everywhere: the techniques' maths is written for 32-bit floats).
+std::string shaderHeader(ShaderDialect dialect);
+
+/// The dialect of the current context (from GL_VERSION: "OpenGL ES ..." is ES).
+ShaderDialect currentDialect();
+/// The current context's version as major * 10 + minor.
+int currentVersion();
+/// Whether the current context lists extension `name` (e.g. "GL_KHR_debug").
+bool hasExtension(const char* name);
+/// Lets the driver compile shaders on as many threads as it likes (KHR_ or
+/// ARB_parallel_shader_compile); false where it has neither.
+bool allowParallelCompile();
+
+} // namespace pfx::gl
