@@ -1,10 +1,18 @@
-# The command line (headless subcommands) and the viewer, linked into one
-# binary: parkfx.
+# Two front ends of the one Renderer, linked into one binary (parkfx) by its dispatcher:
+#   common  parkfx_app     the command line and what both front ends do around the Renderer
+#   cli     parkfx_cli     the headless subcommands
+#   viewer  parkfx_viewer  the window
+#   parkfx  parkfx         main(): the one place that calls both
+# cli and viewer never include or link each other (the layers test, tests/tools).
 
-add_library(parkfx_cli STATIC cli/CliOptions.cpp cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
+add_library(parkfx_app STATIC common/CommandLine.cpp common/FrontEnd.cpp)
+parkfx_precompile(parkfx_app)
+target_include_directories(parkfx_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(parkfx_app PUBLIC parkfx_engine PRIVATE CLI11::CLI11 parkfx_warnings)
+
+add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
 parkfx_precompile(parkfx_cli)
-target_include_directories(parkfx_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(parkfx_cli PUBLIC parkfx_engine CLI11::CLI11 PRIVATE parkfx_warnings)
+target_link_libraries(parkfx_cli PUBLIC parkfx_app PRIVATE parkfx_warnings)
 
 if(PARKFX_BUILD_VIEWER)
     set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
@@ -16,15 +24,14 @@ if(PARKFX_BUILD_VIEWER)
     target_link_libraries(parkfx_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
     add_library(parkfx_viewer STATIC viewer/Viewer.cpp viewer/Panels.cpp viewer/Window.cpp)
-    target_link_libraries(parkfx_viewer PUBLIC parkfx_cli parkfx_imgui_backends
+    target_link_libraries(parkfx_viewer PUBLIC parkfx_app parkfx_imgui_backends
                           PRIVATE parkfx_warnings)
 else()
     add_library(parkfx_viewer STATIC viewer/NoViewer.cpp)
-    target_link_libraries(parkfx_viewer PUBLIC parkfx_cli PRIVATE parkfx_warnings)
+    target_link_libraries(parkfx_viewer PUBLIC parkfx_app PRIVATE parkfx_warnings)
 endif()
-target_include_directories(parkfx_viewer PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
-add_executable(parkfx cli/main.cpp)
-target_link_libraries(parkfx PRIVATE parkfx_cli parkfx_viewer parkfx_warnings)
+add_executable(parkfx parkfx/main.cpp)
+target_link_libraries(parkfx PRIVATE parkfx_cli parkfx_viewer parkfx_app parkfx_warnings)
 # The binary sits at the top of the build directory, where the README says.
 set_target_properties(parkfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB PARKFX_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(parkfx_unit_tests ${PARKFX_UNIT_TESTS})
 parkfx_precompile(parkfx_unit_tests <gtest/gtest.h>)
-target_link_libraries(parkfx_unit_tests PRIVATE parkfx_cli GTest::gtest_main parkfx_warnings)
+target_link_libraries(parkfx_unit_tests PRIVATE parkfx_app GTest::gtest_main parkfx_warnings)
 gtest_discover_tests(parkfx_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # GL tests: headless EGL (llvmpipe in CI), small sizes.

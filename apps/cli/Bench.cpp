@@ -9,6 +9,7 @@
 
 #include "cli/Commands.h"
 
+#include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "gl/Context.h"
 #include "gl/GpuTimer.h"
@@ -119,7 +120,7 @@ nlohmann::json entrySize(const nlohmann::json& file, const nlohmann::json& entry
     return file.contains("size") ? file["size"] : nlohmann::json();
 }
 
-int compare(const Options& o) {
+int compare(const app::Options& o) {
     const nlohmann::json a = loadJson(o.compare[0]);
     const nlohmann::json b = loadJson(o.compare[1]);
     const auto names = [](const nlohmann::json& file) {
@@ -276,7 +277,7 @@ struct BenchRun {
     std::string label;
 };
 
-std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const Options& o) {
+std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const app::Options& o) {
     std::vector<BenchRun> runs;
     std::vector<std::string> keys;
     std::vector<std::string> values;
@@ -285,8 +286,8 @@ std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const Option
         if (eq == std::string::npos || eq == 0 || eq + 1 >= o.sweep.size()) {
             throw UsageError("--sweep expects KEY[+KEY]=V1,V2,..., got '" + o.sweep + "'");
         }
-        keys = splitOn(o.sweep.substr(0, eq), '+');
-        values = splitOn(o.sweep.substr(eq + 1), ',');
+        keys = app::splitOn(o.sweep.substr(0, eq), '+');
+        values = app::splitOn(o.sweep.substr(eq + 1), ',');
     }
     for (const Preset& p : presets) {
         if (values.empty()) {
@@ -314,7 +315,7 @@ struct Startup {
 
 /// Runs `run` at `size`: warm-up, then the measured frames; prints its block and
 /// returns its JSON entry. `rates`: the limit reference at this size, if measured.
-nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Options& o,
+nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const app::Options& o,
                           Startup& startup, const limits::Rates* rates) {
     const int frames = o.frames.value_or(120);
     const Preset& p = *run.preset;
@@ -470,7 +471,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const Op
 
 } // namespace
 
-int runBench(const Options& o) {
+int runBench(const app::Options& o) {
     if (!o.compare.empty()) {
         return compare(o);
     }
@@ -482,7 +483,7 @@ int runBench(const Options& o) {
     }
     const std::vector<BenchRun> runs = benchRuns(presets, o);
     for (const BenchRun& run : runs) {
-        validateSettings(*run.preset, run.sets);
+        app::validateSettings(*run.preset, run.sets);
     }
     if (!o.benchJson.empty()) {
         checkWritable(o.benchJson, "--json file"); // before minutes of measuring, not after
@@ -501,8 +502,8 @@ int runBench(const Options& o) {
     // is the rest of the renderer's start (starting the programs, then waiting for them).
     // A start with the first run's settings, as `render` and the viewer start with theirs.
     const BenchRun& first = runs.front();
-    Renderer r(*ctx, shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
-               [&first](Settings& s) { configure(s, *first.preset, first.sets); });
+    Renderer r(*ctx, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
+               [&first](Settings& s) { app::configure(s, *first.preset, first.sets); });
     const double parkMs = r.startUpTimes().parkMs;
     const double shadersMs = r.startUpTimes().programsMs - parkMs;
 

@@ -3,10 +3,10 @@
 
 #include "cli/Commands.h"
 
+#include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
 #include "gl/Context.h"
-#include "render/Embedded.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
 #include "render/Settings.h"
@@ -22,12 +22,13 @@ namespace {
 
 constexpr Size2 kDefaultSize{800, 600};
 
-CameraPose cameraFor(const Options& o, const Preset& preset) {
+CameraPose cameraFor(const app::Options& o, const Preset& preset) {
     return o.camera ? *o.camera : presetCamera(preset);
 }
 
 /// Renders `frames` frames at a fixed time step.
-void renderFrames(Renderer& r, const Options& o, const Preset& preset, Size2 size, int frames) {
+void renderFrames(Renderer& r, const app::Options& o, const Preset& preset, Size2 size,
+                  int frames) {
     FrameInput in;
     in.size = {size.width, size.height};
     in.camera = cameraFor(o, preset);
@@ -40,12 +41,6 @@ void renderFrames(Renderer& r, const Options& o, const Preset& preset, Size2 siz
 
 } // namespace
 
-void printDriverNotes(const gl::Context& ctx) {
-    for (const std::string& note : gl::driverNotes(ctx.info())) {
-        std::cerr << "parkfx: note: " << note << "\n";
-    }
-}
-
 void requireDrawingDriver(const gl::Context& ctx) {
     if (ctx.info().drawsNothing()) {
         throw UsageError("the GL driver is Mesa's no-op driver (GALLIUM_NOOP is set): it draws "
@@ -54,53 +49,19 @@ void requireDrawingDriver(const gl::Context& ctx) {
     }
 }
 
-void configure(Settings& settings, const Preset& preset, const std::vector<std::string>& sets) {
-    settings.applyPreset(preset);
-    for (const std::string& s : sets) {
-        settings.params().assign(s);
-    }
-}
-
-void configure(Renderer& r, const Preset& preset, const std::vector<std::string>& sets) {
-    configure(r.settings(), preset, sets);
-}
-
-void reportGlErrors(gl::Context& ctx) {
-    ctx.debug().checkErrors();
-    if (ctx.debug().errorCount() > 0) {
-        std::string msg = "GL errors during rendering:";
-        for (const std::string& m : ctx.debug().messages()) {
-            msg += "\n  " + m;
-        }
-        throw RuntimeError(msg);
-    }
-}
-
-void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
-    Settings settings;
-    configure(settings, preset, sets);
-}
-
-std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {
-    if (dir.empty()) {
-        return std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "the built-in shaders");
-    }
-    return std::make_shared<gl::DirectoryShaderFiles>(dir);
-}
-
-int runRender(const Options& o) {
+int runRender(const app::Options& o) {
     const Preset preset = findPreset(o.preset);
-    validateSettings(preset, o.sets);
+    app::validateSettings(preset, o.sets);
     checkWritable(o.output, "output file");
-    auto files = shaderFiles(o.shaderDir);
+    auto files = app::shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
-    printDriverNotes(*ctx);
+    app::printDriverNotes(*ctx);
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     // The park of the preset and --set is made while the programs compile.
     Renderer r(*ctx, files, StartUp::ProgramsAndPark,
-               [&](Settings& s) { configure(s, preset, o.sets); });
+               [&](Settings& s) { app::configure(s, preset, o.sets); });
     renderFrames(r, o, preset, size, o.frames.value_or(preset.frames));
     savePng(o.output, r.readOutput());
     std::cout << o.output << "\n";
@@ -109,38 +70,38 @@ int runRender(const Options& o) {
             std::cout << p.string() << "\n";
         }
     }
-    reportGlErrors(*ctx);
+    app::reportGlErrors(*ctx);
     return kExitOk;
 }
 
-int runGallery(const Options& o) {
+int runGallery(const app::Options& o) {
     const auto& presets = builtinPresets();
     for (const Preset& p : presets) {
-        validateSettings(p, o.sets);
+        app::validateSettings(p, o.sets);
     }
-    auto files = shaderFiles(o.shaderDir);
+    auto files = app::shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({true});
-    printDriverNotes(*ctx);
+    app::printDriverNotes(*ctx);
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
     // The first preset's park (every preset's, unless a preset or --set changes scene.*).
     Renderer r(*ctx, files, StartUp::ProgramsAndPark,
-               [&](Settings& s) { configure(s, presets.front(), o.sets); });
+               [&](Settings& s) { app::configure(s, presets.front(), o.sets); });
     std::cout << "gallery: rendering " << presets.size() << " presets at " << size.width << "x"
               << size.height << " on " << ctx->info().renderer << "\n";
     for (const Preset& p : presets) {
-        configure(r, p, o.sets);
+        app::configure(r, p, o.sets);
         renderFrames(r, o, p, size, p.frames);
         const std::filesystem::path file = std::filesystem::path(o.output) / (p.name + ".png");
         savePng(file, r.readOutput());
         std::cout << "  " << file.string() << "\n";
     }
-    reportGlErrors(*ctx);
+    app::reportGlErrors(*ctx);
     return kExitOk;
 }
 
-int runList(const Options& o) {
+int runList(const app::Options& o) {
     Settings settings;
     if (o.listJson) {
         nlohmann::json j;

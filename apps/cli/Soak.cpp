@@ -18,8 +18,8 @@
 // Anything else is a leak: the run fails (exit 1) naming what grew and when. GL errors fail
 // it too.
 
-#include "cli/CliOptions.h"
 #include "cli/Commands.h"
+#include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
 #include "core/Rng.h"
@@ -161,12 +161,12 @@ double memoryFloor(const std::vector<Checkpoint>& c, std::size_t from, std::size
 
 } // namespace
 
-int runSoak(const Options& o) {
+int runSoak(const app::Options& o) {
     using Clock = std::chrono::steady_clock;
     const Preset preset = findPreset(o.preset);
     std::vector<std::string> base = kSmallWork;
     base.insert(base.end(), o.sets.begin(), o.sets.end());
-    validateSettings(preset, base);
+    app::validateSettings(preset, base);
     if (!o.benchJson.empty()) {
         checkWritable(o.benchJson, "--json file");
     }
@@ -178,12 +178,12 @@ int runSoak(const Options& o) {
         {0, 0},                            {1, 1}};
 
     auto ctx = gl::HeadlessContext::create({true});
-    printDriverNotes(*ctx);
+    app::printDriverNotes(*ctx);
     for (const glm::ivec2 s : lapSizes) {
         gl::checkTargetSize(ctx->info(), s, "soak size");
     }
-    Renderer r(*ctx, shaderFiles(o.shaderDir)); // its own scene settings: the park later
-    configure(r, preset, base);
+    Renderer r(*ctx, app::shaderFiles(o.shaderDir)); // its own scene settings: the park later
+    app::configure(r, preset, base);
 
     std::vector<const Param*> everyFrame;
     std::vector<const Param*> oncePerLap;
@@ -243,7 +243,7 @@ int runSoak(const Options& o) {
     // Then every number at the top of its range, and at the bottom (a blur radius above 0
     // makes the blur's targets, and so on).
     for (const bool top : {true, false}) {
-        configure(r, preset, base);
+        app::configure(r, preset, base);
         for (const Param& p : r.params().all()) {
             if (p.type == ParamType::Int) {
                 p.set(std::to_string(static_cast<long long>(top ? p.max : p.min)));
@@ -253,7 +253,7 @@ int runSoak(const Options& o) {
         }
         warmFrame(top ? "numbers at the top" : "numbers at the bottom");
     }
-    configure(r, preset, base);
+    app::configure(r, preset, base);
     r.render(warm);
     r.render(warm);
     std::vector<Checkpoint> checkpoints = {
@@ -295,7 +295,7 @@ int runSoak(const Options& o) {
         // Checkpoint: the preset again, at the base size.
         const double ms =
             std::chrono::duration<double, std::milli>(Clock::now() - lapStart).count() / kLap;
-        configure(r, preset, base);
+        app::configure(r, preset, base);
         in.size = lapSizes.front();
         in.camera = home;
         r.render(in);
@@ -308,7 +308,7 @@ int runSoak(const Options& o) {
         checkpoints.push_back(c);
         lapStart = Clock::now();
     }
-    reportGlErrors(*ctx);
+    app::reportGlErrors(*ctx);
 
     std::string failure;
     // Every checkpoint against the start: no GL object may have risen above it.

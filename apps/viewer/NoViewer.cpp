@@ -6,7 +6,7 @@
 
 namespace pfx::viewer {
 
-int run(const cli::Options& /*o*/) {
+int run(const app::Options& /*o*/) {
     throw RuntimeError("this parkfx was built without the viewer (PARKFX_BUILD_VIEWER=OFF): "
                        "use 'parkfx render' or 'parkfx gallery'");
 }

@@ -4,7 +4,7 @@
 
 #include "viewer/Viewer.h"
 
-#include "cli/Commands.h"
+#include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
 #include "render/Presets.h"
@@ -48,7 +48,7 @@ struct ImGuiScope {
 
 /// Where hot reload reads shaders: --shaders DIR, else the source tree this
 /// binary was built from (when it is still there), else nowhere (embedded only).
-std::string reloadDirectory(const cli::Options& o) {
+std::string reloadDirectory(const app::Options& o) {
     if (!o.shaderDir.empty()) {
         return o.shaderDir;
     }
@@ -133,9 +133,9 @@ std::string screenshotPath() {
 
 } // namespace
 
-int run(const cli::Options& o) {
+int run(const app::Options& o) {
     const Preset first = findPreset(o.preset);
-    cli::validateSettings(first, o.sets); // bad --set values before a window opens
+    app::validateSettings(first, o.sets); // bad --set values before a window opens
     const Size2 size = o.size.value_or(Size2{1280, 800});
     auto window = WindowContext::create({size.width, size.height}, "parkfx", o.glDebug);
     ImGuiScope imgui(window->window());
@@ -157,8 +157,8 @@ int run(const cli::Options& o) {
                       (reloadFiles ? "; reload reads " + reloadFiles->describe()
                                    : "; no shader directory to reload from");
     // The first preset's park is made while the programs compile.
-    Renderer renderer(*window, cli::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
-                      [&](Settings& s) { cli::configure(s, first, o.sets); });
+    Renderer renderer(*window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
+                      [&](Settings& s) { app::configure(s, first, o.sets); });
     for (auto& effect : renderer.settings().effects) {
         for (EffectAction& a : effect->actions()) {
             ui.actions.push_back(std::move(a));
@@ -168,7 +168,7 @@ int run(const cli::Options& o) {
     Camera camera;
     Preset preset = first;
     const auto applyPreset = [&](const Preset& p) {
-        cli::configure(renderer, p, o.sets);
+        app::configure(renderer, p, o.sets);
         camera.setPose(presetCamera(p));
         preset = p;
         ui.presetName = p.name;

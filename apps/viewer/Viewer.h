@@ -3,11 +3,11 @@
 /// (presets, parameters, timings, buffers, shaders), fly and orbit camera,
 /// F12 screenshots, shader hot reload.
 
-#include "cli/CliOptions.h"
+#include "common/CommandLine.h"
 
 namespace pfx::viewer {
 
 /// Runs until the window closes (or `o.viewFrames` frames); returns the exit code.
-int run(const cli::Options& o);
+int run(const app::Options& o);
 
 } // namespace pfx::viewer

@@ -1,12 +1,12 @@
 // The command-line parser (DESIGN "Command line"): subcommands, flags, the
 // values tests and users rely on, and exit code 2 with a message for misuse.
 
-#include "cli/CliOptions.h"
+#include "common/CommandLine.h"
 #include "core/Error.h"
 
 #include <gtest/gtest.h>
 
-namespace pfx::cli {
+namespace pfx::app {
 namespace {
 
 Options ok(const std::vector<std::string>& args) {
@@ -145,4 +145,4 @@ TEST(BenchOptionsTest, NoLimitsTurnsTheReferenceOff) {
 }
 
 } // namespace
-} // namespace pfx::cli
+} // namespace pfx::app

@@ -1,10 +1,13 @@
-#include "cli/CliOptions.h"
+// The command line parsed with CLI11 into app::Options: at most one subcommand (none opens
+// the viewer); help, version and bad input come back as an Exit to print, never as a throw.
+
+#include "common/CommandLine.h"
 
 #include "core/Error.h"
 
 #include <CLI/CLI.hpp>
 
-namespace pfx::cli {
+namespace pfx::app {
 namespace {
 
 void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::string>& sets,
@@ -188,4 +191,4 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     return o;
 }
 
-} // namespace pfx::cli
+} // namespace pfx::app

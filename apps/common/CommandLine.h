@@ -1,6 +1,7 @@
 #pragma once
 /// The command line of parkfx (DESIGN "Command line"), parsed into a plain
-/// struct so the parser is unit-tested without running anything.
+/// struct so the parser is unit-tested without running anything. Both front
+/// ends (the viewer and the headless subcommands) take their options from it.
 ///
 ///   parkfx [view] [--preset NAME] [--size WxH] [--set key=value]...
 ///   parkfx render --preset NAME [--size WxH] [--set key=value]... [--frames N]
@@ -20,7 +21,7 @@
 #include <variant>
 #include <vector>
 
-namespace pfx::cli {
+namespace pfx::app {
 
 enum class Command { View, Render, Gallery, List, Bench, Soak };
 
@@ -69,4 +70,4 @@ std::vector<Size2> parseSizeList(const std::string& text, const std::string& wha
 /// Parses argv (without the program name); never throws.
 std::variant<Options, Exit> parse(const std::vector<std::string>& args);
 
-} // namespace pfx::cli
+} // namespace pfx::app

@@ -1,7 +1,8 @@
-// parkfx: the viewer (default) and the headless subcommands in one binary.
+// parkfx: the viewer (default) and the headless subcommands in one binary. This dispatcher
+// is the one place that knows both front ends; they share only what apps/common holds.
 
-#include "cli/CliOptions.h"
 #include "cli/Commands.h"
+#include "common/CommandLine.h"
 #include "core/Error.h"
 #include "viewer/Viewer.h"
 
@@ -10,20 +11,20 @@
 int main(int argc, char** argv) {
     using namespace pfx;
     const std::vector<std::string> args(argv + 1, argv + argc);
-    const auto parsed = cli::parse(args);
-    if (const auto* exit = std::get_if<cli::Exit>(&parsed)) {
+    const auto parsed = app::parse(args);
+    if (const auto* exit = std::get_if<app::Exit>(&parsed)) {
         (exit->error ? std::cerr : std::cout) << exit->text << "\n";
         return exit->code;
     }
-    const auto& o = std::get<cli::Options>(parsed);
+    const auto& o = std::get<app::Options>(parsed);
     try {
         switch (o.command) {
-        case cli::Command::Render: return cli::runRender(o);
-        case cli::Command::Gallery: return cli::runGallery(o);
-        case cli::Command::List: return cli::runList(o);
-        case cli::Command::Bench: return cli::runBench(o);
-        case cli::Command::Soak: return cli::runSoak(o);
-        case cli::Command::View: return viewer::run(o);
+        case app::Command::Render: return cli::runRender(o);
+        case app::Command::Gallery: return cli::runGallery(o);
+        case app::Command::List: return cli::runList(o);
+        case app::Command::Bench: return cli::runBench(o);
+        case app::Command::Soak: return cli::runSoak(o);
+        case app::Command::View: return viewer::run(o);
         }
     } catch (const UsageError& e) {
         std::cerr << "parkfx: " << e.what() << "\n";
