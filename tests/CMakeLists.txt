@@ -43,6 +43,15 @@ add_test(NAME shader-lint COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}")
 add_test(NAME shader-lint-self-test COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}" --self-test)
 set_tests_properties(shader-lint shader-lint-self-test PROPERTIES LABELS lint TIMEOUT 120)
 
+# The layers (docs/architecture.md): the front ends never include or link each other, the
+# engine never includes apps/, src/gl, src/core and src/scene never include render/ or
+# effects/. The self-test proves each rule still catches what it forbids.
+add_test(NAME check-layers
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/check-layers.sh" "${PROJECT_SOURCE_DIR}")
+add_test(NAME check-layers-self-test
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/check-layers.sh" --self-test)
+set_tests_properties(check-layers check-layers-self-test PROPERTIES LABELS lint TIMEOUT 60)
+
 # Image statistics for the smoke test: fails on missing, wrongly sized or uniform images.
 add_executable(parkfx_image_check tools/ImageCheck.cpp)
 target_link_libraries(parkfx_image_check PRIVATE parkfx_engine parkfx_warnings)
