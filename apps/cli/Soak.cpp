@@ -27,6 +27,7 @@
 #include "gl/LiveObjects.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
+#include "render/Settings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -50,11 +51,17 @@ constexpr Size2 kDefaultSoakSize{64, 48};
 constexpr double kRssSlackMiB = 16.0;
 constexpr double kRssSlackFraction = 0.05;
 
-/// Fixed-size work kept small, so a lap costs little more than its frames' pixels.
-const std::vector<std::string> kSmallWork = {
-    "scene.texture_size=128", "shadows.spot_size=512",  "shadows.cascade_size=512",
-    "glass.cube_size=64",     "fisheye.cube_size=256", "hatching.map_size=128",
-    "paint.noise_size=64",    "relief.map_size=128"};
+/// Every declared resource size at its smallest (key=value), so a lap costs little more
+/// than its frames' pixels.
+std::vector<std::string> smallestSizes(const ParamSet& params) {
+    std::vector<std::string> sets;
+    for (const Param& p : params.all()) {
+        if (p.resourceSize) {
+            sets.push_back(p.key + "=" + p.choices.front());
+        }
+    }
+    return sets;
+}
 
 /// Resident set size of this process in MiB (/proc/self/statm), 0 where unknown.
 double residentMiB() {
@@ -76,7 +83,7 @@ bool leftAlone(const Param& p) {
 
 /// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
 bool heavy(const Param& p) {
-    return p.group == "scene" || p.name.ends_with("_size") || p.name == "noise_cells";
+    return p.group == "scene" || p.resourceSize || p.name == "noise_cells";
 }
 
 std::string number(double v) {
@@ -86,7 +93,7 @@ std::string number(double v) {
     return s.str();
 }
 
-/// A random value of `p` inside what it allows, as text for Param::set. Size choices take
+/// A random value of `p` inside what it allows, as text for Param::set. Resource sizes take
 /// one of their two smallest values (the work stays small).
 std::string randomValue(const Param& p, Rng& rng) {
     const auto component = [&] { return number(rng.range(float(p.min), float(p.max))); };
@@ -97,7 +104,7 @@ std::string randomValue(const Param& p, Rng& rng) {
     case ParamType::Float: return component();
     case ParamType::Choice: {
         const int last = static_cast<int>(p.choices.size()) - 1;
-        const int top = p.name.ends_with("_size") ? std::min(last, 1) : last;
+        const int top = p.resourceSize ? std::min(last, 1) : last;
         return p.choices[static_cast<std::size_t>(rng.integer(0, top))];
     }
     case ParamType::Vec2: return component() + "," + component();
@@ -164,7 +171,7 @@ double memoryFloor(const std::vector<Checkpoint>& c, std::size_t from, std::size
 int runSoak(const app::Options& o) {
     using Clock = std::chrono::steady_clock;
     const Preset preset = findPreset(o.preset);
-    std::vector<std::string> base = kSmallWork;
+    std::vector<std::string> base = smallestSizes(Settings().params());
     base.insert(base.end(), o.sets.begin(), o.sets.end());
     app::validateSettings(preset, base);
     if (!o.benchJson.empty()) {
@@ -226,7 +233,7 @@ int runSoak(const app::Options& o) {
     for (std::size_t k = 0; k < widest; ++k) {
         for (const Param& p : r.params().all()) {
             if (p.type == ParamType::Choice && !leftAlone(p)) {
-                const std::size_t top = p.name.ends_with("_size") ? 2 : p.choices.size();
+                const std::size_t top = p.resourceSize ? 2 : p.choices.size();
                 p.set(p.choices[k % std::min(top, p.choices.size())]);
             }
         }

@@ -342,6 +342,12 @@ void ParamBuilder::choice(std::string_view name, int& value, std::vector<std::st
     p.defaultText = p.toString();
 }
 
+void ParamBuilder::size(std::string_view name, int& value, std::vector<std::string> sizes,
+                        std::string_view help) {
+    choice(name, value, std::move(sizes), help);
+    m_out.back().resourceSize = true;
+}
+
 void ParamBuilder::vec2(std::string_view name, glm::vec2& value, float min, float max,
                         std::string_view help, std::string_view unit) {
     Param& p = add(name, ParamType::Vec2, &value, help);

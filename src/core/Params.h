@@ -32,6 +32,9 @@ struct Param {
     double min = 0.0; ///< numbers and vec3 components
     double max = 0.0;
     std::vector<std::string> choices; ///< Choice: names by index
+    /// Choice declared by ParamBuilder::size(): its values size a resource made from it,
+    /// smallest first, so a tool after little work (the soak) can take the first.
+    bool resourceSize = false;
     std::string unit;
     std::string help;
     std::string defaultText;
@@ -63,6 +66,10 @@ public:
                 std::string_view unit = "");
     void choice(std::string_view name, int& value, std::vector<std::string> choices,
                 std::string_view help);
+    /// A choice whose values are the sizes of a resource made from it (a map's side in
+    /// texels), smallest first; changing it rebuilds that resource.
+    void size(std::string_view name, int& value, std::vector<std::string> sizes,
+              std::string_view help);
     void vec2(std::string_view name, glm::vec2& value, float min, float max,
               std::string_view help, std::string_view unit = "");
     void vec3(std::string_view name, glm::vec3& value, float min, float max,

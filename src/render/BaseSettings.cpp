@@ -8,8 +8,8 @@ void SceneSettings::describe(ParamBuilder& b) {
     b.integer("seed", seed, 0, 1'000'000'000, "park generator seed: same seed, same park");
     b.integer("trees", trees, 0, 150, "randomly placed trees");
     b.integer("bushes", bushes, 0, 150, "randomly placed bushes");
-    b.choice("texture_size", textureSize, {"128", "256", "512", "1024"},
-             "side of the procedural surface textures, in texels");
+    b.size("texture_size", textureSize, {"128", "256", "512", "1024"},
+           "side of the procedural surface textures, in texels");
     b.choice("anisotropy", anisotropy, {"auto", "1", "2", "4", "8", "16"},
              "anisotropic filtering of the surface textures; auto: 8 on a GPU, 1 (off) on a "
              "software rasteriser such as llvmpipe, where it costs five times the frame");

@@ -161,6 +161,44 @@ TEST_F(ParamsTest, RevisionGrowsOnEveryChange) {
     EXPECT_EQ(set.revision(), r1);
 }
 
+TEST(ParamBuilderTest, SizeMarksTheChoiceAsAResourceSize) {
+    int mapSize = 1;
+    int mode = 0;
+    std::vector<Param> params;
+    ParamBuilder b(params, "demo");
+    b.size("map_size", mapSize, {"128", "256", "512"}, "side of the map");
+    b.choice("mode", mode, {"brief", "float"}, "encoding");
+    ASSERT_EQ(params.size(), 2u);
+    // Otherwise a plain choice: the same type, values, range and default.
+    const Param& size = params[0];
+    EXPECT_TRUE(size.resourceSize);
+    EXPECT_EQ(size.type, ParamType::Choice);
+    EXPECT_EQ(size.key, "demo.map_size");
+    EXPECT_EQ(size.choices, (std::vector<std::string>{"128", "256", "512"}));
+    EXPECT_EQ(size.defaultText, "256");
+    EXPECT_EQ(size.allowed(), "one of 128|256|512");
+    EXPECT_FALSE(params[1].resourceSize);
+}
+
+TEST(SettingsTest, ResourceSizesAreWholeNumbersSmallestFirst) {
+    Settings settings;
+    int sizes = 0;
+    for (const Param& p : settings.params().all()) {
+        if (!p.resourceSize) {
+            continue;
+        }
+        ++sizes;
+        int last = 0;
+        for (const std::string& c : p.choices) {
+            const int v = std::stoi(c);
+            EXPECT_EQ(std::to_string(v), c) << p.key;
+            EXPECT_GT(v, last) << p.key << ": sizes go smallest first";
+            last = v;
+        }
+    }
+    EXPECT_GT(sizes, 0);
+}
+
 TEST(SizeTest, ParsesAndRejects) {
     const Size2 s = parseSize("800x600", "--size");
     EXPECT_EQ(s.width, 800);

@@ -36,8 +36,8 @@ void Fisheye::Params::describe(ParamBuilder& b) {
     b.number("a", a, 0.1f, 10.0f, "the brief's lens constant a (image radius a sin(theta/2))");
     b.number("fov", fov, 10.0f, 360.0f,
              "field of view across the viewport's shorter side (with fit = fov)", "deg");
-    b.choice("cube_size", cubeSize, {"256", "512", "1024", "2048"},
-             "face size of the pixel mode's cube map");
+    b.size("cube_size", cubeSize, {"256", "512", "1024", "2048"},
+           "face size of the pixel mode's cube map");
 }
 
 float Fisheye::Params::lensA() const {

@@ -58,8 +58,8 @@ void Glass::Params::describe(ParamBuilder& b) {
     b.number("ior", ior, 1.0f, 3.0f, "improved mode: index of refraction (green)");
     b.number("dispersion", dispersion, 0.0f, 0.3f,
              "improved mode: IOR of blue minus IOR of red (chromatic dispersion)");
-    b.choice("cube_size", cubeSize, {"64", "128", "256", "512", "1024"},
-             "face size of the environment cube map");
+    b.size("cube_size", cubeSize, {"64", "128", "256", "512", "1024"},
+           "face size of the environment cube map");
     b.flag("mipmaps", mipmaps, "build the environment map's mip chain after each update");
     b.integer("update_every", updateEvery, 1, 60,
               "render the environment map every N frames (1: every frame, the brief); a new "

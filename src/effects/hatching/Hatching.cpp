@@ -67,7 +67,7 @@ gl::ProgramDesc outlineProgram() {
 
 void Hatching::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "pencil hatching of the whole park");
-    b.choice("map_size", mapSize, {"128", "256", "512"}, "size of the procedural tonal art maps");
+    b.size("map_size", mapSize, {"128", "256", "512"}, "size of the procedural tonal art maps");
     b.text("tones", tones,
            "a directory with tone1.png (lightest) .. tone6.png (darkest), all one size (empty: "
            "the procedural tonal art maps)");

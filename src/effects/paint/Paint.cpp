@@ -73,7 +73,7 @@ void Paint::Params::describe(ParamBuilder& b) {
     b.flag("paused", paused, "no steps: the paint stands still");
     b.integer("reset_every", resetEvery, 0, 100000,
               "start again from the image every N steps (0: never)", "steps");
-    b.choice("noise_size", noiseSize, {"64", "128", "256", "512"}, "size of the noise texture");
+    b.size("noise_size", noiseSize, {"64", "128", "256", "512"}, "size of the noise texture");
     b.choice("noise_cells", noiseCells, {"2", "4", "8", "16", "32", "64"},
              "noise cells across the image at the lowest octave (more: thinner drips)");
     b.integer("noise_octaves", noiseOctaves, 1, 8,

@@ -76,7 +76,7 @@ void Relief::Params::describe(ParamBuilder& b) {
     b.flag("self_shadow", selfShadow, "improved: the relief shadows itself (a search to the light)");
     b.flag("depth_correction", depthCorrection,
            "improved: write the hit point's depth (relief surfaces intersect correctly)");
-    b.choice("map_size", mapSize, {"128", "256", "512", "1024"}, "size of the procedural maps");
+    b.size("map_size", mapSize, {"128", "256", "512", "1024"}, "size of the procedural maps");
     b.text("maps", maps,
            "a directory with color.png and relief.png (normal in rgb, depth in alpha) for every "
            "wall (empty: the procedural bricks, cobblestones and tiles)");

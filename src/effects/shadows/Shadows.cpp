@@ -66,7 +66,7 @@ void Shadows::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "shadows from the spot lamp and the sun (when those lights are on)");
     b.choice("spot_mode", spotMode, {"off", "hard", "pcf", "vsm"},
              "the spot lamp's shadows: plain shadow map, PCF, or variance shadow map");
-    b.choice("spot_size", spotSize, {"512", "1024", "2048", "4096"}, "spot shadow map size");
+    b.size("spot_size", spotSize, {"512", "1024", "2048", "4096"}, "spot shadow map size");
     b.choice("sun_mode", sunMode, {"off", "pcf", "vsm"},
              "the sun's cascaded shadow maps, filtered by PCF or VSM");
     b.integer("cascades", cascades, 1, 4, "number of cascades");
@@ -74,7 +74,7 @@ void Shadows::Params::describe(ParamBuilder& b) {
              "practical split scheme: 0 uniform, 1 logarithmic splits");
     b.number("sun_distance", sunDistance, 5.0f, 1000.0f,
              "how far from the camera the sun's shadows reach", "m");
-    b.choice("cascade_size", cascadeSize, {"512", "1024", "2048", "4096"}, "size of each cascade");
+    b.size("cascade_size", cascadeSize, {"512", "1024", "2048", "4096"}, "size of each cascade");
     b.flag("cascade_debug", cascadeDebug, "tint each cascade (red, green, blue, yellow)");
     b.flag("snap", snap,
            "snap each cascade to whole texels, so shadows do not shimmer when the camera moves");
