@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB PARKFX_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(parkfx_unit_tests ${PARKFX_UNIT_TESTS})
 parkfx_precompile(parkfx_unit_tests <gtest/gtest.h>)
-target_link_libraries(parkfx_unit_tests PRIVATE parkfx_cli GTest::gtest_main parkfx_warnings)
+target_link_libraries(parkfx_unit_tests PRIVATE parkfx_app GTest::gtest_main parkfx_warnings)
 gtest_discover_tests(parkfx_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # GL tests: headless EGL (llvmpipe in CI), small sizes.
@@ -42,6 +42,15 @@ target_link_libraries(parkfx_shader_lint PRIVATE parkfx_engine parkfx_warnings)
 add_test(NAME shader-lint COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}")
 add_test(NAME shader-lint-self-test COMMAND parkfx_shader_lint "${GLSLANG_VALIDATOR}" --self-test)
 set_tests_properties(shader-lint shader-lint-self-test PROPERTIES LABELS lint TIMEOUT 120)
+
+# The layers (docs/architecture.md): the front ends never include or link each other, the
+# engine never includes apps/, src/gl, src/core and src/scene never include render/ or
+# effects/. The self-test proves each rule still catches what it forbids.
+add_test(NAME check-layers
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/check-layers.sh" "${PROJECT_SOURCE_DIR}")
+add_test(NAME check-layers-self-test
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/tools/check-layers.sh" --self-test)
+set_tests_properties(check-layers check-layers-self-test PROPERTIES LABELS lint TIMEOUT 60)
 
 # Image statistics for the smoke test: fails on missing, wrongly sized or uniform images.
 add_executable(parkfx_image_check tools/ImageCheck.cpp)

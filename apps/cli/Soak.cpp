@@ -18,8 +18,8 @@
 // Anything else is a leak: the run fails (exit 1) naming what grew and when. GL errors fail
 // it too.
 
-#include "cli/CliOptions.h"
 #include "cli/Commands.h"
+#include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
 #include "core/Rng.h"
@@ -27,6 +27,7 @@
 #include "gl/LiveObjects.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
+#include "render/Settings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -50,11 +51,17 @@ constexpr Size2 kDefaultSoakSize{64, 48};
 constexpr double kRssSlackMiB = 16.0;
 constexpr double kRssSlackFraction = 0.05;
 
-/// Fixed-size work kept small, so a lap costs little more than its frames' pixels.
-const std::vector<std::string> kSmallWork = {
-    "scene.texture_size=128", "shadows.spot_size=512",  "shadows.cascade_size=512",
-    "glass.cube_size=64",     "fisheye.cube_size=256", "hatching.map_size=128",
-    "paint.noise_size=64",    "relief.map_size=128"};
+/// Every declared resource size at its smallest (key=value), so a lap costs little more
+/// than its frames' pixels.
+std::vector<std::string> smallestSizes(const ParamSet& params) {
+    std::vector<std::string> sets;
+    for (const Param& p : params.all()) {
+        if (p.resourceSize) {
+            sets.push_back(p.key + "=" + p.choices.front());
+        }
+    }
+    return sets;
+}
 
 /// Resident set size of this process in MiB (/proc/self/statm), 0 where unknown.
 double residentMiB() {
@@ -75,9 +82,7 @@ bool leftAlone(const Param& p) {
 }
 
 /// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
-bool heavy(const Param& p) {
-    return p.group == "scene" || p.name.ends_with("_size") || p.name == "noise_cells";
-}
+bool heavy(const Param& p) { return p.rebuilds; }
 
 std::string number(double v) {
     std::ostringstream s;
@@ -86,7 +91,7 @@ std::string number(double v) {
     return s.str();
 }
 
-/// A random value of `p` inside what it allows, as text for Param::set. Size choices take
+/// A random value of `p` inside what it allows, as text for Param::set. Resource sizes take
 /// one of their two smallest values (the work stays small).
 std::string randomValue(const Param& p, Rng& rng) {
     const auto component = [&] { return number(rng.range(float(p.min), float(p.max))); };
@@ -97,7 +102,7 @@ std::string randomValue(const Param& p, Rng& rng) {
     case ParamType::Float: return component();
     case ParamType::Choice: {
         const int last = static_cast<int>(p.choices.size()) - 1;
-        const int top = p.name.ends_with("_size") ? std::min(last, 1) : last;
+        const int top = p.resourceSize ? std::min(last, 1) : last;
         return p.choices[static_cast<std::size_t>(rng.integer(0, top))];
     }
     case ParamType::Vec2: return component() + "," + component();
@@ -161,12 +166,12 @@ double memoryFloor(const std::vector<Checkpoint>& c, std::size_t from, std::size
 
 } // namespace
 
-int runSoak(const Options& o) {
+int runSoak(const app::Options& o) {
     using Clock = std::chrono::steady_clock;
     const Preset preset = findPreset(o.preset);
-    std::vector<std::string> base = kSmallWork;
+    std::vector<std::string> base = smallestSizes(Settings().params());
     base.insert(base.end(), o.sets.begin(), o.sets.end());
-    validateSettings(preset, base);
+    app::validateSettings(preset, base);
     if (!o.benchJson.empty()) {
         checkWritable(o.benchJson, "--json file");
     }
@@ -178,12 +183,12 @@ int runSoak(const Options& o) {
         {0, 0},                            {1, 1}};
 
     auto ctx = gl::HeadlessContext::create({true});
-    printDriverNotes(*ctx);
+    app::printDriverNotes(*ctx);
     for (const glm::ivec2 s : lapSizes) {
         gl::checkTargetSize(ctx->info(), s, "soak size");
     }
-    Renderer r(*ctx, shaderFiles(o.shaderDir)); // its own scene settings: the park later
-    configure(r, preset, base);
+    Renderer r(*ctx, app::shaderFiles(o.shaderDir)); // its own scene settings: the park later
+    app::configure(r, preset, base);
 
     std::vector<const Param*> everyFrame;
     std::vector<const Param*> oncePerLap;
@@ -226,7 +231,7 @@ int runSoak(const Options& o) {
     for (std::size_t k = 0; k < widest; ++k) {
         for (const Param& p : r.params().all()) {
             if (p.type == ParamType::Choice && !leftAlone(p)) {
-                const std::size_t top = p.name.ends_with("_size") ? 2 : p.choices.size();
+                const std::size_t top = p.resourceSize ? 2 : p.choices.size();
                 p.set(p.choices[k % std::min(top, p.choices.size())]);
             }
         }
@@ -243,7 +248,7 @@ int runSoak(const Options& o) {
     // Then every number at the top of its range, and at the bottom (a blur radius above 0
     // makes the blur's targets, and so on).
     for (const bool top : {true, false}) {
-        configure(r, preset, base);
+        app::configure(r, preset, base);
         for (const Param& p : r.params().all()) {
             if (p.type == ParamType::Int) {
                 p.set(std::to_string(static_cast<long long>(top ? p.max : p.min)));
@@ -253,7 +258,7 @@ int runSoak(const Options& o) {
         }
         warmFrame(top ? "numbers at the top" : "numbers at the bottom");
     }
-    configure(r, preset, base);
+    app::configure(r, preset, base);
     r.render(warm);
     r.render(warm);
     std::vector<Checkpoint> checkpoints = {
@@ -295,7 +300,7 @@ int runSoak(const Options& o) {
         // Checkpoint: the preset again, at the base size.
         const double ms =
             std::chrono::duration<double, std::milli>(Clock::now() - lapStart).count() / kLap;
-        configure(r, preset, base);
+        app::configure(r, preset, base);
         in.size = lapSizes.front();
         in.camera = home;
         r.render(in);
@@ -308,7 +313,7 @@ int runSoak(const Options& o) {
         checkpoints.push_back(c);
         lapStart = Clock::now();
     }
-    reportGlErrors(*ctx);
+    app::reportGlErrors(*ctx);
 
     std::string failure;
     // Every checkpoint against the start: no GL object may have risen above it.
