@@ -27,10 +27,21 @@ TEST_P(GoldenTest, PresetMatchesItsGoldenImage) {
     expectMatchesGolden(img, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest,
-                         ::testing::Values("park", "dusk", "fisheye", "glass", "dof", "ssao",
-                                           "shadows-vsm", "shadows-pcf", "shadows-csm", "relief",
-                                           "hatching", "paint"));
+/// Every built-in preset: a new one has a golden image as soon as it is added.
+std::vector<std::string> presetNames() {
+    std::vector<std::string> names;
+    for (const Preset& p : builtinPresets()) {
+        names.push_back(p.name);
+    }
+    return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, GoldenTest, ::testing::ValuesIn(presetNames()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                             std::string name = param.param;
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
 /// Variations that have no preset of their own.
 struct Variation {

@@ -248,7 +248,7 @@ std::unique_ptr<Renderer> configuredStart(
 
 /// A start with a preset (and sets) as `render` makes it, then its first frame.
 struct StartCase {
-    const char* preset;
+    std::string preset;
     std::vector<std::pair<std::string, std::string>> sets;
 };
 
@@ -278,20 +278,24 @@ TEST_P(FirstFrameProgramsTest, TheStartBuildsTheProgramsOfTheFirstFrameAndNoOthe
     EXPECT_LE(started, late->shaders().size()) << "the start built programs nothing uses";
 }
 
+/// Every built-in preset, and the per-pixel lens's panorama (cube faces from the camera's
+/// eye) with the AO through the lens, and the scene-lit hatching.
+std::vector<StartCase> startCases() {
+    std::vector<StartCase> cases;
+    for (const Preset& p : builtinPresets()) {
+        cases.push_back({p.name, {}});
+    }
+    cases.push_back({"all", {{"fisheye.mode", "pixel"}}});
+    cases.push_back({"hatching",
+                     {{"hatching.light", "scene"}, {"ssao.enabled", "true"}, {"ssao.view", "lit"},
+                      {"shadows.enabled", "true"}}});
+    return cases;
+}
+
 INSTANTIATE_TEST_SUITE_P(
-    Presets, FirstFrameProgramsTest,
-    ::testing::Values(StartCase{"park", {}}, StartCase{"dusk", {}}, StartCase{"fisheye", {}},
-                      StartCase{"glass", {}}, StartCase{"dof", {}}, StartCase{"ssao", {}},
-                      StartCase{"shadows-vsm", {}}, StartCase{"shadows-pcf", {}},
-                      StartCase{"shadows-csm", {}}, StartCase{"relief", {}},
-                      StartCase{"hatching", {}}, StartCase{"paint", {}}, StartCase{"all", {}},
-                      // the per-pixel lens's panorama (cube faces from the camera's eye)
-                      // with the AO through the lens, and the scene-lit hatching
-                      StartCase{"all", {{"fisheye.mode", "pixel"}}},
-                      StartCase{"hatching", {{"hatching.light", "scene"}, {"ssao.enabled", "true"},
-                                             {"ssao.view", "lit"}, {"shadows.enabled", "true"}}}),
+    Presets, FirstFrameProgramsTest, ::testing::ValuesIn(startCases()),
     [](const ::testing::TestParamInfo<StartCase>& test) {
-        std::string name = std::string(test.param.preset) + "_" + std::to_string(test.index);
+        std::string name = test.param.preset + "_" + std::to_string(test.index);
         std::replace(name.begin(), name.end(), '-', '_');
         return name;
     });
