@@ -1,5 +1,5 @@
 // The camera's lens as pure functions, usable in any stage: perspective, or
-// the brief's fisheye (see projection.glsl, which vertex shaders use and
+// the assignment's fisheye (see projection.glsl, which vertex shaders use and
 // which adds the fisheye's clip distance). Fragment shaders that move a
 // surface point (relief mapping's depth correction) project it with lensClip().
 

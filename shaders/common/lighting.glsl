@@ -44,7 +44,7 @@ vec3 phongTerm(vec3 N, vec3 V, vec3 L, vec3 lightColor, PhongMaterial m) {
     return lightColor * (m.diffuse * nDotL + m.specular * spec);
 }
 
-// Smooth falloff to zero at `range` (no falloff for range 0, as the brief's single light).
+// Smooth falloff to zero at `range` (no falloff for range 0, as the assignment's single light).
 float rangeFalloff(float dist, float range) {
     if (range <= 0.0) {
         return 1.0;

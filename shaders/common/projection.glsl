@@ -3,7 +3,7 @@
 // (park, sky, relief walls, paint wall, glass). Vertex shaders only: it
 // writes gl_ClipDistance[0].
 //
-// Fisheye (brief, task 1): with v the view-space position, the viewing
+// Fisheye (assignment, task 1): with v the view-space position, the viewing
 // direction -Z, theta the angle between v and -Z and r the distance of v from
 // the axis, the clip position is
 //     p.xy = v.xy * a * sin(theta / 2) / r,   p.z = |v| / far (as OpenGL NDC: 2|v|/far - 1),

@@ -27,7 +27,7 @@ uniform sampler2D uSpotMoments;        // VSM: Z, Z^2 + derivative term
 uniform sampler2DArrayShadow uSunCompare;
 uniform sampler2DArray uSunMoments;
 
-// The brief's VSM: mu = M1, sigma^2 = M2 - M1^2 (at least minVariance),
+// The assignment's VSM: mu = M1, sigma^2 = M2 - M1^2 (at least minVariance),
 // p_max(t) = sigma^2 / (sigma^2 + (t - mu)^2) for t > mu, fully lit otherwise;
 // then the light-bleeding reduction linstep(amount, 1, p_max).
 float chebyshevUpperBound(vec2 moments, float t, float minVariance, float bleed) {

@@ -1,4 +1,4 @@
-// Depth of field, pass 4 (the brief's full-screen pass). vUv is (0,0) at the
+// Depth of field, pass 4 (the assignment's full-screen pass). vUv is (0,0) at the
 // bottom-left, (1,1) at the top-right. coc(d) = |d - d0| * s; the 32 offsets
 // are scaled by the centre pixel's coc; the centre and the samples are
 // averaged, skipping every sample whose own coc is at most half the centre's
@@ -39,7 +39,7 @@ void main() {
     for (int i = 0; i < 32; ++i) {
         vec2 q = vUv + uOffsets[i] * centre * stretch;
         float c = coc(decode(distanceTexel(uDistance, q)));
-        if (uReject == 1 && c <= 0.5 * centre) { // "at least half smaller" (the brief)
+        if (uReject == 1 && c <= 0.5 * centre) { // "at least half smaller" (the assignment)
             continue;
         }
         // Level 0 named: a tap some pixels skip has no implicit derivatives (and the

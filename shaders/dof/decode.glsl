@@ -1,8 +1,8 @@
 // decode() of the depth of field: the distance (m) from the distance
-// texture's value, for the brief's 8-bit encoding or the float modes.
+// texture's value, for the assignment's 8-bit encoding or the float modes.
 // DOF_GBUFFER: the G-buffer's depth target (r = distance), clamped to
-// [dmin, dmax] as the brief's encoding is (so the sky, at the far plane
-// there, is at dmax as in the brief's image; every surface is inside).
+// [dmin, dmax] as the assignment's encoding is (so the sky, at the far plane
+// there, is at dmax as in the assignment's image; every surface is inside).
 
 uniform vec2 uRange; // dmin, dmax (m)
 

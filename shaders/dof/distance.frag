@@ -1,5 +1,5 @@
 // Depth of field, pass 2: the distance of each visible point from the camera.
-// Brief mode: into an 8-bit texture's red channel as (d - dmin)/(dmax - dmin)
+// The assignment's mode: into an 8-bit texture's red channel as (d - dmin)/(dmax - dmin)
 // (cleared to white = farthest). DOF_FLOAT: the distance itself, 32-bit float.
 
 #include "common/frame.glsl"

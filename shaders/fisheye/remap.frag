@@ -1,6 +1,6 @@
 // Per-pixel fisheye (the improved mode of task 1): each pixel's lens
 // position (units of half the viewport's shorter side) is inverted through
-// the brief's equisolid formula r = a sin(theta / 2) to a direction, which
+// the assignment's equisolid formula r = a sin(theta / 2) to a direction, which
 // is looked up in the cube map rendered round the camera. Outside the image
 // circle (r > a, beyond theta = 180 degrees) the image is black.
 

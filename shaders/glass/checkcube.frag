@@ -1,4 +1,4 @@
-// The brief's check of the environment map: a cube textured with the map,
+// The assignment's check of the environment map: a cube textured with the map,
 // looked up along the direction from the cube's centre to the shaded point.
 // With correctly oriented faces the image runs on across the cube's edges
 // without a seam (roughly what the cube's walls would reflect); a wrongly

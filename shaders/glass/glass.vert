@@ -1,4 +1,4 @@
-// The glass object. Brief mode: the reflected ray, three refracted rays (one
+// The glass object. The assignment's mode: the reflected ray, three refracted rays (one
 // per colour channel) and the Fresnel weight per vertex, in world space (the
 // cube map's space). Improved mode: only the surface is passed on; the
 // fragment shader traces per pixel.
@@ -27,6 +27,6 @@ void main() {
     vRefractR = refractedRay(n, v, uEta.r);
     vRefractG = refractedRay(n, v, uEta.g);
     vRefractB = refractedRay(n, v, uEta.b);
-    vFresnel = briefFresnel(dot(n, v));
+    vFresnel = squaredFresnel(dot(n, v));
     gl_Position = projectToClip((uView * vec4(w.position, 1.0)).xyz);
 }

@@ -1,4 +1,4 @@
-// Pencil hatching (brief, task 4), fragment stage: both tonal-art-map
+// Pencil hatching (assignment, task 4), fragment stage: both tonal-art-map
 // textures sampled (trilinear: every mip level is drawn with strokes of the
 // same pixel width, so the tone holds at a distance), the stroke intensity
 // dot(wA, rgbA) + dot(wB, rgbB), and the colour mixed from the dark material
@@ -16,9 +16,9 @@
 uniform sampler2D uHatchA; // tones 0, 1, 2 (lightest) in r, g, b
 uniform sampler2D uHatchB; // tones 3, 4, 5 (darkest)
 uniform float uScale;      // texture repeats per unit of the meshes' texture coordinates
-uniform vec3 uInk;         // the brief's fixed material colour (dark)
-uniform vec3 uPaper;       // white in the brief
-uniform float uExponent;   // 4 in the brief
+uniform vec3 uInk;         // the assignment's fixed material colour (dark)
+uniform vec3 uPaper;       // white in the assignment
+uniform float uExponent;   // 4 in the assignment
 uniform float uSceneExponent;
 uniform int uPerFragment;
 uniform int uTint;

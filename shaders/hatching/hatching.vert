@@ -1,4 +1,4 @@
-// Pencil hatching (brief, task 4), vertex stage: the clip position (through
+// Pencil hatching (assignment, task 4), vertex stage: the clip position (through
 // the shared projectToClip, so the fisheye applies), the texture coordinates,
 // and the six tone weights in two vec3 from i = 5 <N,L>^4 with the light along
 // the camera's axis.
@@ -7,7 +7,7 @@
 #include "common/projection.glsl"
 #include "hatching/weights.glsl"
 
-uniform float uExponent; // 4 in the brief
+uniform float uExponent; // 4 in the assignment
 
 out vec3 vWorldPos;
 out vec3 vViewPos;

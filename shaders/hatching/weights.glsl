@@ -1,11 +1,11 @@
-// The hatching weights (brief, task 4), twin of
+// The hatching weights (assignment, task 4), twin of
 // src/effects/hatching/HatchingMath.h: i = 5 <N,L>^4 in [0, 5]; its integer
 // part k (at most 4) picks the pair of neighbouring tones, its fractional part
 // the blend. Tones 0 (lightest) .. 5 (darkest): wA holds 0, 1, 2 and wB 3, 4, 5.
 
 #include "common/frame.glsl"
 
-// The brief's light: directional, along the view's axis (towards the viewer).
+// The assignment's light: directional, along the view's axis (towards the viewer).
 vec3 cameraAxisLight() { return normalize(uInvView[2].xyz); }
 
 float hatchIntensity(float nDotL, float exponent) {

@@ -1,4 +1,4 @@
-// The simulation's full-screen quad (brief, task 5): corners (-1,-1) and
+// The simulation's full-screen quad (assignment, task 5): corners (-1,-1) and
 // (1,1) in clip space as a 4-vertex triangle strip, drawn with no vertex
 // buffer; texture coordinate (0,0) at the bottom-left and (1,1) at the
 // top-right, so with viewport = texture size each fragment's interpolated

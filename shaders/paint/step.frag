@@ -1,4 +1,4 @@
-// One step of the dripping paint (brief, task 5, translated from its HLSL),
+// One step of the dripping paint (assignment, task 5, translated from its HLSL),
 // twin of src/effects/paint/PaintMath.h. Input: the previous frame (nearest
 // filtering; no paint outside the image, read as 0 here rather than through a
 // border colour, which OpenGL ES 3.0 lacks), the noise (linear, repeat).

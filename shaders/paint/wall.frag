@@ -1,4 +1,4 @@
-// The paint wall (brief, task 5): on the face the simulation runs on, two
+// The paint wall (assignment, task 5): on the face the simulation runs on, two
 // fixed colours mixed by the brightness of this frame's simulation texel,
 // sampled with trilinear filtering (its mipmaps are rebuilt after each step).
 // Lit by the park's lights as an option; the box's other faces are the
@@ -41,7 +41,7 @@ void main() {
     vec3 V = normalize(uCameraPos.xyz - vWorldPos);
     int cascade = 0;
     vec3 color = paintFace && uLit == 0
-                     ? paint // the brief: the two colours as they are
+                     ? paint // the assignment: the two colours as they are
                      : shadeParkSurface(vWorldPos, N, V, m, -vViewPos.z, cascade);
     fragColor = vec4(color, 1.0);
 #endif

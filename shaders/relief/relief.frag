@@ -1,11 +1,11 @@
-// Relief mapping (brief, task 7; Policarpo, Oliveira, Comba 2005). The view
+// Relief mapping (assignment, task 7; Policarpo, Oliveira, Comba 2005). The view
 // direction from the eye to the point is taken into tangent space (T, B, N);
 // A and B, where it meets depth 0 and depth 1, give a segment in texture space
 // that a linear then a binary search walks to the first point of the height
 // field; the colour, normal and lighting use that point's coordinates.
 // Modes: relief, bump (the same maps' normals without the search), flat;
 // the split view shows relief on the left half, bump on the right.
-// Lighting: each wall its own light (directional, point, spot: the brief's
+// Lighting: each wall its own light (directional, point, spot: the assignment's
 // extra) or the scene's lights with their shadows and the AO. Improved:
 // self-shadowing, and depth correction (the depth of the hit point).
 // With GBUFFER defined it writes the G-buffer instead (the hit point's

@@ -1,4 +1,4 @@
-// The relief search (Policarpo, Oliveira, Comba 2005; the brief, task 7),
+// The relief search (Policarpo, Oliveira, Comba 2005; the assignment, task 7),
 // twin of src/effects/relief/ReliefMath.h. The includer defines
 // float reliefDepthAt(vec2 uv): the height field's depth there (0 = the
 // outer surface, 1 = the deepest).

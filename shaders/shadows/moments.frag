@@ -1,4 +1,4 @@
-// Variance shadow map (the brief, task 6): the first two moments of the
+// Variance shadow map (the assignment, task 6): the first two moments of the
 // light's linear depth Z, M1 = Z and M2 = Z^2 + 0.25 (dFdx(Z)^2 + dFdy(Z)^2),
 // in 32-bit floats. SHADOW_RADIAL (the spot light): Z = distance from the
 // light / far. Otherwise (the sun's orthographic cascades): Z is the window

@@ -2,7 +2,7 @@
 // dX x dY pixels (the target is the block grid, so the work really runs on
 // fewer pixels). The block's representative pixel (its centre) computes it.
 //
-// Brief method: the depth map is a height field over the screen: a point is
+// Height-field method (the assignment's): the depth map is a height field over the screen: a point is
 // (x, y) in pixels and height h = -depth * s (s, the normalisation, in pixels
 // per metre). Around the G-buffer normal, in that space, a hemisphere of
 // radius R pixels whose base contains the G-buffer tangent; N rays in it
@@ -24,7 +24,7 @@ uniform float uRadius;       // R, pixels (height-field methods)
 uniform float uWorldRadius;  // metres (view-space method)
 uniform float uDepthScale;   // s: pixels per metre of depth
 uniform float uBias;         // pixels of height (metres for the view-space method)
-uniform int uMethod;         // 0 brief, 1 distance-weighted, 2 view-space hemisphere
+uniform int uMethod;         // 0 height field, 1 distance-weighted, 2 view-space hemisphere
 uniform vec3 uKernel[128];   // unit directions round +Z; by azimuth for the height field
 
 // March steps read at once (a pure speed-up: the result is the same for any value).
@@ -66,7 +66,7 @@ vec3 orient(vec3 k, vec3 t, vec3 b, vec3 n, vec2 cs) {
     return t * xy.x + b * xy.y + n * k.z;
 }
 
-// Height-field AO (brief and distance-weighted).
+// Height-field AO (plain and distance-weighted).
 // first: the pixel's first ray (AO_COHERENT).
 float heightFieldAo(ivec2 rep, float z, vec3 nV, vec3 tV, ivec2 size, vec2 cs, int first) {
     // Focal lengths in pixels, and the pixel's offset from the image centre.

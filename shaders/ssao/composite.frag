@@ -1,5 +1,5 @@
 // SSAO, final pass: the G-buffer's diffuse colour darkened in proportion to
-// the AO (the brief's result), or the AO alone as grey.
+// the AO (the assignment's result), or the AO alone as grey.
 
 #include "common/frame.glsl"
 #include "common/sky.glsl"

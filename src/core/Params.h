@@ -48,7 +48,7 @@ struct Param {
     nlohmann::json toJson() const;
     void fromJson(const nlohmann::json& value) const;
     void reset() const { set(defaultText); }
-    /// "float in [0, 0.1]", "one of brief|float", "x,y,z each in [-50, 50]".
+    /// "float in [0, 0.1]", "one of per-vertex|per-pixel", "x,y,z each in [-50, 50]".
     std::string allowed() const;
 
     template <class T>

@@ -16,10 +16,12 @@ namespace {
 
 constexpr const char* kSurfacesSampler = "uSurfaces";
 
-std::vector<std::string> makeSamplerTable() {
+} // namespace
+
+std::vector<std::string> LitScene::samplersOf(const std::vector<EffectInfo>& techniques) {
     std::vector<std::string> table = {kSurfacesSampler};
     std::vector<std::string> owners = {"the renderer"};
-    for (const EffectInfo& info : effectRegistry()) {
+    for (const EffectInfo& info : techniques) {
         for (const ShadingOption& option : info.shading) {
             for (const std::string& sampler : option.samplers) {
                 const auto it = std::find(table.begin(), table.end(), sampler);
@@ -36,8 +38,6 @@ std::vector<std::string> makeSamplerTable() {
     }
     return table;
 }
-
-} // namespace
 
 void SceneShading::define(std::string_view literal) {
     if (m_count == kMaxDefines) {
@@ -56,7 +56,7 @@ std::size_t SceneShading::key() const {
 }
 
 const std::vector<std::string>& LitScene::samplers() {
-    static const std::vector<std::string> table = makeSamplerTable();
+    static const std::vector<std::string> table = samplersOf(effectRegistry());
     return table;
 }
 

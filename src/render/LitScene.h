@@ -40,6 +40,7 @@
 namespace pfx {
 
 class GpuMesh;
+struct EffectInfo;
 struct FrameContext;
 struct SceneView;
 
@@ -133,8 +134,10 @@ public:
     static constexpr int kMaxParts = 16;
 
     /// The lit scene's samplers: "uSurfaces", then every registered technique's shading
-    /// options' in registry order; throws RuntimeError when two claim one name.
+    /// options' in registry order (samplersOf the registry, made once).
     static const std::vector<std::string>& samplers();
+    /// The same for `techniques`; throws RuntimeError naming both when two claim one name.
+    static std::vector<std::string> samplersOf(const std::vector<EffectInfo>& techniques);
     /// A program drawn in the lit scene: the scene's samplers come first.
     static gl::ProgramDesc programDesc(std::string name, std::string vertex, std::string fragment);
     /// The unit of the park's surface textures in such programs.

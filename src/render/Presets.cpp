@@ -12,7 +12,7 @@ namespace {
 
 constexpr std::size_t kMaxPresetBytes = 1 << 20;
 
-/// Built-in presets in the order the gallery shows them (brief task order).
+/// Built-in presets in the order the gallery shows them (the assignment's task order).
 constexpr const char* kOrder[] = {"park",     "dusk",        "fisheye",     "glass",
                                   "dof",      "hatching",    "paint",       "shadows-vsm",
                                   "shadows-pcf", "shadows-csm", "relief",   "ssao",

@@ -1,5 +1,5 @@
 #pragma once
-/// Presets: one JSON file per brief task (assets/presets/*.json, built into
+/// Presets: one JSON file per task of the assignment (assets/presets/*.json, built into
 /// the binary) naming the parameters to set and the camera bookmark.
 ///
 ///   { "name": "park", "description": "...",

@@ -1,6 +1,6 @@
 // Depth of field on the GPU: focusing the near object keeps its edges sharp
 // and blurs the far one, focusing the far one swaps that; s = 0 leaves the
-// image as it was; the brief's rejection rule keeps a sharp object from
+// image as it was; the assignment's rejection rule keeps a sharp object from
 // bleeding onto the blurred background (and without it, it does); the
 // G-buffer's distance (precision = gbuffer) gives the float pass's image
 // without a distance pass of its own.
@@ -141,21 +141,21 @@ TEST_F(DofTest, GBufferDistanceGivesTheFloatPassImageWithoutThePass) {
     EXPECT_GT(blurWidth(fromGBuffer, m_far, 1, 30), 6) << "the far box is not blurred";
 }
 
-TEST_F(DofTest, GBufferDistanceKeepsTheBriefsSkyAndScene) {
+TEST_F(DofTest, GBufferDistanceKeepsTheEncodedSkyAndScene) {
     // On the park, with sky: the G-buffer's distance is clamped to [dmin, dmax]
-    // as the brief's 8-bit encoding is, so its image is the brief's but for the
+    // as the assignment's 8-bit encoding is, so its image is the assignment's but for the
     // 8-bit steps; the float mode's sky, at the far plane, is blurred far more.
     const Preset preset = findPreset("dof");
     const auto renderWith = [&](const char* precision) {
         auto r = makeRenderer(preset, {{"dof.precision", precision}});
         return renderImage(*r, kSize, *preset.camera);
     };
-    const Image brief = renderWith("8bit");
+    const Image encoded = renderWith("8bit");
     const Image gbuffer = renderWith("gbuffer");
     const Image floating = renderWith("float");
-    EXPECT_LT(differingFraction(gbuffer, brief, 2), 0.01)
+    EXPECT_LT(differingFraction(gbuffer, encoded, 2), 0.01)
         << saveForInspection(gbuffer, "dof-gbuffer-park");
-    EXPECT_GT(differingFraction(floating, brief, 2), 0.1) << "the float mode's sky should differ";
+    EXPECT_GT(differingFraction(floating, encoded, 2), 0.1) << "the float mode's sky should differ";
 }
 
 TEST_F(DofTest, FocusFollowsTheMouse) {

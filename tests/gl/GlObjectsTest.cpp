@@ -128,6 +128,28 @@ TEST_F(GlObjectsTest, SamplerWithoutAUnitIsRejected) {
     EXPECT_NO_THROW(gl::Program::build(d, files));
 }
 
+TEST_F(GlObjectsTest, AUniformBlockNobodyClaimedIsRejected) {
+    gl::MemoryShaderFiles files({{"t.vert", kVert},
+                                 {"t.frag", "layout(std140) uniform Mystery { vec4 uX; };\n"
+                                            "out vec4 c; void main() { c = uX; }\n"}},
+                                "test");
+    const gl::ProgramDesc d{"test", "t.vert", "t.frag"};
+    try {
+        gl::Program::build(d, files);
+        FAIL() << "a program with an unclaimed block linked";
+    } catch (const gl::ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("'Mystery'"), std::string::npos) << e.what();
+    }
+    gl::BlockBindings blocks;
+    blocks.claim("Other", "a test");
+    const GLuint binding = blocks.claim("Mystery", "a test");
+    const gl::Program p = gl::Program::build(d, files, blocks);
+    const GLuint index = glGetUniformBlockIndex(p.id(), "Mystery");
+    GLint bound = -1;
+    glGetActiveUniformBlockiv(p.id(), index, GL_UNIFORM_BLOCK_BINDING, &bound);
+    EXPECT_EQ(bound, static_cast<GLint>(binding));
+}
+
 /// Shader files a test can edit between reloads.
 class EditableFiles : public gl::ShaderFiles {
 public:

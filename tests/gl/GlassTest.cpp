@@ -4,7 +4,7 @@
 //   off-axis marker lands where the table says: no mirrored face);
 // - in a scene of smooth sky, values either side of every face edge agree
 //   (no seams);
-// - the brief's per-vertex glass matches a CPU twin of its rays in a world
+// - the assignment's per-vertex glass matches a CPU twin of its rays in a world
 //   that is white for x > 0 and black for x < 0: the colour channels split
 //   where the twin's red and blue rays land on different sides, and at
 //   grazing angles the reflection wins.
@@ -180,7 +180,7 @@ TEST_F(GlassTest, CubeMapHasNoSeams) {
     EXPECT_LT(worst, 0.02f) << "a face edge shows a jump";
 }
 
-/// The twin's colour of the brief's glass sphere (radius 1 at the origin)
+/// The twin's colour of the assignment's glass sphere (radius 1 at the origin)
 /// seen from `eye` through pixel (x, y), in a world white for x > 0, black
 /// for x < 0; nothing if the pixel misses the sphere or a ray runs too close
 /// to the boundary to tell.
@@ -221,7 +221,7 @@ std::optional<TwinPixel> twin(glm::vec3 eye, const glm::mat4& viewProj, int x, i
     if (!clear) {
         return std::nullopt;
     }
-    t.fresnel = glass::briefFresnel(glm::dot(n, v));
+    t.fresnel = glass::squaredFresnel(glm::dot(n, v));
     t.color = glass::mixFresnel(refr, glm::vec3(refl), t.fresnel);
     return t;
 }
@@ -231,7 +231,7 @@ float srgb(float c) {
     return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
-TEST_F(GlassTest, BriefGlassMatchesTheTwinOfItsRays) {
+TEST_F(GlassTest, PerVertexGlassMatchesTheTwinOfItsRays) {
     // The world: an inside-out sphere, white where x > 0, black where x < 0.
     MeshData room = meshgen::sphere(40.0f, 96, 48);
     for (std::size_t i = 0; i < room.indices.size(); i += 3) {
@@ -257,7 +257,7 @@ TEST_F(GlassTest, BriefGlassMatchesTheTwinOfItsRays) {
            glm::mat4(1.0f));
     auto r = glassRenderer(std::move(s));
     r->params().set("camera.fov", "40");
-    // The brief's formula with the channels' coefficients spread wider than its
+    // The assignment's formula with the channels' coefficients spread wider than its
     // 1.15 / 1.14 / 1.13, so the colour fringes are many pixels wide.
     const glm::vec3 eta{1.25f, 1.15f, 1.05f};
     r->params().set("glass.eta", "1.25,1.15,1.05");

@@ -1,7 +1,7 @@
 // Pencil hatching on the GPU (task 4):
 // - with six uniform grey tones loaded from files, a flat quad at a known
 //   angle to the camera's axis shows exactly the blend of the two tones the
-//   brief's weights pick (and the lightest tone when it faces the camera);
+//   assignment's weights pick (and the lightest tone when it faces the camera);
 // - on a lit sphere the brightness falls with the angle to the light;
 // - a far view keeps the mean tone of a near view, and keeps its strokes
 //   (the drawn mip levels) where mipmaps filtered from level 0 wash them out;

@@ -181,6 +181,7 @@ TEST_F(RendererTest, TimersReportEveryPass) {
     renderImage(*r, kSmall, *findPreset("park").camera, 3);
     r->finishTimers();
     const auto all = r->takeTimerSamples();
+    double longest = 0.0;
     for (const auto& [passName, samples] : all) {
         const std::string& name = passName; // a lambda may not capture a structured binding
         const auto& stats = r->passStats();
@@ -191,11 +192,13 @@ TEST_F(RendererTest, TimersReportEveryPass) {
             EXPECT_TRUE(samples.empty()) << name << " did not run but was timed";
             continue;
         }
-        ASSERT_FALSE(samples.empty()) << name;
+        // Every frame's result, once the timers are finished (the park ran all three).
+        EXPECT_EQ(samples.size(), 3u) << name;
         for (double ms : samples) {
-            EXPECT_GE(ms, 0.0) << name;
+            longest = std::max(longest, ms);
         }
     }
+    EXPECT_GT(longest, 0.0) << "no pass took any GPU time: the timers measure nothing";
 }
 
 // StartUp::ProgramsAndPark makes the park inside the constructor, while the driver
@@ -210,7 +213,7 @@ TEST_F(RendererTest, StartingWithTheParkMakesItWhileTheProgramsCompile) {
     Renderer r(context(), files, StartUp::ProgramsAndPark);
     const StartUpTimes times = r.startUpTimes();
     EXPECT_GT(times.parkMs, 0.0) << "the park was not made in the constructor";
-    EXPECT_GE(times.programsMs, times.parkMs) << "the park's time is a part of the start's";
+    EXPECT_EQ(r.parksBuilt(), 1);
     EXPECT_EQ(r.scene().instances.size(), buildPark({}).instances.size())
         << "not the park of the default settings";
 }

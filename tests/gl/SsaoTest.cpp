@@ -220,7 +220,7 @@ TEST_F(SsaoTest, FourByFourBlocksComputeOncePerBlock) {
 }
 
 // The height-field march takes the rays by azimuth, each pixel from its own start (a
-// speed-up): the brief's AO counts hits, so every block's value is the one the kernel's
+// speed-up): the assignment's AO counts hits, so every block's value is the one the kernel's
 // plain order gives, bit for bit (a wrong start or wrap would skip or repeat rays).
 TEST_F(SsaoTest, TheMarchByAzimuthCountsTheSameHitsAsThePlainOrder) {
     std::map<std::string, std::string> files = embeddedShaders();

@@ -1,4 +1,4 @@
-// Depth of field on the CPU: the 32 offsets are exactly the brief's, the
+// Depth of field on the CPU: the 32 offsets are exactly the assignment's, the
 // 8-bit encoding round-trips within one step, coc = |d - d0| s, and dmin /
 // dmax are the nearest and farthest points of the box.
 
@@ -13,8 +13,8 @@
 namespace pfx::dof {
 namespace {
 
-// The brief's table, as text (typed from the brief, not from DofMath.h).
-const char* kBriefOffsets =
+// The assignment's table, as text (typed from the assignment, not from DofMath.h).
+const char* kAssignmentOffsets =
     "-0.18739064 0.32457009 -0.12072340 -0.20909910 0.40601942 0.34069073 "
     "-0.15457620 0.056261148 0.077416219 -0.43904927 0.053590287 0.30392551 "
     "-0.60999221 -0.22201918 0.087604932 -0.073509291 0.39825967 0.094389275 "
@@ -27,8 +27,8 @@ const char* kBriefOffsets =
     "-0.12650430 0.18444775 -0.21871497 -0.45740339 0.25559866 0.25068942 "
     "-0.80733979 0.22473846 0.014091305 -0.054705754";
 
-TEST(DofMathTest, OffsetsAreExactlyTheBriefs) {
-    std::istringstream in(kBriefOffsets);
+TEST(DofMathTest, OffsetsAreExactlyTheAssignments) {
+    std::istringstream in(kAssignmentOffsets);
     for (std::size_t i = 0; i < kOffsets.size(); ++i) {
         float x = 0.0f;
         float y = 0.0f;
@@ -37,7 +37,7 @@ TEST(DofMathTest, OffsetsAreExactlyTheBriefs) {
         EXPECT_EQ(kOffsets[i].y, y) << i;
     }
     float extra = 0.0f;
-    EXPECT_FALSE(in >> extra) << "the brief has exactly 32 offsets";
+    EXPECT_FALSE(in >> extra) << "the assignment has exactly 32 offsets";
 }
 
 TEST(DofMathTest, EightBitEncodingRoundTripsWithinOneStep) {

@@ -1,4 +1,4 @@
-// The CPU twin of the brief's fisheye formula (projection.glsl) and of its
+// The CPU twin of the assignment's fisheye formula (projection.glsl) and of its
 // per-pixel inverse: the image radius is a sin(theta/2), the axis maps to
 // the centre, the r -> 0 limit is finite and continuous, w = 1 and
 // z = 2|v|/far - 1, and the inverse undoes the projection.

@@ -1,7 +1,7 @@
-// CPU twins of the glass's rays: the brief's reflection equals GLSL's
+// CPU twins of the glass's rays: the assignment's reflection equals GLSL's
 // reflect(), its refraction equals GLSL's refract() and obeys Snell's law,
 // total internal reflection falls back to the reflected ray without NaN, and
-// the Fresnel weights behave as the brief and Schlick say.
+// the Fresnel weights behave as the assignment and Schlick say.
 
 #include "effects/glass/GlassMath.h"
 
@@ -49,7 +49,7 @@ TEST(GlassMathTest, RefractionIsGlslRefractAndObeysSnell) {
 }
 
 TEST(GlassMathTest, TotalInternalReflectionFallsBackToTheReflection) {
-    const float r = 1.15f; // the brief's red coefficient
+    const float r = 1.15f; // the assignment's red coefficient
     const float critical = std::asin(1.0f / r) * 180.0f / kPi;
     const glm::vec3 beyond = eyeAt(critical + 2.0f);
     EXPECT_TRUE(totalInternalReflection(kN, beyond, r));
@@ -69,11 +69,11 @@ TEST(GlassMathTest, ChannelsBendDifferently) {
 }
 
 TEST(GlassMathTest, FresnelWeights) {
-    EXPECT_FLOAT_EQ(briefFresnel(1.0f), 0.0f); // head-on: all refraction
-    EXPECT_FLOAT_EQ(briefFresnel(0.0f), 1.0f); // grazing: all reflection
-    EXPECT_FLOAT_EQ(briefFresnel(0.5f), 0.25f);
+    EXPECT_FLOAT_EQ(squaredFresnel(1.0f), 0.0f); // head-on: all refraction
+    EXPECT_FLOAT_EQ(squaredFresnel(0.0f), 1.0f); // grazing: all reflection
+    EXPECT_FLOAT_EQ(squaredFresnel(0.5f), 0.25f);
     for (float d = 0.05f; d <= 1.0f; d += 0.05f) {
-        EXPECT_LT(briefFresnel(d), briefFresnel(d - 0.05f));
+        EXPECT_LT(squaredFresnel(d), squaredFresnel(d - 0.05f));
         EXPECT_LE(schlickFresnel(d, 1.5f), schlickFresnel(d - 0.05f, 1.5f));
     }
     EXPECT_NEAR(schlickFresnel(1.0f, 1.5f), 0.04f, 1e-6f);

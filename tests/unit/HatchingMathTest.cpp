@@ -1,4 +1,4 @@
-// The hatching weights of the brief (task 4): i = 5 <N,L>^4; the integer part
+// The hatching weights of the assignment (task 4): i = 5 <N,L>^4; the integer part
 // picks the pair of neighbouring tones, the fractional part blends them, all
 // other weights 0; i = 5 is the lightest tone alone.
 

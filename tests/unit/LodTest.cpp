@@ -115,7 +115,7 @@ TEST(LodTest, OrthographicSizeIsTheRadiusInPixels) {
 }
 
 TEST(LodTest, LensSizeBoundsTheImageMovementOverTheWholeImageCircle) {
-    // The brief's lens at a = sqrt 2 (180 degrees across the shorter side) on 640 x 480.
+    // The assignment's lens at a = sqrt 2 (180 degrees across the shorter side) on 640 x 480.
     const float a = std::sqrt(2.0f);
     const float shorter = 480.0f;
     const LodView lod = LodView::lens({0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}, a * shorter / 4.0f);

@@ -1,4 +1,4 @@
-// The dripping-paint step of the brief (task 5), on the CPU: the formula per
+// The dripping-paint step of the assignment (task 5), on the CPU: the formula per
 // texel, and a few steps of a small grid.
 
 #include "effects/paint/PaintMath.h"

@@ -1,6 +1,6 @@
-// Depth of field (brief, task 3). Pass 1 is the scene image (the main pass).
-// Pass 2 renders the distance d = |v| of each visible point: brief mode into
-// an 8-bit red channel as (d - dmin)/(dmax - dmin) (an R8 texture: the brief's
+// Depth of field (assignment, task 3). Pass 1 is the scene image (the main pass).
+// Pass 2 renders the distance d = |v| of each visible point: the assignment's mode into
+// an 8-bit red channel as (d - dmin)/(dmax - dmin) (an R8 texture: the assignment's
 // 256 levels in one byte a pixel, not four as RGBA8 would take), dmin / dmax the
 // nearest and farthest points of the scene's box from the camera (computed on
 // the CPU each frame), cleared to white; improved mode as a 32-bit float;
@@ -42,11 +42,11 @@ std::string programName(const char* base, Precision precision) {
 
 void DepthOfField::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "depth of field");
-    b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the brief: 0.01)", "1/m");
+    b.number("s", s, 0.0f, 0.2f, "blur scale: coc = |d - d0| * s (the assignment: 0.01)", "1/m");
     b.choice("precision", precision, {"8bit", "float", "gbuffer"},
-             "distance texture: 8bit = the brief's 8-bit encoding (256 levels); "
+             "distance texture: 8bit = the assignment's 8-bit encoding (256 levels); "
              "float = 32-bit distance; "
-             "gbuffer = the G-buffer's 32-bit distance clamped to dmin..dmax as the brief's "
+             "gbuffer = the G-buffer's 32-bit distance clamped to dmin..dmax as the assignment's "
              "encoding is, no scene pass of its own (relief walls at their relief depth)");
     b.choice("focus", focus, {"mouse", "pixel", "distance"},
              "what sets d0: the pixel under the mouse (headless: dof.focus_px if set, else "
@@ -55,7 +55,7 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
            "focus pixel x,y from the bottom-left corner (-1: the centre)", "px");
     b.number("focus_distance", focusDistance, 0.0f, 2000.0f, "d0 with focus = distance", "m");
     b.flag("reject", reject,
-           "skip samples whose coc is under half the centre's (the brief's rule against bleeding)");
+           "skip samples whose coc is under half the centre's (the assignment's rule against bleeding)");
     b.number("smoothing", smoothing, 0.0f, 5.0f,
              "improved: time for the focus to ease to a new distance (0 = at once)", "s");
     b.flag("aspect", aspect, "improved: round circles of confusion on non-square images");
@@ -78,7 +78,7 @@ DepthOfField::BlurProgram::BlurProgram(Precision precision)
 
 std::vector<gl::ProgramDesc> DepthOfField::programs() {
     std::vector<gl::ProgramDesc> v;
-    for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
+    for (Precision p : {kEncoded8Bit, kFloat, kGBuffer}) {
         if (p != kGBuffer) {
             v.push_back(DistanceProgram(p).desc);
         }
@@ -90,7 +90,7 @@ std::vector<gl::ProgramDesc> DepthOfField::programs() {
 
 void DepthOfField::init(EffectSetup& setup) {
     gl::ShaderLibrary& shaders = setup.shaders();
-    for (Precision p : {kBrief8Bit, kFloat, kGBuffer}) {
+    for (Precision p : {kEncoded8Bit, kFloat, kGBuffer}) {
         if (p != kGBuffer) {
             m_distanceProgram[p] = &shaders.get(DistanceProgram(p).desc);
         }

@@ -1,7 +1,7 @@
 #pragma once
 /// Task 3, depth of field: the scene image, the distance of every pixel from
-/// the camera (8-bit as the brief, or float), the focus distance at the pixel
-/// under the mouse (read on the GPU), and the brief's 32-sample blur scaled
+/// the camera (8-bit as the assignment, or float), the focus distance at the pixel
+/// under the mouse (read on the GPU), and the assignment's 32-sample blur scaled
 /// by the circle of confusion.
 
 #include "effects/dof/DofMath.h"
@@ -14,13 +14,13 @@ namespace pfx {
 
 class DepthOfField : public Effect {
 public:
-    enum Precision { kBrief8Bit, kFloat, kGBuffer };
+    enum Precision { kEncoded8Bit, kFloat, kGBuffer };
     enum Focus { kFocusMouse, kFocusPixel, kFocusDistance };
 
     struct Params {
         bool enabled = false;
         float s = 0.01f;
-        int precision = kBrief8Bit;
+        int precision = kEncoded8Bit;
         int focus = kFocusMouse;
         glm::vec2 focusPixel{-1.0f, -1.0f}; ///< x, y from the bottom-left; -1: the centre
         float focusDistance = 10.0f;
@@ -84,9 +84,9 @@ private:
     void blurPass(FrameContext& ctx);
 
     Params m_params;
-    DistanceProgram m_distanceHandles{kBrief8Bit};
-    FocusProgram m_focusHandles{kBrief8Bit};
-    BlurProgram m_blurHandles{kBrief8Bit};
+    DistanceProgram m_distanceHandles{kEncoded8Bit};
+    FocusProgram m_focusHandles{kEncoded8Bit};
+    BlurProgram m_blurHandles{kEncoded8Bit};
     std::array<const gl::Program*, 3> m_distanceProgram{}; ///< none for kGBuffer
     std::array<const gl::Program*, 3> m_focusProgram{};
     std::array<const gl::Program*, 3> m_blurProgram{};

@@ -1,6 +1,6 @@
 #pragma once
-/// CPU side of the depth of field (task 3): the brief's 32 sample offsets,
-/// the distance encoding of the brief's 8-bit mode and its decoding, the
+/// CPU side of the depth of field (task 3): the assignment's 32 sample offsets,
+/// the distance encoding of the assignment's 8-bit mode and its decoding, the
 /// circle of confusion, and dmin / dmax of the scene's box from the camera.
 
 #include "scene/Mesh.h"
@@ -14,7 +14,7 @@
 
 namespace pfx::dof {
 
-/// The brief's offsets (x, y), scaled by the centre pixel's circle of confusion.
+/// The assignment's offsets (x, y), scaled by the centre pixel's circle of confusion.
 inline constexpr std::array<glm::vec2, 32> kOffsets = {{
     {-0.18739064f, 0.32457009f},  {-0.12072340f, -0.20909910f}, {0.40601942f, 0.34069073f},
     {-0.15457620f, 0.056261148f}, {0.077416219f, -0.43904927f}, {0.053590287f, 0.30392551f},
@@ -29,7 +29,7 @@ inline constexpr std::array<glm::vec2, 32> kOffsets = {{
     {-0.80733979f, 0.22473846f},  {0.014091305f, -0.054705754f},
 }};
 
-/// The brief's encoding of distance d: (d - dmin) / (dmax - dmin), clamped to [0, 1].
+/// The assignment's encoding of distance d: (d - dmin) / (dmax - dmin), clamped to [0, 1].
 inline float encode(float d, float dmin, float dmax) {
     return std::clamp((d - dmin) / std::max(dmax - dmin, 1e-6f), 0.0f, 1.0f);
 }

@@ -1,4 +1,4 @@
-// Fisheye lens (brief, task 1). The vertex shader projects v (view space,
+// Fisheye lens (assignment, task 1). The vertex shader projects v (view space,
 // viewing direction -Z) to p.w = 1, p.z = |v|/far (OpenGL NDC: 2|v|/far - 1),
 // p.xy = v.xy * a * sin(theta/2) / r, theta = angle(v, -Z), r = |v.xy|
 // (projection.glsl, shared by every shader, so the whole scene is seen
@@ -20,10 +20,10 @@ namespace pfx {
 void Fisheye::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "see the scene through the fisheye lens");
     b.choice("mode", mode, {"vertex", "pixel"},
-             "vertex: the brief's per-vertex projection; pixel: cube map + per-pixel remap");
+             "vertex: the assignment's per-vertex projection; pixel: cube map + per-pixel remap");
     b.choice("fit", fit, {"fov", "a"},
              "fov: choose a so the image circle spans fisheye.fov; a: use fisheye.a as given");
-    b.number("a", a, 0.1f, 10.0f, "the brief's lens constant a (image radius a sin(theta/2))");
+    b.number("a", a, 0.1f, 10.0f, "the assignment's lens constant a (image radius a sin(theta/2))");
     b.number("fov", fov, 10.0f, 360.0f,
              "field of view across the viewport's shorter side (with fit = fov)", "deg");
     b.size("cube_size", cubeSize, {"256", "512", "1024", "2048"},

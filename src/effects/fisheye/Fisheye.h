@@ -1,5 +1,5 @@
 #pragma once
-/// Task 1, the fisheye lens. Brief mode: the per-vertex projection of
+/// Task 1, the fisheye lens. The assignment's mode: the per-vertex projection of
 /// projectToClip() (shaders/common/projection.glsl) for the whole scene.
 /// Improved mode: per pixel, from a cube map rendered round the camera and
 /// remapped with the same equisolid formula (straight edges bend too).

@@ -1,6 +1,6 @@
 #pragma once
 /// CPU twin of the fisheye lens of shaders/common/projection.glsl (the
-/// brief's per-vertex formula) and of its inverse used by the per-pixel mode
+/// assignment's per-vertex formula) and of its inverse used by the per-pixel mode
 /// (shaders/fisheye/remap.frag). Lens units: 1 = half the viewport's shorter side.
 
 #include <glm/geometric.hpp>

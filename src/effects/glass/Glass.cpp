@@ -1,4 +1,4 @@
-// Glass object (brief, task 2). Each frame a camera at the object's centre
+// Glass object (assignment, task 2). Each frame a camera at the object's centre
 // renders the scene without the object onto the six faces of a cube map (90
 // degree faces oriented by OpenGL's cube-map table, CubeMapRenderer). In the
 // vertex shader, with unit n (normal) and v (to the eye) in world space and
@@ -25,25 +25,25 @@
 namespace pfx {
 void Glass::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "draw the glass object with its dynamic environment map");
-    b.choice("mode", mode, {"brief", "improved"},
-             "brief: per-vertex rays, (1-d)^2 Fresnel; improved: per-pixel rays, Schlick, "
-             "physical IOR with dispersion");
+    b.choice("mode", mode, {"per-vertex", "per-pixel"},
+             "per-vertex: rays per vertex, (1-d)^2 Fresnel (the assignment's method); per-pixel: "
+             "rays per pixel, Schlick's Fresnel, physical IOR with dispersion");
     b.vec3("eta", eta, 0.5f, 2.0f,
-           "brief mode: refraction coefficients r for red, green, blue (the brief: 1.15, 1.14, "
-           "1.13)");
-    b.number("ior", ior, 1.0f, 3.0f, "improved mode: index of refraction (green)");
+           "per-vertex mode: refraction coefficients r for red, green, blue (the assignment: "
+           "1.15, 1.14, 1.13)");
+    b.number("ior", ior, 1.0f, 3.0f, "per-pixel mode: index of refraction (green)");
     b.number("dispersion", dispersion, 0.0f, 0.3f,
-             "improved mode: IOR of blue minus IOR of red (chromatic dispersion)");
+             "per-pixel mode: IOR of blue minus IOR of red (chromatic dispersion)");
     b.size("cube_size", cubeSize, {"64", "128", "256", "512", "1024"},
            "face size of the environment cube map");
     b.flag("mipmaps", mipmaps, "build the environment map's mip chain after each update");
     b.integer("update_every", updateEvery, 1, 60,
-              "render the environment map every N frames (1: every frame, the brief); a new "
+              "render the environment map every N frames (1: every frame, the assignment); a new "
               "size renders it at once",
               "frames");
     b.text("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)");
     b.flag("check_cube", checkCube,
-           "the brief's check: a cube textured with the environment map (looked up from its "
+           "the assignment's check: a cube textured with the environment map (looked up from its "
            "centre) instead of the glass; seamless when the faces are right");
 }
 
@@ -54,18 +54,18 @@ int Glass::Params::cubeSide() const {
 
 Glass::GlassProgram::GlassProgram(int variant)
     : desc(LitScene::programDesc(variant == kCheckCubeProgram ? "glass-check-cube"
-                                 : variant == kImproved       ? "glass-improved"
-                                                              : "glass-brief",
+                                 : variant == kPerPixelRays   ? "glass-per-pixel"
+                                                              : "glass-per-vertex",
                                  "glass/glass.vert",
                                  variant == kCheckCubeProgram ? "glass/checkcube.frag"
                                                               : "glass/glass.frag")) {
-    if (variant == kImproved) {
+    if (variant == kPerPixelRays) {
         desc.defines.push_back("GLASS_PER_PIXEL");
     }
 }
 
 std::vector<gl::ProgramDesc> Glass::programs() {
-    return {GlassProgram(kBrief).desc, GlassProgram(kImproved).desc,
+    return {GlassProgram(kPerVertexRays).desc, GlassProgram(kPerPixelRays).desc,
             GlassProgram(kCheckCubeProgram).desc};
 }
 
@@ -141,7 +141,7 @@ void Glass::renderEnvironment(FrameContext& ctx) {
 void Glass::draw(const ObjectDraw& d) const {
     const gl::Program& p = d.program;
     const GlassProgram& h = m_handles;
-    if (m_params.mode == kImproved) {
+    if (m_params.mode == kPerPixelRays) {
         const float dispersion = m_params.dispersion * 0.5f;
         p.set(h.eta, glm::vec3(1.0f / (m_params.ior - dispersion), 1.0f / m_params.ior,
                                1.0f / (m_params.ior + dispersion)));

@@ -15,18 +15,18 @@ namespace pfx {
 
 class Glass : public Effect {
 public:
-    enum Mode { kBrief, kImproved };
+    enum Mode { kPerVertexRays, kPerPixelRays };
 
     struct Params {
         bool enabled = false;
-        int mode = kBrief;
-        glm::vec3 eta{1.15f, 1.14f, 1.13f}; ///< the brief's coefficients: red, green, blue
+        int mode = kPerVertexRays;
+        glm::vec3 eta{1.15f, 1.14f, 1.13f}; ///< the assignment's coefficients: red, green, blue
         float ior = 1.5f;                   ///< improved mode: index of refraction (green)
         float dispersion = 0.03f;           ///< improved mode: IOR spread from red to blue
         int cubeSize = 2;                   ///< index into {64, 128, 256, 512, 1024}
         bool mipmaps = true;
         std::string model;                  ///< an OBJ file replacing the torus knot
-        bool checkCube = false;             ///< the brief's check: an environment-textured cube
+        bool checkCube = false;             ///< the assignment's check: an environment-textured cube
         int updateEvery = 1;                ///< frames between cube-map updates (1: every frame)
 
         void describe(ParamBuilder& b);
@@ -44,7 +44,7 @@ public:
     static std::vector<gl::ProgramDesc> programs();
 
 private:
-    /// The glass's programs: kBrief, kImproved (its mode), or the check cube (2).
+    /// The glass's programs: kPerVertexRays, kPerPixelRays (its mode), or the check cube (2).
     struct GlassProgram {
         gl::ProgramDesc desc;
         gl::TextureUnit environment{desc, "uEnvironment"};
@@ -65,7 +65,7 @@ private:
     Params m_params;
     CubeMapRenderer m_cube;
     UpdateCadence m_cubeCadence;
-    GlassProgram m_handles{kBrief};
+    GlassProgram m_handles{kPerVertexRays};
     std::unique_ptr<GpuMesh> m_model;
     std::string m_loadedModel;
     GpuMesh m_checkCube;

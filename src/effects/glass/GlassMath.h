@@ -1,5 +1,5 @@
 #pragma once
-/// CPU twins of the glass shaders (shaders/glass/rays.glsl): the brief's
+/// CPU twins of the glass shaders (shaders/glass/rays.glsl): the assignment's
 /// reflected and refracted rays, total internal reflection, and the two
 /// Fresnel weights. n: unit normal; v: unit vector from the surface to the
 /// eye; d = <n, v>.
@@ -12,16 +12,16 @@
 
 namespace pfx::glass {
 
-/// The brief's reflected ray 2 n <n, v> - v.
+/// The assignment's reflected ray 2 n <n, v> - v.
 inline glm::vec3 reflected(glm::vec3 n, glm::vec3 v) { return 2.0f * glm::dot(n, v) * n - v; }
 
-/// Whether the brief's refraction has a negative square root (total internal reflection).
+/// Whether the assignment's refraction has a negative square root (total internal reflection).
 inline bool totalInternalReflection(glm::vec3 n, glm::vec3 v, float r) {
     const float d = glm::dot(n, v);
     return 1.0f - r * r * (1.0f - d * d) < 0.0f;
 }
 
-/// The brief's refracted ray (r d - sqrt(1 - r^2 (1 - d^2))) n - r v; the
+/// The assignment's refracted ray (r d - sqrt(1 - r^2 (1 - d^2))) n - r v; the
 /// reflected ray where the root's argument is negative (never NaN).
 inline glm::vec3 refracted(glm::vec3 n, glm::vec3 v, float r) {
     const float d = glm::dot(n, v);
@@ -32,8 +32,8 @@ inline glm::vec3 refracted(glm::vec3 n, glm::vec3 v, float r) {
     return (r * d - std::sqrt(k)) * n - r * v;
 }
 
-/// The brief's Fresnel weight of the reflection: (1 - d)^2 (0 head-on, 1 at grazing).
-inline float briefFresnel(float d) {
+/// The assignment's Fresnel weight of the reflection: (1 - d)^2 (0 head-on, 1 at grazing).
+inline float squaredFresnel(float d) {
     const float x = 1.0f - std::clamp(d, 0.0f, 1.0f);
     return x * x;
 }

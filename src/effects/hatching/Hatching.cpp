@@ -1,4 +1,4 @@
-// Pencil hatching (brief, task 4; Praun, Hoppe, Webb, Finkelstein, "Real-Time
+// Pencil hatching (assignment, task 4; Praun, Hoppe, Webb, Finkelstein, "Real-Time
 // Hatching", 2001). Six tonal art maps, every darker tone holding all the
 // strokes of the lighter ones and every mip level drawn with strokes of the
 // same pixel width, are packed into two RGB textures, a tone a channel. The
@@ -39,14 +39,14 @@ void Hatching::Params::describe(ParamBuilder& b) {
            "the procedural tonal art maps)");
     b.number("scale", scale, 0.05f, 16.0f,
              "tonal art map repeats per unit of the meshes' texture coordinates");
-    b.color("ink", ink, "the brief's fixed material colour: the unlit colour (keep it dark)");
-    b.color("paper", paper, "the colour the strokes are drawn on (the brief: white)");
-    b.number("exponent", exponent, 0.25f, 16.0f, "k in i = 5 <N,L>^k (the brief: 4)");
+    b.color("ink", ink, "the assignment's fixed material colour: the unlit colour (keep it dark)");
+    b.color("paper", paper, "the colour the strokes are drawn on (the assignment: white)");
+    b.number("exponent", exponent, 0.25f, 16.0f, "k in i = 5 <N,L>^k (the assignment: 4)");
     b.choice("weights", weights, {"vertex", "fragment"},
-             "where the tone weights are computed: per vertex (the brief) or, improved, per "
+             "where the tone weights are computed: per vertex (the assignment) or, improved, per "
              "fragment");
     b.choice("light", light, {"camera", "scene"},
-             "camera: one directional light along the camera's axis (the brief); scene: "
+             "camera: one directional light along the camera's axis (the assignment); scene: "
              "improved, the park's lights with their shadows and the AO (per fragment)");
     b.number("scene_exponent", sceneExponent, 0.25f, 8.0f,
              "light = scene: i = 5 * light^k with this k");
@@ -63,7 +63,7 @@ int Hatching::Params::mapSide() const { return kMapSides[static_cast<std::size_t
 
 Hatching::HatchingProgram::HatchingProgram(int light)
     : desc(LitScene::programDesc("hatching", "hatching/hatching.vert", "hatching/hatching.frag")) {
-    // The camera light (the brief's) needs none of the scene's shading: one program.
+    // The camera light (the assignment's) needs none of the scene's shading: one program.
     if (light == kSceneLights) {
         desc.defines.push_back("SCENE_LIGHT");
         desc.shaded = true;

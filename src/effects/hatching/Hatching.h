@@ -28,7 +28,7 @@ public:
         float scale = 1.0f;       ///< texture repeats per unit of texture coordinate
         glm::vec3 ink{0.02f, 0.02f, 0.03f};
         glm::vec3 paper{1.0f, 1.0f, 1.0f};
-        float exponent = 4.0f;    ///< the brief: <N,L>^4
+        float exponent = 4.0f;    ///< the assignment: <N,L>^4
         int weights = kPerVertex;
         int light = kCameraAxis;
         float sceneExponent = 1.0f;

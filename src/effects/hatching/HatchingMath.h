@@ -1,6 +1,6 @@
 #pragma once
 /// CPU twin of the hatching weights (shaders/hatching/weights.glsl), the
-/// brief's task 4: the light intensity i = 5 <N, L>^4 picks a pair of
+/// assignment's task 4: the light intensity i = 5 <N, L>^4 picks a pair of
 /// neighbouring hatching tones by its integer part and blends them by its
 /// fractional part; all other weights are 0. i = 5 (full light) gives the
 /// lightest tone alone, i = 0 the darkest.
@@ -21,7 +21,7 @@ namespace pfx::hatching {
 
 inline constexpr int kTones = 6;
 
-/// The brief's intensity: 5 * max(<N, L>, 0)^exponent (exponent 4 in the brief), in [0, 5].
+/// The assignment's intensity: 5 * max(<N, L>, 0)^exponent (exponent 4 in the assignment), in [0, 5].
 inline float intensity(float nDotL, float exponent = 4.0f) {
     return 5.0f * std::pow(glm::clamp(nDotL, 0.0f, 1.0f), exponent);
 }
@@ -34,7 +34,7 @@ struct Weights {
 };
 
 /// The weights of the six tones for intensity i (clamped to [0, 5]): the pair
-/// k = min(floor(i), 4) of the brief, i.e. the blend between "brightness
+/// k = min(floor(i), 4) of the assignment, i.e. the blend between "brightness
 /// levels" k and k + 1 with factor f = i - k, level j showing tone 5 - j.
 inline Weights weights(float i) {
     i = glm::clamp(i, 0.0f, 5.0f);
@@ -47,7 +47,7 @@ inline Weights weights(float i) {
     return {{w[0], w[1], w[2]}, {w[3], w[4], w[5]}};
 }
 
-/// The stroke intensity of the brief's fragment shader: sum of dot(weights, rgb).
+/// The stroke intensity of the assignment's fragment shader: sum of dot(weights, rgb).
 inline float strokeIntensity(const Weights& w, glm::vec3 texA, glm::vec3 texB) {
     return glm::dot(w.a, texA) + glm::dot(w.b, texB);
 }

@@ -1,9 +1,9 @@
-// Dripping paint (brief, task 5). A black-and-white image loaded from a file
+// Dripping paint (assignment, task 5). A black-and-white image loaded from a file
 // (white = paint) is the initial state; two ping-pong textures of its size
 // hold the previous and the current frame, and a texture of several octaves
 // of Perlin noise drives the flow. Each frame one full-screen quad (corners
 // (-1,-1) and (1,1), viewport = texture size, nearest filtering, texels
-// mapped exactly onto pixels) computes, from the brief's HLSL,
+// mapped exactly onto pixels) computes, from the assignment's HLSL,
 //   d = noise(t + (8 time, time)) * 2 - 1, e = noise(t), a = 100 dt, w = 0.4,
 //   r = a e ((1 - |d|) h.w + |d| (d < 0 ? h.y : h.z)) + h.x - w a e,
 // h.x this texel, h.y up-left, h.z up-right, h.w above, clamped to [0, 1].
@@ -64,7 +64,7 @@ void Paint::Params::describe(ParamBuilder& b) {
     b.color("paint_color", paintColor, "colour of the paint (state 1)");
     b.color("wall_color", wallColor, "colour of the bare wall (state 0)");
     b.flag("lit", lit,
-           "improved: the painted face lit by the park's lights (the brief: the colours as they are)");
+           "improved: the painted face lit by the park's lights (the assignment: the colours as they are)");
 }
 
 int Paint::Params::noiseSide() const { return kNoiseSides[static_cast<std::size_t>(noiseSize)]; }

@@ -1,6 +1,6 @@
 #pragma once
 /// CPU twin of the dripping-paint step (shaders/paint/step.frag), the
-/// brief's task 5, translated from its HLSL:
+/// assignment's task 5, translated from its HLSL:
 ///
 ///     d = noise(texcoord + vec2(8 time, time)).r * 2 - 1;
 ///     e = noise(texcoord).r;
@@ -66,7 +66,7 @@ inline float sampleRepeat(const Image& noise, glm::vec2 uv) {
     return top * (1.0f - ty) + bottom * ty;
 }
 
-/// The brief's constants.
+/// The assignment's constants.
 inline constexpr float kRate = 100.0f; ///< a = kRate * dt
 inline constexpr float kLoss = 0.4f;   ///< w
 

@@ -1,4 +1,4 @@
-// Relief mapping (brief, task 7). Per pixel: the view direction from the eye
+// Relief mapping (assignment, task 7). Per pixel: the view direction from the eye
 // to the surface point taken into tangent space (T, B, N); A, where it meets
 // depth 0 (the pixel's own texture coordinate), and B, where it meets depth 1
 // (A + V'.xy / -V'.z times the relief's depth); a linear search along AB in
@@ -36,7 +36,7 @@ glm::vec3 column(const glm::mat4& m, int c) { return glm::vec3(m[c]); }
 void Relief::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "relief mapping on the three stone-wall pieces");
     b.choice("mode", mode, {"relief", "bump", "flat"},
-             "relief: the brief's search; bump: the same normal map without it; flat: neither");
+             "relief: the assignment's search; bump: the same normal map without it; flat: neither");
     b.flag("split", split, "split view: relief on the left half of the image, bump on the right");
     b.number("depth", depth, 0.0f, 0.3f, "depth of the relief", "m");
     b.integer("linear_steps", linearSteps, 1, 256, "steps of the linear search");

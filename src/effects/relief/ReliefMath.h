@@ -35,7 +35,7 @@ struct Hit {
     glm::vec2 uv{0.0f};  ///< texture coordinate of the hit
 };
 
-/// The brief's search: `linearSteps` equal steps from A to B, then
+/// The assignment's search: `linearSteps` equal steps from A to B, then
 /// `binarySteps` halvings of the step that first reached the height field.
 inline Hit search(const DepthField& depth, const Entry& e, int linearSteps, int binarySteps) {
     const auto at = [&](float t) { return e.a + (e.b - e.a) * t; };

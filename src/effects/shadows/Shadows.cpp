@@ -1,7 +1,7 @@
-// Shadows (brief, task 6). Shadow maps render the casters from the light.
+// Shadows (assignment, task 6). Shadow maps render the casters from the light.
 // Plain: the receiver is lit where its light depth is no more than the map's.
 // PCF: k x k hardware comparisons (each a bilinear 2 x 2) averaged. VSM (the
-// brief): the map holds M1 = Z and M2 = Z^2 + 0.25 (dFdx(Z)^2 + dFdy(Z)^2) of
+// assignment's): the map holds M1 = Z and M2 = Z^2 + 0.25 (dFdx(Z)^2 + dFdy(Z)^2) of
 // the light's linear depth in 32-bit floats; a receiver at depth t gets
 // mu = M1, sigma^2 = M2 - M1^2 (at least a minimum) and the light fraction
 // p_max(t) = sigma^2 / (sigma^2 + (t - mu)^2) for t > mu, 1 otherwise (region
@@ -59,9 +59,9 @@ void Shadows::Params::describe(ParamBuilder& b) {
     b.integer("pcf_kernel", pcfKernel, 1, 7, "PCF: taps along each side of the kernel");
     b.number("pcf_radius", pcfRadius, 0.25f, 8.0f, "PCF: spacing of the taps", "texels");
     b.integer("vsm_blur", vsmBlur, 0, 16,
-              "VSM: separable Gaussian blur of the moments (0 = the brief's 1 x 1 region)", "texels");
+              "VSM: separable Gaussian blur of the moments (0 = the assignment's 1 x 1 region)", "texels");
     b.choice("vsm_filter", vsmFilter, {"nearest", "linear", "mipmap"},
-             "VSM: how the moments are sampled (nearest = the brief's 1 x 1 region)");
+             "VSM: how the moments are sampled (nearest = the assignment's 1 x 1 region)");
     b.number("vsm_min_sigma", vsmMinSigma, 0.0f, 0.5f,
              "VSM: least standard deviation of the light's depth (the minimum variance)", "m");
     b.number("vsm_bias", vsmBias, 0.0f, 0.5f, "VSM: receiver depth bias", "m");

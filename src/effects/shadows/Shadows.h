@@ -1,7 +1,7 @@
 #pragma once
 /// Task 6: shadows on the park. The spot lamp casts them with plain shadow
 /// mapping, PCF (hardware depth comparison, k x k kernel) or variance shadow
-/// maps (the brief's moments and Chebyshev bound, with optional blur,
+/// maps (the assignment's moments and Chebyshev bound, with optional blur,
 /// filtering, least variance and light-bleeding reduction); the sun casts
 /// them with cascaded shadow maps (practical splits, texel snapping) filtered
 /// by PCF or VSM. Every lit shader reads them through shaders/common/shadow.glsl.

@@ -1,4 +1,4 @@
-// Screen-space ambient occlusion (brief, task 8).
+// Screen-space ambient occlusion (assignment, task 8).
 // Pass 1, the G-buffer (one pass, four targets: distance, diffuse colour,
 // normal, tangent) is the renderer's. Pass 2 (ao.frag) runs on a target of
 // ceil(W/dX) x ceil(H/dY) texels, one per block, computed at the block's
@@ -49,9 +49,10 @@ void Ssao::Params::describe(ParamBuilder& b) {
     b.number("bias", bias, 0.0f, 20.0f, "height a ray must be under the surface to hit", "px");
     b.choice("distribution", distribution, {"poisson", "normal"},
              "ray directions: Poisson disc or normal distribution in the hemisphere");
-    b.choice("method", method, {"brief", "weighted", "view-space"},
-             "brief: hits / rays; weighted: nearer hits count more, far occluders not at all; "
-             "view-space: normal-oriented hemisphere in metres");
+    b.choice("method", method, {"height-field", "height-field-weighted", "view-space"},
+             "height-field: the depth map as a height field, AO = hits / rays (the assignment's "
+             "method); height-field-weighted: nearer hits count more, far occluders not at all; "
+             "view-space: a normal-oriented hemisphere in metres");
     b.number("world_radius", worldRadius, 0.05f, 10.0f, "view-space method: radius", "m");
     b.choice("blur", blur, {"none", "gaussian", "bilateral"},
              "smoothing: separable Gaussian, or bilateral (depth and normal aware)");
@@ -59,7 +60,7 @@ void Ssao::Params::describe(ParamBuilder& b) {
     b.number("sharpness", sharpness, 0.1f, 10.0f, "bilateral: how strongly edges stop the blur");
     b.number("strength", strength, 0.0f, 2.0f, "AO multiplier");
     b.choice("view", view, {"composite", "ao", "lit"},
-             "composite: diffuse darkened by AO (the brief); ao: AO only, grey; lit: the lit "
+             "composite: diffuse darkened by AO (the assignment); ao: AO only, grey; lit: the lit "
              "scene with AO in its ambient and diffuse light");
 }
 
@@ -178,7 +179,7 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
 
 void Ssao::aoPass(FrameContext& ctx) {
     ensureTargets(ctx.targets.size);
-    // The height-field march takes its rays by azimuth (ao.frag; the brief's count of hits
+    // The height-field march takes its rays by azimuth (ao.frag; the assignment's count of hits
     // does not depend on their order); the view-space method scales each ray by its index.
     const bool byAzimuth = m_params.method != kViewSpace;
     if (m_kernelRays != m_params.rays || m_kernelDistribution != m_params.distribution ||

@@ -15,7 +15,7 @@ namespace pfx {
 
 class Ssao : public Effect {
 public:
-    enum Method { kBrief, kWeighted, kViewSpace };
+    enum Method { kHeightField, kHeightFieldWeighted, kViewSpace };
     enum Blur { kBlurNone, kBlurGaussian, kBlurBilateral };
     enum View { kComposite, kAoOnly, kLit };
 
@@ -29,7 +29,7 @@ public:
         float depthScale = 40.0f; ///< pixels per metre of depth, at 600 pixels of height
         float bias = 0.5f;        ///< pixels of height
         int distribution = 0;     ///< poisson, normal
-        int method = kBrief;
+        int method = kHeightField;
         float worldRadius = 1.0f; ///< metres (view-space method)
         int blur = kBlurBilateral;
         int blurRadius = 4;
