@@ -1,5 +1,5 @@
 #pragma once
-/// The command line of parkfx (DESIGN "Command line"), parsed into a plain
+/// The command line of parkfx (the README's "Command line"), parsed into a plain
 /// struct so the parser is unit-tested without running anything. Both front
 /// ends (the viewer and the headless subcommands) take their options from it.
 ///

@@ -1,5 +1,5 @@
 #pragma once
-/// The procedural park (SPEC 0.1): a lawn on a finely tessellated grid,
+/// The procedural park every technique is shown on: a lawn on a finely tessellated grid,
 /// gravel paths (a ring round the fountain and four avenues), two kinds of
 /// trees, bushes, hedges, benches, lamp posts, a fountain, a pavilion whose
 /// back wall is the paint wall, three stone-wall pieces for relief mapping,

@@ -1,4 +1,4 @@
-// The command-line parser (DESIGN "Command line"): subcommands, flags, the
+// The command-line parser (the README's "Command line"): subcommands, flags, the
 // values tests and users rely on, and exit code 2 with a message for misuse.
 
 #include "common/CommandLine.h"
