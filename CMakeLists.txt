@@ -10,6 +10,7 @@ option(PARKFX_BUILD_TESTS "Build the unit and GL tests" ON)
 option(PARKFX_BUILD_VIEWER "Build the GLFW + ImGui viewer" ON)
 option(PARKFX_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the sanitize preset)" OFF)
 option(PARKFX_PCH "Precompile the headers most files include (the sanitize preset's)" OFF)
+option(PARKFX_WERROR "Treat compiler warnings in parkfx's own code as errors (CI)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -29,6 +30,9 @@ endif()
 add_library(parkfx_warnings INTERFACE)
 target_compile_options(parkfx_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion)
+if(PARKFX_WERROR)
+    target_compile_options(parkfx_warnings INTERFACE -Werror)
+endif()
 
 # The headers most files include, compiled once per target: the JSON library comes with
 # core/Params.h into most of them. With clang this halves the sanitizers' build on two

@@ -3,8 +3,11 @@
 
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD := build/release
+# WERROR=1 (CI): compiler warnings in parkfx's own code fail the build.
+WERROR ?= 0
+CMAKE_FLAGS := -DPARKFX_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF)
 
-.PHONY: all build demo test deps gallery sanitize fuzz clean
+.PHONY: all build demo test deps gallery sanitize fuzz format check-format clean
 
 all: build
 
@@ -12,7 +15,7 @@ deps:
 	@scripts/setup-deps
 
 build: deps
-	@cmake --preset release >/dev/null
+	@cmake --preset release $(CMAKE_FLAGS) >/dev/null
 	@cmake --build --preset release -j $(JOBS)
 
 demo: build
@@ -29,10 +32,18 @@ test: build
 FUZZ_SECONDS ?= 20
 
 sanitize: deps
-	@JOBS=$(JOBS) scripts/sanitize
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/sanitize
 
 fuzz: deps
-	@JOBS=$(JOBS) scripts/fuzz $(FUZZ_SECONDS)
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/fuzz $(FUZZ_SECONDS)
+
+# clang-format on every C++ file of the project: `format` rewrites them, `check-format`
+# fails (naming the files) where one differs from .clang-format's layout.
+format: deps
+	@scripts/format
+
+check-format: deps
+	@scripts/format --check
 
 clean:
 	rm -rf build out

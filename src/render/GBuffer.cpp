@@ -56,9 +56,7 @@ std::vector<TargetDesc> GBuffer::targets() const {
 }
 
 gl::ProgramDesc GBuffer::programDesc() {
-    gl::ProgramDesc d = LitScene::programDesc("gbuffer", "scene/scene.vert", "scene/gbuffer.frag");
-    d.defines = {"GBUFFER"};
-    return d;
+    return LitScene::objectProgramDesc("gbuffer", "scene/scene.vert", "scene/gbuffer.frag", true);
 }
 
 } // namespace pfx

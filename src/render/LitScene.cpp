@@ -66,6 +66,17 @@ gl::ProgramDesc LitScene::programDesc(std::string name, std::string vertex, std:
     return d;
 }
 
+gl::ProgramDesc LitScene::objectProgramDesc(std::string name, std::string vertex,
+                                            std::string fragment, bool gbuffer) {
+    gl::ProgramDesc d = programDesc(std::move(name), std::move(vertex), std::move(fragment));
+    if (gbuffer) {
+        d.defines.push_back("GBUFFER");
+    } else {
+        d.shaded = true;
+    }
+    return d;
+}
+
 gl::TextureUnit LitScene::surfacesUnit() { return gl::TextureUnit(0); }
 
 std::size_t LitScene::KeyHash::operator()(const Key& k) const {

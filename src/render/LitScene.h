@@ -140,6 +140,10 @@ public:
     static std::vector<std::string> samplersOf(const std::vector<EffectInfo>& techniques);
     /// A program drawn in the lit scene: the scene's samplers come first.
     static gl::ProgramDesc programDesc(std::string name, std::string vertex, std::string fragment);
+    /// An object's program: in the lit scene shaded as its view, or (`gbuffer`) with the
+    /// GBUFFER define, writing the G-buffer's targets.
+    static gl::ProgramDesc objectProgramDesc(std::string name, std::string vertex,
+                                             std::string fragment, bool gbuffer);
     /// The unit of the park's surface textures in such programs.
     static gl::TextureUnit surfacesUnit();
 

@@ -80,13 +80,8 @@ int Paint::Params::octaves() const {
 }
 
 Paint::WallProgram::WallProgram(bool gbuffer)
-    : desc(LitScene::programDesc("paint-wall", "scene/scene.vert", "paint/wall.frag")) {
-    if (gbuffer) {
-        desc.defines.push_back("GBUFFER");
-    } else {
-        desc.shaded = true;
-    }
-}
+    : desc(LitScene::objectProgramDesc("paint-wall", "scene/scene.vert", "paint/wall.frag",
+                                       gbuffer)) {}
 
 std::vector<gl::ProgramDesc> Paint::programs() {
     return {StepProgram{}.desc, WallProgram(false).desc, WallProgram(true).desc};

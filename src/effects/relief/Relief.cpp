@@ -64,13 +64,8 @@ void Relief::Params::describe(ParamBuilder& b) {
 int Relief::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
 
 Relief::ReliefProgram::ReliefProgram(bool gbuffer)
-    : desc(LitScene::programDesc("relief", "relief/relief.vert", "relief/relief.frag")) {
-    if (gbuffer) {
-        desc.defines.push_back("GBUFFER");
-    } else {
-        desc.shaded = true;
-    }
-}
+    : desc(LitScene::objectProgramDesc("relief", "relief/relief.vert", "relief/relief.frag",
+                                       gbuffer)) {}
 
 std::vector<gl::ProgramDesc> Relief::programs() {
     return {ReliefProgram(false).desc, ReliefProgram(true).desc};
