@@ -1,6 +1,7 @@
 // The registry of techniques: one line per technique, in pass-list order.
 // The viewer, the command line, the presets and the shader lint read it.
 
+#include "effects/bloom/Bloom.h"
 #include "effects/dof/DepthOfField.h"
 #include "effects/fisheye/Fisheye.h"
 #include "effects/glass/Glass.h"
@@ -24,6 +25,7 @@ const std::vector<EffectInfo>& effectRegistry() {
         effectEntry<Relief>("relief"),
         effectEntry<Ssao>("ssao"),
         effectEntry<DepthOfField>("dof"),
+        effectEntry<Bloom>("bloom"),
     };
     return registry;
 }
