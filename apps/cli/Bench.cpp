@@ -44,7 +44,8 @@ nlohmann::json summary(std::vector<double> v) {
     }
     std::sort(v.begin(), v.end());
     const auto at = [&](double q) {
-        return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+        return v[std::min(v.size() - 1,
+                          static_cast<std::size_t>(q * static_cast<double>(v.size())))];
     };
     return {{"median", at(0.5)}, {"p95", at(0.95)}, {"samples", v.size()}};
 }
@@ -146,8 +147,8 @@ int compare(const app::Options& o) {
         throw UsageError("bench --compare: no preset at the same size is in both files (old: " +
                          names(a) + "; new: " + names(b) + ")");
     }
-    std::printf("old: %s (%s)\nnew: %s (%s)\n\n", o.compare[0].c_str(),
-                rendererOf(a).c_str(), o.compare[1].c_str(), rendererOf(b).c_str());
+    std::printf("old: %s (%s)\nnew: %s (%s)\n\n", o.compare[0].c_str(), rendererOf(a).c_str(),
+                o.compare[1].c_str(), rendererOf(b).c_str());
     std::printf("%-14s %-10s %-22s %10s %10s %8s\n", "preset", "size", "pass", "old ms", "new ms",
                 "new/old");
     for (const auto& pb : b["presets"]) {
@@ -206,19 +207,16 @@ nlohmann::json reportRates(const limits::Rates& rates, Size2 size, int repetitio
         fetchText += sep + name + " " + fixed(rates.fetch(f), 3);
         if (!limits::filtered(f)) { // a filtered read's target is its stored format
             fill[name] = numberOrNull(rates.fill(f));
-            fillText += std::string(fillText.empty() ? "" : ", ") + name + " " +
-                        fixed(rates.fill(f), 3);
+            fillText +=
+                std::string(fillText.empty() ? "" : ", ") + name + " " + fixed(rates.fill(f), 3);
         }
     }
     std::printf(
         "\nlimit reference %dx%d: fetch %s taps/ns; fill %s px/ns (median of %d, %.0f ms)\n",
         size.width, size.height, fetchText.c_str(), fillText.c_str(), repetitions, ms);
-    return {{"size", sizeJson(size)},
-            {"fetch_taps_per_ns", fetch},
-            {"fill_px_per_ns", fill},
-            {"fetch_taps_per_pixel", LimitReference::kTaps},
-            {"repetitions", repetitions},
-            {"measure_ms", ms}};
+    return {{"size", sizeJson(size)},     {"fetch_taps_per_ns", fetch},
+            {"fill_px_per_ns", fill},     {"fetch_taps_per_pixel", LimitReference::kTaps},
+            {"repetitions", repetitions}, {"measure_ms", ms}};
 }
 
 /// The full-screen passes of the last frame set against `rates`: a table, and the
@@ -295,7 +293,8 @@ std::vector<BenchRun> benchRuns(const std::vector<Preset>& presets, const app::O
             continue;
         }
         for (const std::string& v : values) {
-            BenchRun run{&p, o.sets, p.name + "[" + o.sweep.substr(0, o.sweep.find('=')) + "=" + v + "]"};
+            BenchRun run{&p, o.sets,
+                         p.name + "[" + o.sweep.substr(0, o.sweep.find('=')) + "=" + v + "]"};
             for (const std::string& k : keys) {
                 run.sets.push_back(k + "=" + v);
             }
@@ -435,8 +434,8 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const ap
     const nlohmann::json cpuSummary = summary(cpu);
     const FrameStats& fs = r.frameStats();
     if (passes.empty()) {
-        std::printf("  (no GPU times: %s)\n", timed ? "this driver has no timer queries"
-                                                    : "this driver draws nothing");
+        std::printf("  (no GPU times: %s)\n",
+                    timed ? "this driver has no timer queries" : "this driver draws nothing");
     }
     if (!passes.empty()) {
         std::printf("  %-24s %10.3f\n", perFrame ? "(gpu frame)" : "(gpu frame, sum)", gpuFrame);
@@ -447,9 +446,9 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const ap
     }
     std::printf("  %-24s %10.3f\n  %-24s %10d\n  %-24s %10d\n  %-24s %10d\n"
                 "  %-24s %10lld\n",
-                "(cpu frame)", cpuSummary["median"].get<double>(),
-                "(draw calls)", fs.drawCalls, "(instances drawn)", fs.instancesDrawn,
-                "(instances culled)", fs.instancesCulled, "(scene triangles)", fs.triangles);
+                "(cpu frame)", cpuSummary["median"].get<double>(), "(draw calls)", fs.drawCalls,
+                "(instances drawn)", fs.instancesDrawn, "(instances culled)", fs.instancesCulled,
+                "(scene triangles)", fs.triangles);
     nlohmann::json entry = {{"name", run.label},
                             {"size", sizeJson(size)},
                             {"passes", passes},

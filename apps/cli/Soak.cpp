@@ -82,7 +82,9 @@ bool leftAlone(const Param& p) {
 }
 
 /// Parameters that rebuild the park or a large texture: changed once a lap, not every frame.
-bool heavy(const Param& p) { return p.rebuilds; }
+bool heavy(const Param& p) {
+    return p.rebuilds;
+}
 
 std::string number(double v) {
     std::ostringstream s;
@@ -96,20 +98,25 @@ std::string number(double v) {
 std::string randomValue(const Param& p, Rng& rng) {
     const auto component = [&] { return number(rng.range(float(p.min), float(p.max))); };
     switch (p.type) {
-    case ParamType::Bool: return rng.integer(0, 1) != 0 ? "true" : "false";
+    case ParamType::Bool:
+        return rng.integer(0, 1) != 0 ? "true" : "false";
     case ParamType::Int:
         return std::to_string(rng.integer(static_cast<int>(p.min), static_cast<int>(p.max)));
-    case ParamType::Float: return component();
+    case ParamType::Float:
+        return component();
     case ParamType::Choice: {
         const int last = static_cast<int>(p.choices.size()) - 1;
         const int top = p.resourceSize ? std::min(last, 1) : last;
         return p.choices[static_cast<std::size_t>(rng.integer(0, top))];
     }
-    case ParamType::Vec2: return component() + "," + component();
-    case ParamType::Vec3: return component() + "," + component() + "," + component();
+    case ParamType::Vec2:
+        return component() + "," + component();
+    case ParamType::Vec3:
+        return component() + "," + component() + "," + component();
     case ParamType::Color:
         return number(rng.uniform()) + "," + number(rng.uniform()) + "," + number(rng.uniform());
-    case ParamType::Text: break;
+    case ParamType::Text:
+        break;
     }
     return p.toString();
 }
@@ -129,10 +136,12 @@ nlohmann::json toJson(const Checkpoint& c) {
         objects[std::string(gl::objectTypeName(static_cast<gl::ObjectType>(t)))] =
             c.objects.counts[t];
     }
-    return {{"frame", c.frame},           {"gl_objects", objects},
+    return {{"frame", c.frame},
+            {"gl_objects", objects},
             {"gl_objects_total", c.objects.total()},
             {"programs_in_library", c.programsInLibrary},
-            {"rss_mib", c.rssMiB},         {"ms_per_frame", c.msPerFrame},
+            {"rss_mib", c.rssMiB},
+            {"ms_per_frame", c.msPerFrame},
             {"rejected_settings", c.rejected}};
 }
 
@@ -177,10 +186,12 @@ int runSoak(const app::Options& o) {
     }
     const int frames = o.frames.value_or(10000);
     const Size2 size = o.size.value_or(kDefaultSoakSize);
-    const std::vector<glm::ivec2> lapSizes = {
-        {size.width, size.height},         {size.width * 2, size.height * 2},
-        {size.width / 2 + 1, size.height / 2 + 1}, {size.width + 13, size.height + 7},
-        {0, 0},                            {1, 1}};
+    const std::vector<glm::ivec2> lapSizes = {{size.width, size.height},
+                                              {size.width * 2, size.height * 2},
+                                              {size.width / 2 + 1, size.height / 2 + 1},
+                                              {size.width + 13, size.height + 7},
+                                              {0, 0},
+                                              {1, 1}};
 
     auto ctx = gl::HeadlessContext::create({true});
     app::printDriverNotes(*ctx);
@@ -199,9 +210,8 @@ int runSoak(const app::Options& o) {
         (heavy(p) ? oncePerLap : everyFrame).push_back(&p);
     }
 
-    std::printf("parkfx soak: %s, %d frames in laps of %d from %dx%d, on %s\n",
-                preset.name.c_str(), frames, kLap, size.width, size.height,
-                ctx->info().summary().c_str());
+    std::printf("parkfx soak: %s, %d frames in laps of %d from %dx%d, on %s\n", preset.name.c_str(),
+                frames, kLap, size.width, size.height, ctx->info().summary().c_str());
     std::printf("  %8s %9s %10s %9s %9s %10s\n", "frame", "GL objs", "programs", "RSS MiB",
                 "ms/frame", "rejected");
 
@@ -305,8 +315,7 @@ int runSoak(const app::Options& o) {
         in.camera = home;
         r.render(in);
         r.render(in);
-        Checkpoint c{frame + 1, gl::liveObjects(), r.shaders().size(), residentMiB(), ms,
-                     rejected};
+        Checkpoint c{frame + 1, gl::liveObjects(), r.shaders().size(), residentMiB(), ms, rejected};
         std::printf("  %8d %9ld %10zu %9.1f %9.2f %10d\n", c.frame, c.objects.total(),
                     c.programsInLibrary, c.rssMiB, c.msPerFrame, c.rejected);
         std::fflush(stdout);
@@ -320,8 +329,8 @@ int runSoak(const app::Options& o) {
     for (std::size_t i = 1; i < checkpoints.size() && failure.empty(); ++i) {
         const std::string grew = growth(checkpoints[0], checkpoints[i]);
         if (!grew.empty()) {
-            failure = "from the start to frame " + std::to_string(checkpoints[i].frame) + ": " +
-                      grew;
+            failure =
+                "from the start to frame " + std::to_string(checkpoints[i].frame) + ": " + grew;
         }
     }
     // The memory's floor over the second half of the laps against its floor over the second
@@ -363,8 +372,7 @@ int runSoak(const app::Options& o) {
     if (!failure.empty()) {
         throw RuntimeError("soak: something leaks, " + failure);
     }
-    std::printf("soak passed: GL objects steady over %zu checkpoints; %s\n",
-                checkpoints.size() - 1,
+    std::printf("soak passed: GL objects steady over %zu checkpoints; %s\n", checkpoints.size() - 1,
                 memoryChecked ? "resident memory steady"
                               : "resident memory not judged (it needs at least 8 laps)");
     return kExitOk;

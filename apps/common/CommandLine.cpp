@@ -13,8 +13,7 @@ namespace {
 void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::string>& sets,
                const std::string& sizeHelp = "image size WxH, e.g. 800x600") {
     app.add_option("--size", size, sizeHelp);
-    app.add_option("--set", sets, "set a parameter: --set key=value (repeatable)")
-        ->take_all();
+    app.add_option("--set", sets, "set a parameter: --set key=value (repeatable)")->take_all();
     app.add_option("--shaders", o.shaderDir,
                    "load shaders from this directory instead of the built-in copy");
 }
@@ -111,8 +110,7 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     bench->add_option("--sweep", o.sweep,
                       "one run per value: KEY[+KEY]=V1,V2,... e.g. "
                       "ssao.block_x+ssao.block_y=1,2,4,8");
-    bench->add_option("--compare", o.compare, "compare two bench JSON files: OLD NEW")
-        ->expected(2);
+    bench->add_option("--compare", o.compare, "compare two bench JSON files: OLD NEW")->expected(2);
     bench->add_flag("!--no-limits", o.benchLimits,
                     "skip the limit reference (fetch and fill rates, each full-screen pass's "
                     "least time)");

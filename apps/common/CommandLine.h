@@ -28,14 +28,14 @@ enum class Command { View, Render, Gallery, List, Bench, Soak };
 struct Options {
     Command command = Command::View;
     std::string preset = "park";
-    std::optional<Size2> size; ///< bench: the first of benchSizes
+    std::optional<Size2> size;     ///< bench: the first of benchSizes
     std::vector<std::string> sets; ///< key=value, in order
     std::optional<int> frames;
     std::optional<CameraPose> camera;
     float timeStep = 1.0f / 60.0f;
-    std::string output;       ///< render: PNG file; gallery: directory
-    std::string dumpTargets;  ///< render: directory
-    std::string shaderDir;    ///< load shaders from here instead of the embedded copy
+    std::string output;      ///< render: PNG file; gallery: directory
+    std::string dumpTargets; ///< render: directory
+    std::string shaderDir;   ///< load shaders from here instead of the embedded copy
     bool glDebug = true;
     // list
     bool listParams = false;
@@ -49,8 +49,8 @@ struct Options {
     std::vector<std::string> compare;
     std::string sweep; ///< "key[+key]=v1,v2,...": one run per value (scalar parameters)
     // view (testing aids)
-    int viewFrames = 0;        ///< quit after this many frames (0 = run until closed)
-    std::string screenshot;    ///< write the last frame here on exit
+    int viewFrames = 0;     ///< quit after this many frames (0 = run until closed)
+    std::string screenshot; ///< write the last frame here on exit
 };
 
 /// What to do instead of running: print `text` and exit with `code`.

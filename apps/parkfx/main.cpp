@@ -19,12 +19,18 @@ int main(int argc, char** argv) {
     const auto& o = std::get<app::Options>(parsed);
     try {
         switch (o.command) {
-        case app::Command::Render: return cli::runRender(o);
-        case app::Command::Gallery: return cli::runGallery(o);
-        case app::Command::List: return cli::runList(o);
-        case app::Command::Bench: return cli::runBench(o);
-        case app::Command::Soak: return cli::runSoak(o);
-        case app::Command::View: return viewer::run(o);
+        case app::Command::Render:
+            return cli::runRender(o);
+        case app::Command::Gallery:
+            return cli::runGallery(o);
+        case app::Command::List:
+            return cli::runList(o);
+        case app::Command::Bench:
+            return cli::runBench(o);
+        case app::Command::Soak:
+            return cli::runSoak(o);
+        case app::Command::View:
+            return viewer::run(o);
         }
     } catch (const UsageError& e) {
         std::cerr << "parkfx: " << e.what() << "\n";

@@ -21,7 +21,9 @@ bool paramWidget(const Param& p) {
     bool changed = false;
     const char* label = p.name.c_str();
     switch (p.type) {
-    case ParamType::Bool: changed = ImGui::Checkbox(label, &p.as<bool>()); break;
+    case ParamType::Bool:
+        changed = ImGui::Checkbox(label, &p.as<bool>());
+        break;
     case ParamType::Int: {
         int& v = p.as<int>();
         if (p.max - p.min <= 4096) {
@@ -35,9 +37,9 @@ bool paramWidget(const Param& p) {
     case ParamType::Float: {
         float& v = p.as<float>();
         const bool wide = p.max / std::max(p.min, 1e-6) > 1000.0 && p.min > 0.0;
-        changed = ImGui::SliderFloat(label, &v, static_cast<float>(p.min),
-                                     static_cast<float>(p.max), "%.4g",
-                                     wide ? ImGuiSliderFlags_Logarithmic : 0);
+        changed =
+            ImGui::SliderFloat(label, &v, static_cast<float>(p.min), static_cast<float>(p.max),
+                               "%.4g", wide ? ImGuiSliderFlags_Logarithmic : 0);
         v = std::clamp(v, static_cast<float>(p.min), static_cast<float>(p.max));
         break;
     }
@@ -59,7 +61,8 @@ bool paramWidget(const Param& p) {
         const float speed = static_cast<float>(p.max - p.min) * 0.002f;
         changed = ImGui::DragFloat2(label, &v.x, speed, static_cast<float>(p.min),
                                     static_cast<float>(p.max), "%.4g");
-        v = glm::clamp(v, glm::vec2(static_cast<float>(p.min)), glm::vec2(static_cast<float>(p.max)));
+        v = glm::clamp(v, glm::vec2(static_cast<float>(p.min)),
+                       glm::vec2(static_cast<float>(p.max)));
         break;
     }
     case ParamType::Vec3: {
@@ -67,14 +70,16 @@ bool paramWidget(const Param& p) {
         const float speed = static_cast<float>(p.max - p.min) * 0.002f;
         changed = ImGui::DragFloat3(label, &v.x, speed, static_cast<float>(p.min),
                                     static_cast<float>(p.max), "%.3g");
-        v = glm::clamp(v, glm::vec3(static_cast<float>(p.min)), glm::vec3(static_cast<float>(p.max)));
+        v = glm::clamp(v, glm::vec3(static_cast<float>(p.min)),
+                       glm::vec3(static_cast<float>(p.max)));
         break;
     }
     case ParamType::Color:
         changed = ImGui::ColorEdit3(label, &p.as<glm::vec3>().x, ImGuiColorEditFlags_Float);
         break;
     case ParamType::Text:
-        changed = ImGui::InputText(label, &p.as<std::string>(), ImGuiInputTextFlags_EnterReturnsTrue);
+        changed =
+            ImGui::InputText(label, &p.as<std::string>(), ImGuiInputTextFlags_EnterReturnsTrue);
         break;
     }
     if (ImGui::IsItemHovered()) {
@@ -236,7 +241,7 @@ void buffersPanel(Renderer& renderer, UiState& ui) {
         ImGui::TextDisabled("(not rendered yet)");
         return;
     }
-    const int layers = tex->target() == GL_TEXTURE_CUBE_MAP    ? 6
+    const int layers = tex->target() == GL_TEXTURE_CUBE_MAP   ? 6
                        : tex->target() == GL_TEXTURE_2D_ARRAY ? tex->layers()
                                                               : 1;
     if (layers > 1) {

@@ -24,7 +24,7 @@ struct UiState {
     std::string shaderSource;
     std::string reloadStatus;
     std::vector<std::string> reloadErrors;
-    std::string lastError;    ///< a rejected parameter value, a failed action
+    std::string lastError; ///< a rejected parameter value, a failed action
     std::string lastScreenshot;
     int targetIndex = 0;
     int targetLayer = 0;

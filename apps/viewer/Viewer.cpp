@@ -81,7 +81,9 @@ void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods
     }
 }
 
-bool keyDown(GLFWwindow* w, int key) { return glfwGetKey(w, key) == GLFW_PRESS; }
+bool keyDown(GLFWwindow* w, int key) {
+    return glfwGetKey(w, key) == GLFW_PRESS;
+}
 
 void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
     double x = 0.0;
@@ -106,9 +108,12 @@ void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
         }
         if (!io.WantCaptureKeyboard) {
             glm::vec3 move{0.0f};
-            move.x = (keyDown(w, GLFW_KEY_D) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_A) ? 1.0f : 0.0f);
-            move.y = (keyDown(w, GLFW_KEY_E) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_Q) ? 1.0f : 0.0f);
-            move.z = (keyDown(w, GLFW_KEY_W) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_S) ? 1.0f : 0.0f);
+            move.x =
+                (keyDown(w, GLFW_KEY_D) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_A) ? 1.0f : 0.0f);
+            move.y =
+                (keyDown(w, GLFW_KEY_E) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_Q) ? 1.0f : 0.0f);
+            move.z =
+                (keyDown(w, GLFW_KEY_W) ? 1.0f : 0.0f) - (keyDown(w, GLFW_KEY_S) ? 1.0f : 0.0f);
             const bool fast = keyDown(w, GLFW_KEY_LEFT_SHIFT) || keyDown(w, GLFW_KEY_RIGHT_SHIFT);
             camera.fly(move, dt, fast);
         }
@@ -152,10 +157,11 @@ int run(const app::Options& o) {
         reloadFiles = std::make_shared<gl::DirectoryShaderFiles>(reloadDir);
     }
     ui.reloadAvailable = reloadFiles != nullptr;
-    ui.shaderSource = "running: " + (o.shaderDir.empty() ? std::string("the built-in shaders")
-                                                        : reloadFiles->describe()) +
-                      (reloadFiles ? "; reload reads " + reloadFiles->describe()
-                                   : "; no shader directory to reload from");
+    ui.shaderSource =
+        "running: " +
+        (o.shaderDir.empty() ? std::string("the built-in shaders") : reloadFiles->describe()) +
+        (reloadFiles ? "; reload reads " + reloadFiles->describe()
+                     : "; no shader directory to reload from");
     // The first preset's park is made while the programs compile.
     Renderer renderer(*window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
                       [&](Settings& s) { app::configure(s, first, o.sets); });
@@ -224,8 +230,7 @@ int run(const app::Options& o) {
         moveCamera(window->window(), camera, input, dt);
 
         // Auto reload: poll the directory twice a second.
-        if (ui.autoReload && reloadFiles &&
-            now - lastStampCheck > std::chrono::milliseconds(500)) {
+        if (ui.autoReload && reloadFiles && now - lastStampCheck > std::chrono::milliseconds(500)) {
             lastStampCheck = now;
             const long long stamp = reloadFiles->stamp();
             if (stamp != shaderStamp) {

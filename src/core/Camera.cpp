@@ -50,7 +50,8 @@ CameraPose parseCameraPose(std::string_view text) {
                          " numbers; expected five: x,y,z,yaw,pitch (metres and degrees)");
     }
     if (std::abs(v[4]) > kMaxPitch) {
-        throw UsageError("--camera pitch " + std::to_string(v[4]) + " is outside [-89, 89] degrees");
+        throw UsageError("--camera pitch " + std::to_string(v[4]) +
+                         " is outside [-89, 89] degrees");
     }
     return CameraPose{{v[0], v[1], v[2]}, v[3], v[4]};
 }
@@ -70,8 +71,8 @@ void Camera::lookAt(glm::vec3 eye, glm::vec3 target) {
     }
     const glm::vec3 f = d / len;
     m_pose.position = eye;
-    m_pose.pitch = std::clamp(glm::degrees(std::asin(std::clamp(f.y, -1.0f, 1.0f))), -kMaxPitch,
-                              kMaxPitch);
+    m_pose.pitch =
+        std::clamp(glm::degrees(std::asin(std::clamp(f.y, -1.0f, 1.0f))), -kMaxPitch, kMaxPitch);
     m_pose.yaw = glm::degrees(std::atan2(f.x, -f.z));
     m_target = target;
     m_distance = len;
@@ -95,7 +96,9 @@ glm::vec3 Camera::right() const {
     return {std::cos(yaw), 0.0f, std::sin(yaw)};
 }
 
-glm::vec3 Camera::up() const { return glm::cross(right(), forward()); }
+glm::vec3 Camera::up() const {
+    return glm::cross(right(), forward());
+}
 
 glm::mat4 Camera::view() const {
     return glm::lookAt(m_pose.position, m_pose.position + forward(), glm::vec3(0, 1, 0));
@@ -109,11 +112,14 @@ void Camera::fly(glm::vec3 move, float dt, bool fast) {
 
 void Camera::look(float dxPixels, float dyPixels) {
     m_pose.yaw = wrapYaw(m_pose.yaw + dxPixels * kLookDegreesPerPixel);
-    m_pose.pitch = std::clamp(m_pose.pitch - dyPixels * kLookDegreesPerPixel, -kMaxPitch, kMaxPitch);
+    m_pose.pitch =
+        std::clamp(m_pose.pitch - dyPixels * kLookDegreesPerPixel, -kMaxPitch, kMaxPitch);
     m_target = m_pose.position + forward() * m_distance;
 }
 
-void Camera::placeFromOrbit() { m_pose.position = m_target - forward() * m_distance; }
+void Camera::placeFromOrbit() {
+    m_pose.position = m_target - forward() * m_distance;
+}
 
 void Camera::orbit(float dxPixels, float dyPixels) {
     m_pose.yaw = wrapYaw(m_pose.yaw + dxPixels * kLookDegreesPerPixel * 2.0f);

@@ -73,9 +73,9 @@ Image loadImage(const std::filesystem::path& path, int channels, const std::stri
             checkImageSize(pw, ph, what, name);
         }
         if (stbi_info_from_file(f, &w, &h, &n) == 0) {
-            throw UsageError(what + " '" + name +
-                             "' is not a readable image (PNG, JPEG, BMP or TGA): " +
-                             stbi_failure_reason());
+            throw UsageError(
+                what + " '" + name +
+                "' is not a readable image (PNG, JPEG, BMP or TGA): " + stbi_failure_reason());
         }
         checkImageSize(w, h, what, name);
     } catch (const UsageError&) {
@@ -122,8 +122,8 @@ void ensureParentDirectory(const std::filesystem::path& path) {
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
     if (ec || !std::filesystem::is_directory(parent)) {
-        throw UsageError("cannot create directory '" + parent.string() + "' for '" +
-                         path.string() + "': " + (ec ? ec.message() : "not a directory"));
+        throw UsageError("cannot create directory '" + parent.string() + "' for '" + path.string() +
+                         "': " + (ec ? ec.message() : "not a directory"));
     }
 }
 
@@ -179,8 +179,7 @@ void savePfm(const std::filesystem::path& path, const ImageF& image) {
 }
 
 namespace {
-template <class Img>
-void flip(Img& image) {
+template <class Img> void flip(Img& image) {
     const std::size_t row = std::size_t(image.width) * image.channels;
     for (int y = 0; y < image.height / 2; ++y) {
         std::swap_ranges(image.pixels.begin() + std::ptrdiff_t(y * row),
@@ -190,7 +189,11 @@ void flip(Img& image) {
 }
 } // namespace
 
-void flipRows(Image& image) { flip(image); }
-void flipRows(ImageF& image) { flip(image); }
+void flipRows(Image& image) {
+    flip(image);
+}
+void flipRows(ImageF& image) {
+    flip(image);
+}
 
 } // namespace pfx

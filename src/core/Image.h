@@ -33,7 +33,8 @@ struct ImageF {
     std::vector<float> pixels;
 
     ImageF() = default;
-    ImageF(int w, int h, int c) : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c) {}
+    ImageF(int w, int h, int c)
+        : width(w), height(h), channels(c), pixels(std::size_t(w) * h * c) {}
     float* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * channels]; }
     const float* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * channels]; }
 };

@@ -104,8 +104,9 @@ int editDistance(std::string_view a, std::string_view b) {
 std::vector<float> parseComponents(const Param& p, std::string_view text, std::size_t n) {
     const std::vector<std::string> parts = split(trim(text), ',');
     if (parts.size() != n) {
-        reject(p, text, n == 2 ? "does not have two comma-separated components"
-                               : "does not have three comma-separated components");
+        reject(p, text,
+               n == 2 ? "does not have two comma-separated components"
+                      : "does not have three comma-separated components");
     }
     std::vector<float> v;
     for (const std::string& part : parts) {
@@ -134,13 +135,17 @@ glm::vec3 parseVec3(const Param& p, std::string_view text) {
 
 std::string Param::toString() const {
     switch (type) {
-    case ParamType::Bool: return as<bool>() ? "true" : "false";
-    case ParamType::Int: return std::to_string(as<int>());
-    case ParamType::Float: return formatNumber(as<float>());
+    case ParamType::Bool:
+        return as<bool>() ? "true" : "false";
+    case ParamType::Int:
+        return std::to_string(as<int>());
+    case ParamType::Float:
+        return formatNumber(as<float>());
     case ParamType::Choice: {
         const int i = as<int>();
-        return (i >= 0 && i < static_cast<int>(choices.size())) ? choices[static_cast<std::size_t>(i)]
-                                                                 : std::to_string(i);
+        return (i >= 0 && i < static_cast<int>(choices.size()))
+                   ? choices[static_cast<std::size_t>(i)]
+                   : std::to_string(i);
     }
     case ParamType::Vec2: {
         const glm::vec2& v = as<glm::vec2>();
@@ -151,14 +156,16 @@ std::string Param::toString() const {
         const glm::vec3& v = as<glm::vec3>();
         return formatNumber(v.x) + "," + formatNumber(v.y) + "," + formatNumber(v.z);
     }
-    case ParamType::Text: return as<std::string>();
+    case ParamType::Text:
+        return as<std::string>();
     }
     return {};
 }
 
 std::string Param::allowed() const {
     switch (type) {
-    case ParamType::Bool: return "true or false";
+    case ParamType::Bool:
+        return "true or false";
     case ParamType::Int:
         return "an integer in [" + std::to_string(static_cast<long long>(min)) + ", " +
                std::to_string(static_cast<long long>(max)) + "]";
@@ -176,8 +183,10 @@ std::string Param::allowed() const {
     case ParamType::Vec3:
         return "x,y,z with each component in [" + formatNumber(min) + ", " + formatNumber(max) +
                "]";
-    case ParamType::Color: return "r,g,b each in [0, 1], or #rrggbb";
-    case ParamType::Text: return "a text (a file path)";
+    case ParamType::Color:
+        return "r,g,b each in [0, 1], or #rrggbb";
+    case ParamType::Text:
+        return "a text (a file path)";
     }
     return {};
 }
@@ -187,7 +196,8 @@ void Param::set(std::string_view text) const {
     switch (type) {
     case ParamType::Bool: {
         std::string l = t;
-        std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return std::tolower(c); });
+        std::transform(l.begin(), l.end(), l.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
         if (l == "true" || l == "1" || l == "on" || l == "yes") {
             as<bool>() = true;
         } else if (l == "false" || l == "0" || l == "off" || l == "no") {
@@ -227,17 +237,25 @@ void Param::set(std::string_view text) const {
         return;
     }
     case ParamType::Vec3:
-    case ParamType::Color: as<glm::vec3>() = parseVec3(*this, text); return;
-    case ParamType::Text: as<std::string>() = t; return;
+    case ParamType::Color:
+        as<glm::vec3>() = parseVec3(*this, text);
+        return;
+    case ParamType::Text:
+        as<std::string>() = t;
+        return;
     }
 }
 
 nlohmann::json Param::toJson() const {
     switch (type) {
-    case ParamType::Bool: return as<bool>();
-    case ParamType::Int: return as<int>();
-    case ParamType::Float: return as<float>();
-    case ParamType::Choice: return toString();
+    case ParamType::Bool:
+        return as<bool>();
+    case ParamType::Int:
+        return as<int>();
+    case ParamType::Float:
+        return as<float>();
+    case ParamType::Choice:
+        return toString();
     case ParamType::Vec2: {
         const glm::vec2& v = as<glm::vec2>();
         return nlohmann::json::array({v.x, v.y});
@@ -247,7 +265,8 @@ nlohmann::json Param::toJson() const {
         const glm::vec3& v = as<glm::vec3>();
         return nlohmann::json::array({v.x, v.y, v.z});
     }
-    case ParamType::Text: return as<std::string>();
+    case ParamType::Text:
+        return as<std::string>();
     }
     return nullptr;
 }
@@ -256,10 +275,9 @@ void Param::fromJson(const nlohmann::json& value) const {
     // JSON values go through the same text parser so every rule applies once.
     if (value.is_string()) {
         if (type == ParamType::Bool || type == ParamType::Int || type == ParamType::Float) {
-            reject(*this, value.get<std::string>(), "is a JSON string, not a " +
-                                                        std::string(type == ParamType::Bool
-                                                                        ? "boolean"
-                                                                        : "number"));
+            reject(*this, value.get<std::string>(),
+                   "is a JSON string, not a " +
+                       std::string(type == ParamType::Bool ? "boolean" : "number"));
         }
         set(value.get<std::string>());
     } else if (value.is_boolean()) {
@@ -280,8 +298,8 @@ void Param::fromJson(const nlohmann::json& value) const {
             reject(*this, value.dump(), "is an array");
         }
         const std::size_t n = type == ParamType::Vec2 ? 2 : 3;
-        if (value.size() != n || !std::all_of(value.begin(), value.end(),
-                                              [](const auto& c) { return c.is_number(); })) {
+        if (value.size() != n ||
+            !std::all_of(value.begin(), value.end(), [](const auto& c) { return c.is_number(); })) {
             reject(*this, value.dump(),
                    n == 2 ? "is not an array of two numbers" : "is not an array of three numbers");
         }

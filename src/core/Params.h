@@ -51,10 +51,7 @@ struct Param {
     /// "float in [0, 0.1]", "one of per-vertex|per-pixel", "x,y,z each in [-50, 50]".
     std::string allowed() const;
 
-    template <class T>
-    T& as() const {
-        return *static_cast<T*>(target);
-    }
+    template <class T> T& as() const { return *static_cast<T*>(target); }
 };
 
 /// Handed to describe(): each call declares one field of the settings struct.
@@ -76,10 +73,10 @@ public:
     /// Marks the parameter declared last as one whose change rebuilds something
     /// (Param::rebuilds).
     void rebuilds();
-    void vec2(std::string_view name, glm::vec2& value, float min, float max,
-              std::string_view help, std::string_view unit = "");
-    void vec3(std::string_view name, glm::vec3& value, float min, float max,
-              std::string_view help, std::string_view unit = "");
+    void vec2(std::string_view name, glm::vec2& value, float min, float max, std::string_view help,
+              std::string_view unit = "");
+    void vec3(std::string_view name, glm::vec3& value, float min, float max, std::string_view help,
+              std::string_view unit = "");
     void color(std::string_view name, glm::vec3& value, std::string_view help);
     void text(std::string_view name, std::string& value, std::string_view help);
 

@@ -31,7 +31,9 @@ void Buffer::respecify(std::size_t bytes, const void* data) {
     m_size = bytes;
 }
 
-void Buffer::bind() const { glBindBuffer(m_target, id()); }
+void Buffer::bind() const {
+    glBindBuffer(m_target, id());
+}
 
 std::vector<std::byte> Buffer::read() const {
     std::vector<std::byte> out(m_size);
@@ -44,9 +46,13 @@ std::vector<std::byte> Buffer::read() const {
     return out;
 }
 
-void Buffer::bindAs(GLenum target) const { glBindBuffer(target, id()); }
+void Buffer::bindAs(GLenum target) const {
+    glBindBuffer(target, id());
+}
 
-void Buffer::bindBase(GLuint index) const { glBindBufferBase(m_target, index, id()); }
+void Buffer::bindBase(GLuint index) const {
+    glBindBufferBase(m_target, index, id());
+}
 
 void Buffer::bindRange(GLuint index, std::size_t offset, std::size_t bytes) const {
     glBindBufferRange(m_target, index, id(), static_cast<GLintptr>(offset),

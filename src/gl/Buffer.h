@@ -46,12 +46,12 @@ private:
 };
 
 /// One std140 struct in a uniform buffer, bound to a fixed binding point.
-template <class Block>
-class UniformBlock {
+template <class Block> class UniformBlock {
 public:
     UniformBlock() = default;
     explicit UniformBlock(GLuint binding)
-        : m_buffer(GL_UNIFORM_BUFFER, sizeof(Block), nullptr, GL_DYNAMIC_DRAW), m_binding(binding) {}
+        : m_buffer(GL_UNIFORM_BUFFER, sizeof(Block), nullptr, GL_DYNAMIC_DRAW), m_binding(binding) {
+    }
 
     void upload(const Block& block) { m_buffer.update(0, sizeof(Block), &block); }
     void bind() const { m_buffer.bindBase(m_binding); }

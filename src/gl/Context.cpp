@@ -18,8 +18,9 @@ long long emulationNumber(std::string_view item, std::string_view value, long lo
     const auto* end = value.data() + value.size();
     const auto [ptr, ec] = std::from_chars(value.data(), end, n);
     if (ec != std::errc() || ptr != end || n < 1 || n > max) {
-        throw UsageError("PARKFX_GL_EMULATE: '" + std::string(item) + "' needs a whole number in [1, " +
-                         std::to_string(max) + "]; " + kEmulationAllowed);
+        throw UsageError("PARKFX_GL_EMULATE: '" + std::string(item) +
+                         "' needs a whole number in [1, " + std::to_string(max) + "]; " +
+                         kEmulationAllowed);
     }
     return n;
 }

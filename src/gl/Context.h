@@ -24,8 +24,8 @@ struct DriverEmulation {
     bool noClipDistance = false;
     bool noFloatLinear = false;
     bool noTextureReadback = false;
-    int maxTargetSize = 0;      ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
-    long long memoryMiB = 0;    ///< "memory=N": N MiB of GPU memory
+    int maxTargetSize = 0;   ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
+    long long memoryMiB = 0; ///< "memory=N": N MiB of GPU memory
 };
 /// Parses the comma-separated list; throws UsageError naming the bad item and what is allowed.
 DriverEmulation parseDriverEmulation(std::string_view text);
@@ -51,7 +51,8 @@ public:
 
 protected:
     Context() = default;
-    /// Called by subclasses once their context is current: reads GlInfo, checks 3.3, installs debug.
+    /// Called by subclasses once their context is current: reads GlInfo, checks 3.3, installs
+    /// debug.
     void initialiseGl(std::string kind, const ContextOptions& options);
 
     GlInfo m_info;

@@ -60,7 +60,9 @@ int GlInfo::maxTargetSize() const {
     return std::min({maxTextureSize, maxRenderbufferSize, maxViewport.x, maxViewport.y});
 }
 
-std::string GlInfo::summary() const { return renderer + " | " + version; }
+std::string GlInfo::summary() const {
+    return renderer + " | " + version;
+}
 
 bool GlInfo::softwareRenderer() const {
     for (const char* name : {"llvmpipe", "softpipe", "SwiftShader", "Software Rasterizer"}) {
@@ -155,8 +157,8 @@ void checkTargetSize(const GlInfo& info, glm::ivec2 size, const std::string& wha
                              " needs about " + std::to_string(needMiB) +
                              " MiB of render targets; this GPU allows " +
                              std::to_string(info.memoryMiB / 2) + " MiB (half of " +
-                             std::to_string(info.memoryMiB) + " MiB, " + info.memorySource +
-                             ", " + info.renderer + ")");
+                             std::to_string(info.memoryMiB) + " MiB, " + info.memorySource + ", " +
+                             info.renderer + ")");
         }
     }
 }
@@ -211,11 +213,11 @@ void DebugOutput::onMessage(GLenum source, GLenum type, GLuint id, GLenum severi
     } else if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) {
         return; // chatter (buffer placement hints and the like)
     }
-    const char* kind = type == GL_DEBUG_TYPE_ERROR                ? "error"
-                       : type == GL_DEBUG_TYPE_PERFORMANCE        ? "performance"
+    const char* kind = type == GL_DEBUG_TYPE_ERROR                 ? "error"
+                       : type == GL_DEBUG_TYPE_PERFORMANCE         ? "performance"
                        : type == GL_DEBUG_TYPE_DEPRECATED_BEHAVIOR ? "deprecated"
-                       : type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR ? "undefined behaviour"
-                                                                  : "message";
+                       : type == GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR  ? "undefined behaviour"
+                                                                   : "message";
     m_messages.emplace_back(std::string("GL ") + kind + " " + std::to_string(id) + ": " + text);
     while (m_messages.size() > 64) {
         m_messages.pop_front();

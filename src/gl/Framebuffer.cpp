@@ -112,21 +112,28 @@ void Framebuffer::check() const {
     }
 }
 
-void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, id()); }
+void Framebuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, id());
+}
 
 void Framebuffer::bindWithViewport(glm::ivec2 size) const {
     bind();
     glViewport(0, 0, size.x, size.y);
 }
 
-void Framebuffer::bindDefault() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+void Framebuffer::bindDefault() {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
 
 std::string framebufferStatusName(GLenum status) {
     switch (status) {
-    case GL_FRAMEBUFFER_COMPLETE: return "complete";
-    case GL_FRAMEBUFFER_UNDEFINED: return "GL_FRAMEBUFFER_UNDEFINED (no default framebuffer)";
+    case GL_FRAMEBUFFER_COMPLETE:
+        return "complete";
+    case GL_FRAMEBUFFER_UNDEFINED:
+        return "GL_FRAMEBUFFER_UNDEFINED (no default framebuffer)";
     case GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT:
-        return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT (an attachment is not renderable or has size 0)";
+        return "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT (an attachment is not renderable or has size "
+               "0)";
     case GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT:
         return "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT (nothing attached)";
     case GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER:
@@ -138,8 +145,10 @@ std::string framebufferStatusName(GLenum status) {
     case GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE:
         return "GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE (attachments differ in sample count)";
     case GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS:
-        return "GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS (layered and non-layered attachments mixed)";
-    default: return "status 0x" + std::to_string(status);
+        return "GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS (layered and non-layered attachments "
+               "mixed)";
+    default:
+        return "status 0x" + std::to_string(status);
     }
 }
 

@@ -138,7 +138,9 @@ void GpuTimer::end() {
         m_ring->end();
     }
 }
-int GpuTimer::poll() { return m_ring ? m_ring->poll() : 0; }
+int GpuTimer::poll() {
+    return m_ring ? m_ring->poll() : 0;
+}
 void GpuTimer::finish() {
     if (m_ring) {
         m_ring->finish();

@@ -24,7 +24,6 @@ private:
     explicit Query(GLuint id) : Object(id) {}
 };
 
-
 /// A ring of queries of one target (GL_TIME_ELAPSED, GL_SAMPLES_PASSED) read
 /// without waiting: results arrive a few frames late. GL_TIMESTAMP makes each
 /// span a pair of time stamps and its result their difference in ns: such a

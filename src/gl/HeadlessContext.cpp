@@ -16,16 +16,24 @@ namespace pfx::gl {
 
 namespace {
 
-bool clientHas(const char* ext) { return epoxy_has_egl_extension(EGL_NO_DISPLAY, ext); }
+bool clientHas(const char* ext) {
+    return epoxy_has_egl_extension(EGL_NO_DISPLAY, ext);
+}
 
 std::string eglErrorName(EGLint e) {
     switch (e) {
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH: no OpenGL 3.3 core profile here";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC: out of memory";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_MATCH:
+        return "EGL_BAD_MATCH: no OpenGL 3.3 core profile here";
+    case EGL_BAD_ATTRIBUTE:
+        return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+        return "EGL_BAD_CONFIG";
+    case EGL_BAD_ALLOC:
+        return "EGL_BAD_ALLOC: out of memory";
+    case EGL_BAD_DISPLAY:
+        return "EGL_BAD_DISPLAY";
+    case EGL_NOT_INITIALIZED:
+        return "EGL_NOT_INITIALIZED";
     default: {
         char buf[32];
         std::snprintf(buf, sizeof(buf), "EGL error 0x%04x", static_cast<unsigned>(e));
@@ -58,9 +66,10 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
         why = "EGL_KHR_surfaceless_context is missing";
         return EGL_NO_CONTEXT;
     }
-    std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    std::vector<EGLint> attribs = {
+        EGL_CONTEXT_MAJOR_VERSION,       3,
+        EGL_CONTEXT_MINOR_VERSION,       3,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
     if (debug) {
         attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
     }
@@ -84,8 +93,7 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
     return ctx;
 }
 
-bool tryDisplay(EGLDisplay display, std::string kind, bool debug, Attempt& out,
-                std::string& why) {
+bool tryDisplay(EGLDisplay display, std::string kind, bool debug, Attempt& out, std::string& why) {
     if (display == EGL_NO_DISPLAY) {
         return false;
     }
@@ -123,14 +131,14 @@ bool tryDevices(bool debug, Attempt& out, std::string& why) {
         for (EGLDeviceEXT device : devices) {
             const char* exts = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
             const bool software =
-                exts != nullptr && std::string(exts).find("EGL_MESA_device_software") !=
-                                       std::string::npos;
+                exts != nullptr &&
+                std::string(exts).find("EGL_MESA_device_software") != std::string::npos;
             if (software != (pass == 1)) {
                 continue;
             }
             EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-            if (tryDisplay(display, software ? "headless EGL (software device)"
-                                             : "headless EGL (device)",
+            if (tryDisplay(display,
+                           software ? "headless EGL (software device)" : "headless EGL (device)",
                            debug, out, why)) {
                 return true;
             }

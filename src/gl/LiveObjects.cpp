@@ -14,16 +14,26 @@ std::array<std::atomic<long>, kObjectTypeCount>& counters() {
 
 std::string_view objectTypeName(ObjectType type) {
     switch (type) {
-    case ObjectType::Buffer: return "buffer";
-    case ObjectType::VertexArray: return "vertex array";
-    case ObjectType::Texture: return "texture";
-    case ObjectType::Sampler: return "sampler";
-    case ObjectType::Framebuffer: return "framebuffer";
-    case ObjectType::Renderbuffer: return "renderbuffer";
-    case ObjectType::Shader: return "shader";
-    case ObjectType::Program: return "program";
-    case ObjectType::Query: return "query";
-    case ObjectType::Count: break;
+    case ObjectType::Buffer:
+        return "buffer";
+    case ObjectType::VertexArray:
+        return "vertex array";
+    case ObjectType::Texture:
+        return "texture";
+    case ObjectType::Sampler:
+        return "sampler";
+    case ObjectType::Framebuffer:
+        return "framebuffer";
+    case ObjectType::Renderbuffer:
+        return "renderbuffer";
+    case ObjectType::Shader:
+        return "shader";
+    case ObjectType::Program:
+        return "program";
+    case ObjectType::Query:
+        return "query";
+    case ObjectType::Count:
+        break;
     }
     return "?";
 }

@@ -14,8 +14,7 @@ namespace detail {
 void deleteObject(ObjectType type, GLuint id);
 }
 
-template <ObjectType Type>
-class Object {
+template <ObjectType Type> class Object {
 public:
     Object() = default;
     ~Object() { reset(); }

@@ -18,7 +18,8 @@ std::string shaderHeader(ShaderDialect dialect) {
                "precision highp samplerCube;\n"
                "precision highp sampler2DShadow;\n"
                "precision highp sampler2DArrayShadow;\n";
-    case ShaderDialect::Glsl330Core: break;
+    case ShaderDialect::Glsl330Core:
+        break;
     }
     return "#version 330 core\n";
 }
@@ -30,9 +31,13 @@ ShaderDialect currentDialect() {
                : ShaderDialect::Glsl330Core;
 }
 
-int currentVersion() { return epoxy_gl_version(); }
+int currentVersion() {
+    return epoxy_gl_version();
+}
 
-bool hasExtension(const char* name) { return epoxy_has_gl_extension(name); }
+bool hasExtension(const char* name) {
+    return epoxy_has_gl_extension(name);
+}
 
 bool allowParallelCompile() {
     if (hasExtension("GL_KHR_parallel_shader_compile")) {

@@ -6,14 +6,16 @@
 /// query, and the optional features GlInfo records (gl/Debug.h). Code above
 /// src/gl asks GlInfo or calls the wrappers of gl/State.h, never the loader.
 ///
-/// | feature            | desktop 3.3 core | ES 3.0 / WebGL2                      | without it           |
+/// | feature            | desktop 3.3 core | ES 3.0 / WebGL2                      | without it |
 /// |--------------------|------------------|--------------------------------------|----------------------|
-/// | timer queries      | core             | EXT_disjoint_timer_query(_webgl2)    | no GPU times         |
-/// | polygon mode       | core             | WEBGL_polygon_mode / NV_polygon_mode | no wireframe view    |
-/// | CLAMP_TO_BORDER    | core             | ES 3.2, EXT_texture_border_clamp     | not used: shaders test their bounds |
-/// | gl_ClipDistance    | core             | EXT_clip_cull_distance               | the fisheye's cut behind the eye is skipped |
-/// | R32F linear filter | core             | OES_texture_float_linear             | nearest reads of R32F targets |
-/// | texture read-back  | glGetTexImage    | none: read through a framebuffer     | the framebuffer path |
+/// | timer queries      | core             | EXT_disjoint_timer_query(_webgl2)    | no GPU times |
+/// | polygon mode       | core             | WEBGL_polygon_mode / NV_polygon_mode | no wireframe
+/// view    | | CLAMP_TO_BORDER    | core             | ES 3.2, EXT_texture_border_clamp     | not
+/// used: shaders test their bounds | | gl_ClipDistance    | core             |
+/// EXT_clip_cull_distance               | the fisheye's cut behind the eye is skipped | | R32F
+/// linear filter | core             | OES_texture_float_linear             | nearest reads of R32F
+/// targets | | texture read-back  | glGetTexImage    | none: read through a framebuffer     | the
+/// framebuffer path |
 
 #include "gl/Gl.h"
 

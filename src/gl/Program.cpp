@@ -100,8 +100,10 @@ bool isSamplerType(GLenum type) {
     case GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE:
     case GL_UNSIGNED_INT_SAMPLER_2D_MULTISAMPLE_ARRAY:
     case GL_UNSIGNED_INT_SAMPLER_BUFFER:
-    case GL_UNSIGNED_INT_SAMPLER_2D_RECT: return true;
-    default: return false;
+    case GL_UNSIGNED_INT_SAMPLER_2D_RECT:
+        return true;
+    default:
+        return false;
     }
 }
 
@@ -139,8 +141,7 @@ std::string ProgramDesc::key() const {
     return k;
 }
 
-TextureUnit::TextureUnit(ProgramDesc& desc, std::string_view name)
-    : index(desc.addSampler(name)) {}
+TextureUnit::TextureUnit(ProgramDesc& desc, std::string_view name) : index(desc.addSampler(name)) {}
 
 GLuint ProgramDesc::addSampler(std::string_view sampler) {
     if (std::find(samplers.begin(), samplers.end(), sampler) != samplers.end()) {
@@ -258,8 +259,7 @@ void Program::finish() {
         const std::optional<GLuint> binding = pending->blocks.find(name);
         if (!binding) {
             throw ShaderError("program '" + desc.name + "': uniform block '" + name +
-                              "' has no binding point (claimed: " + pending->blocks.names() +
-                              ")");
+                              "' has no binding point (claimed: " + pending->blocks.names() + ")");
         }
         glUniformBlockBinding(id, static_cast<GLuint>(b), *binding);
     }
@@ -299,14 +299,28 @@ void Program::finish() {
     }
 }
 
-void Program::use() const { glUseProgram(id()); }
+void Program::use() const {
+    glUseProgram(id());
+}
 
-void Program::setValue(GLint location, float v) { glUniform1f(location, v); }
-void Program::setValue(GLint location, int v) { glUniform1i(location, v); }
-void Program::setValue(GLint location, glm::vec2 v) { glUniform2fv(location, 1, &v.x); }
-void Program::setValue(GLint location, glm::vec3 v) { glUniform3fv(location, 1, &v.x); }
-void Program::setValue(GLint location, glm::vec4 v) { glUniform4fv(location, 1, &v.x); }
-void Program::setValue(GLint location, glm::ivec2 v) { glUniform2iv(location, 1, &v.x); }
+void Program::setValue(GLint location, float v) {
+    glUniform1f(location, v);
+}
+void Program::setValue(GLint location, int v) {
+    glUniform1i(location, v);
+}
+void Program::setValue(GLint location, glm::vec2 v) {
+    glUniform2fv(location, 1, &v.x);
+}
+void Program::setValue(GLint location, glm::vec3 v) {
+    glUniform3fv(location, 1, &v.x);
+}
+void Program::setValue(GLint location, glm::vec4 v) {
+    glUniform4fv(location, 1, &v.x);
+}
+void Program::setValue(GLint location, glm::ivec2 v) {
+    glUniform2iv(location, 1, &v.x);
+}
 void Program::setValue(GLint location, const glm::mat3& v) {
     glUniformMatrix3fv(location, 1, GL_FALSE, glm::value_ptr(v));
 }

@@ -31,8 +31,7 @@ namespace pfx::gl {
 
 /// A plain uniform of GLSL type T (float, int, glm vectors and matrices), by its place
 /// in the desc's uniform list.
-template <class T>
-struct Uniform {
+template <class T> struct Uniform {
     Uniform() = default;
     /// Adds uniform `name` to `desc` (throws if it is there already) and takes its place.
     Uniform(ProgramDesc& desc, std::string_view name);
@@ -46,8 +45,8 @@ struct ProgramDesc {
         : name(std::move(programName)), vertex(std::move(vertexPath)),
           fragment(std::move(fragmentPath)), defines(std::move(variantDefines)) {}
 
-    std::string name;     ///< for messages and the UI
-    std::string vertex;   ///< path in the shader tree, e.g. "scene/scene.vert"
+    std::string name;   ///< for messages and the UI
+    std::string vertex; ///< path in the shader tree, e.g. "scene/scene.vert"
     std::string fragment;
     std::vector<std::string> defines;  ///< "SHADOW_VSM", "CSM_CASCADES 4"
     std::vector<std::string> samplers; ///< sampler uniforms: the i-th reads texture unit i
@@ -109,13 +108,9 @@ public:
 
     void use() const;
 
-    template <class T>
-    void set(Uniform<T> u, const T& v) const {
-        setValue(location(u.slot), v);
-    }
+    template <class T> void set(Uniform<T> u, const T& v) const { setValue(location(u.slot), v); }
     /// Uniform arrays (the handle names the array, e.g. "uKernel").
-    template <class T>
-    void setArray(Uniform<T> u, std::span<const T> values) const {
+    template <class T> void setArray(Uniform<T> u, std::span<const T> values) const {
         setValues(location(u.slot), values.data(), static_cast<int>(values.size()));
     }
     /// -1 when the uniform is unused (optimised out) in this variant.

@@ -11,9 +11,9 @@ const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     const std::string key = desc.key();
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
-        auto program =
-            std::make_unique<Program>(m_batch ? Program::start(desc, *m_files, m_blocks, m_dialect)
-                                              : Program::build(desc, *m_files, m_blocks, m_dialect));
+        auto program = std::make_unique<Program>(
+            m_batch ? Program::start(desc, *m_files, m_blocks, m_dialect)
+                    : Program::build(desc, *m_files, m_blocks, m_dialect));
         program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }

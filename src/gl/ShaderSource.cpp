@@ -41,7 +41,9 @@ std::optional<std::string> DirectoryShaderFiles::read(const std::string& path) c
     return text.str();
 }
 
-std::string DirectoryShaderFiles::describe() const { return "directory " + m_root.string(); }
+std::string DirectoryShaderFiles::describe() const {
+    return "directory " + m_root.string();
+}
 
 long long DirectoryShaderFiles::stamp() const {
     long long newest = 0;
@@ -72,8 +74,7 @@ struct Expander {
         return static_cast<int>(out.files.size()) - 1;
     }
 
-    void expand(const std::string& path, const std::string& includedFrom, int fromLine,
-                int depth) {
+    void expand(const std::string& path, const std::string& includedFrom, int fromLine, int depth) {
         if (depth > 16) {
             throw ShaderError("#include nesting deeper than 16 at " + includedFrom + ":" +
                               std::to_string(fromLine) + " (an include cycle?)");
@@ -120,8 +121,8 @@ struct Expander {
                                       "and put the condition inside the included file");
                 }
                 expand(m[1].str(), path, number, depth + 1);
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) +
-                            "\n";
+                out.text +=
+                    "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
             } else if (std::regex_match(line, kVersion)) {
                 throw ShaderError(path + ":" + std::to_string(number) +
                                   ": shader files carry no #version (the loader adds it)");

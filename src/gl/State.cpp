@@ -10,8 +10,8 @@ namespace {
 constexpr GLuint kSamplerUnitsReset = 16; // units a pass may have bound a Sampler object to
 
 bool is32BitFloat(GLenum format) {
-    return format == GL_R32F || format == GL_RG32F || format == GL_RGB32F ||
-           format == GL_RGBA32F || format == GL_DEPTH_COMPONENT32F;
+    return format == GL_R32F || format == GL_RG32F || format == GL_RGB32F || format == GL_RGBA32F ||
+           format == GL_DEPTH_COMPONENT32F;
 }
 
 } // namespace
@@ -60,11 +60,14 @@ GLenum filterFor(const GlInfo& info, GLenum internalFormat, GLenum filter) {
         return filter;
     }
     switch (filter) {
-    case GL_LINEAR: return GL_NEAREST;
+    case GL_LINEAR:
+        return GL_NEAREST;
     case GL_LINEAR_MIPMAP_LINEAR:
     case GL_LINEAR_MIPMAP_NEAREST:
-    case GL_NEAREST_MIPMAP_LINEAR: return GL_NEAREST_MIPMAP_NEAREST;
-    default: return filter;
+    case GL_NEAREST_MIPMAP_LINEAR:
+        return GL_NEAREST_MIPMAP_NEAREST;
+    default:
+        return filter;
     }
 }
 

@@ -107,7 +107,8 @@ void Texture::specifyLevels(const void* const* data) {
             glTexImage3D(GL_TEXTURE_2D_ARRAY, level, static_cast<GLint>(f.internalFormat), s.x, s.y,
                          m_layers, 0, f.format, f.type, nullptr);
             break;
-        default: throw RuntimeError("internal error: unsupported texture target");
+        default:
+            throw RuntimeError("internal error: unsupported texture target");
         }
     }
 }
@@ -166,10 +167,18 @@ std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type, Read
     int components = 4;
     switch (fmt) {
     case GL_RED:
-    case GL_DEPTH_COMPONENT: components = 1; break;
-    case GL_RG: components = 2; break;
-    case GL_RGB: components = 3; break;
-    default: components = 4; break;
+    case GL_DEPTH_COMPONENT:
+        components = 1;
+        break;
+    case GL_RG:
+        components = 2;
+        break;
+    case GL_RGB:
+        components = 3;
+        break;
+    default:
+        components = 4;
+        break;
     }
     if (typ == GL_UNSIGNED_INT_24_8) {
         components = 1; // one packed 32-bit value per pixel
@@ -198,13 +207,15 @@ std::vector<std::byte> Texture::read(int level, GLenum format, GLenum type, Read
                                        static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i),
                                        id(), level);
             } else if (m_target == GL_TEXTURE_2D_ARRAY) {
-                glFramebufferTextureLayer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, id(), level, i);
+                glFramebufferTextureLayer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, id(), level,
+                                          i);
             } else {
                 glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_target, id(),
                                        level);
             }
             glReadBuffer(GL_COLOR_ATTACHMENT0);
-            glReadPixels(0, 0, s.x, s.y, fmt, typ, out.data() + layerBytes * static_cast<std::size_t>(i));
+            glReadPixels(0, 0, s.x, s.y, fmt, typ,
+                         out.data() + layerBytes * static_cast<std::size_t>(i));
         }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
         glDeleteFramebuffers(1, &fbo);
@@ -295,8 +306,12 @@ void Sampler::setBorderColor(glm::vec4 color) {
     glSamplerParameterfv(id(), GL_TEXTURE_BORDER_COLOR, &color.x);
 }
 
-void Sampler::bind(TextureUnit unit) const { glBindSampler(unit.index, id()); }
+void Sampler::bind(TextureUnit unit) const {
+    glBindSampler(unit.index, id());
+}
 
-void Sampler::unbind(TextureUnit unit) { glBindSampler(unit.index, 0); }
+void Sampler::unbind(TextureUnit unit) {
+    glBindSampler(unit.index, 0);
+}
 
 } // namespace pfx::gl

@@ -28,7 +28,9 @@ void VertexArray::indices(const Buffer& buffer) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer.id());
 }
 
-void VertexArray::bind() const { glBindVertexArray(id()); }
+void VertexArray::bind() const {
+    glBindVertexArray(id());
+}
 
 void VertexArray::repoint(const Attribute& a) {
     glVertexAttribPointer(a.location, a.components, a.type, a.normalized ? GL_TRUE : GL_FALSE,

@@ -50,8 +50,8 @@ void LightSettings::describe(ParamBuilder& b) {
     b.color("spot_color", spotColor, "the spot lamp's colour");
     b.number("spot_intensity", spotIntensity, 0.0f, 20.0f, "the spot lamp's intensity");
     b.number("spot_angle", spotAngle, 5.0f, 80.0f, "the spot cone's half-angle", "deg");
-    b.number("spot_softness", spotSoftness, 0.0f, 30.0f,
-             "angle over which the cone's edge fades", "deg");
+    b.number("spot_softness", spotSoftness, 0.0f, 30.0f, "angle over which the cone's edge fades",
+             "deg");
     b.number("spot_range", spotRange, 1.0f, 200.0f, "distance at which the spot light ends", "m");
     b.flag("lamps", lamps, "the lamp posts' point lights are on (dusk)");
     b.color("lamp_color", lampColor, "colour of the lamp posts' lights");

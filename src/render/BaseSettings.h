@@ -40,7 +40,7 @@ struct LightSettings {
     bool spot = false;
     glm::vec3 spotColor{1.0f, 0.9f, 0.7f};
     float spotIntensity = 3.0f;
-    float spotAngle = 38.0f;  ///< outer half-angle, degrees
+    float spotAngle = 38.0f;   ///< outer half-angle, degrees
     float spotSoftness = 8.0f; ///< degrees between full light and none
     float spotRange = 25.0f;
     bool lamps = false;

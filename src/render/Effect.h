@@ -116,8 +116,7 @@ struct EffectInfo {
 };
 
 /// The entry of technique E: E::programs() and, where E has one, E::shadingOptions().
-template <class E>
-EffectInfo effectEntry(std::string name) {
+template <class E> EffectInfo effectEntry(std::string name) {
     EffectInfo info{std::move(name), [] { return std::make_unique<E>(); }, &E::programs, {}};
     if constexpr (requires { E::shadingOptions(); }) {
         info.shading = E::shadingOptions();

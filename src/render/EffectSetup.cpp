@@ -10,19 +10,29 @@
 
 namespace pfx {
 
-gl::ShaderLibrary& EffectSetup::shaders() { return m_renderer.m_shaders; }
+gl::ShaderLibrary& EffectSetup::shaders() {
+    return m_renderer.m_shaders;
+}
 
-const gl::GlInfo& EffectSetup::glInfo() const { return m_renderer.m_context.info(); }
+const gl::GlInfo& EffectSetup::glInfo() const {
+    return m_renderer.m_context.info();
+}
 
-const Settings& EffectSetup::settings() const { return *m_renderer.m_settings; }
+const Settings& EffectSetup::settings() const {
+    return *m_renderer.m_settings;
+}
 
 GLuint EffectSetup::blockBinding(std::string_view block) const {
     return m_renderer.m_shaders.blocks().at(block);
 }
 
-void EffectSetup::addPass(PassDesc pass) { m_renderer.addPass(std::move(pass)); }
+void EffectSetup::addPass(PassDesc pass) {
+    m_renderer.addPass(std::move(pass));
+}
 
-void EffectSetup::addTarget(TargetDesc target) { m_renderer.m_inspector.add(std::move(target)); }
+void EffectSetup::addTarget(TargetDesc target) {
+    m_renderer.m_inspector.add(std::move(target));
+}
 
 void EffectSetup::addAction(EffectAction action) {
     m_renderer.m_actions.push_back(std::move(action));

@@ -81,7 +81,9 @@ ViewSelection FrameContext::viewSelection(const glm::mat4& viewProj, glm::ivec2 
     return v;
 }
 
-void FrameContext::drawLitScene(const SceneView& view) { renderer.drawLitScene(*this, view); }
+void FrameContext::drawLitScene(const SceneView& view) {
+    renderer.drawLitScene(*this, view);
+}
 
 void FrameContext::drawFullscreen() {
     renderer.m_emptyVao.bind();

@@ -25,18 +25,18 @@ struct GlInfo;
 
 /// What the caller supplies for one frame.
 struct FrameInput {
-    glm::ivec2 size{0};           ///< 0 in either side (a minimised window): nothing is drawn
+    glm::ivec2 size{0}; ///< 0 in either side (a minimised window): nothing is drawn
     CameraPose camera;
-    double time = 0.0;            ///< animation time, s
-    float dt = 1.0f / 60.0f;      ///< frame time, s (fixed in headless runs)
+    double time = 0.0;                ///< animation time, s
+    float dt = 1.0f / 60.0f;          ///< frame time, s (fixed in headless runs)
     std::optional<glm::ivec2> cursor; ///< pixel under the mouse, origin bottom-left
 };
 
 /// The shared targets every pass can use.
 struct SharedTargets {
     glm::ivec2 size{0};
-    gl::Texture2D color;  ///< linear HDR scene colour, RGBA16F
-    gl::Texture2D depth;  ///< depth of the main pass, DEPTH24
+    gl::Texture2D color; ///< linear HDR scene colour, RGBA16F
+    gl::Texture2D depth; ///< depth of the main pass, DEPTH24
     gl::Framebuffer sceneFbo;
     gl::Texture2D output; ///< the final image, RGBA8 sRGB-encoded
     gl::Framebuffer outputFbo;

@@ -7,7 +7,8 @@ namespace pfx {
 void FrameProfiler::insertPass(std::size_t index, std::string name, Stage stage) {
     auto timer = std::make_unique<gl::GpuTimer>(gl::GpuTimer::Kind::Pass, m_timers);
     timer->keepSamples(m_kept);
-    m_passTimers.insert(m_passTimers.begin() + static_cast<std::ptrdiff_t>(index), std::move(timer));
+    m_passTimers.insert(m_passTimers.begin() + static_cast<std::ptrdiff_t>(index),
+                        std::move(timer));
     m_stats.insert(m_stats.begin() + static_cast<std::ptrdiff_t>(index),
                    PassStats{std::move(name), stage, false, std::nullopt});
 }
@@ -30,7 +31,9 @@ void FrameProfiler::beginPass(std::size_t index, bool runs) {
     }
 }
 
-void FrameProfiler::endPass(std::size_t index) { m_passTimers[index]->end(); }
+void FrameProfiler::endPass(std::size_t index) {
+    m_passTimers[index]->end();
+}
 
 void FrameProfiler::endFrame(std::uint32_t enabled, const DrawCount& draws, double cpuMs) {
     for (Part& part : m_parts) {

@@ -26,7 +26,7 @@ struct PassStats {
 struct FrameStats {
     double cpuMs = 0.0;
     int drawCalls = 0;
-    int instancesDrawn = 0; ///< scene instances drawn, every view of the frame
+    int instancesDrawn = 0;  ///< scene instances drawn, every view of the frame
     int instancesCulled = 0; ///< left out by culling
     long long triangles = 0; ///< scene triangles drawn, every view of the frame
     std::uint64_t frameIndex = 0;

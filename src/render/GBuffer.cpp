@@ -43,16 +43,36 @@ void GBuffer::bindCleared(glm::ivec2 size, float far) {
 }
 
 std::vector<TargetDesc> GBuffer::targets() const {
-    return {{"gbuffer.distance", [this] { return &distance; }, {0.0f, 100.0f}, TargetChannels::R,
-             false, "distance from the camera, 0..100 m shown (R32F)"},
-            {"gbuffer.planar", [this] { return &planar; }, {0.0f, 100.0f}, TargetChannels::R,
-             false, "planar depth -z, 0..100 m shown (R32F, filtered linearly)"},
-            {"gbuffer.diffuse", [this] { return &diffuse; }, {0.0f, 1.0f}, TargetChannels::Rgb,
-             false, "diffuse colour"},
-            {"gbuffer.normal", [this] { return &normal; }, {-1.0f, 1.0f}, TargetChannels::Rgb,
-             false, "view-space normal, -1..1 shown"},
-            {"gbuffer.tangent", [this] { return &tangent; }, {-1.0f, 1.0f}, TargetChannels::Rgb,
-             false, "view-space tangent, -1..1 shown"}};
+    return {{"gbuffer.distance",
+             [this] { return &distance; },
+             {0.0f, 100.0f},
+             TargetChannels::R,
+             false,
+             "distance from the camera, 0..100 m shown (R32F)"},
+            {"gbuffer.planar",
+             [this] { return &planar; },
+             {0.0f, 100.0f},
+             TargetChannels::R,
+             false,
+             "planar depth -z, 0..100 m shown (R32F, filtered linearly)"},
+            {"gbuffer.diffuse",
+             [this] { return &diffuse; },
+             {0.0f, 1.0f},
+             TargetChannels::Rgb,
+             false,
+             "diffuse colour"},
+            {"gbuffer.normal",
+             [this] { return &normal; },
+             {-1.0f, 1.0f},
+             TargetChannels::Rgb,
+             false,
+             "view-space normal, -1..1 shown"},
+            {"gbuffer.tangent",
+             [this] { return &tangent; },
+             {-1.0f, 1.0f},
+             TargetChannels::Rgb,
+             false,
+             "view-space tangent, -1..1 shown"}};
 }
 
 gl::ProgramDesc GBuffer::programDesc() {

@@ -119,10 +119,11 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBi
         const glm::mat3 n = glm::transpose(glm::inverse(glm::mat3(in.model)));
         data.push_back({in.model, {glm::vec4(n[0], 0), glm::vec4(n[1], 0), glm::vec4(n[2], 0)}});
         const Sphere& local = meshBounds[static_cast<std::size_t>(in.mesh)];
-        const float scale = std::max({glm::length(glm::vec3(in.model[0])),
-                                      glm::length(glm::vec3(in.model[1])),
-                                      glm::length(glm::vec3(in.model[2]))});
-        m_bounds.push_back({glm::vec3(in.model * glm::vec4(local.centre, 1.0f)), local.radius * scale});
+        const float scale =
+            std::max({glm::length(glm::vec3(in.model[0])), glm::length(glm::vec3(in.model[1])),
+                      glm::length(glm::vec3(in.model[2]))});
+        m_bounds.push_back(
+            {glm::vec3(in.model * glm::vec4(local.centre, 1.0f)), local.radius * scale});
         if (k == 0 || key(order[k]) != key(order[k - 1])) {
             m_batches.push_back({in.mesh, in.material, static_cast<int>(k), 0, in.tags, in.index,
                                  in.castsShadow, in.coarseMesh});
@@ -134,7 +135,8 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBi
     // Materials at the uniform-buffer offset alignment.
     const auto align = static_cast<std::size_t>(std::max(info.uniformBufferOffsetAlignment, 16));
     m_materialStride = (sizeof(MaterialBlock) + align - 1) / align * align;
-    std::vector<std::byte> blocks(m_materialStride * std::max<std::size_t>(scene.materials.size(), 1));
+    std::vector<std::byte> blocks(m_materialStride *
+                                  std::max<std::size_t>(scene.materials.size(), 1));
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const Material& mat = scene.materials[i];
         MaterialBlock b;

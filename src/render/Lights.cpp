@@ -21,8 +21,14 @@ struct SkyPalette {
 
 /// light.sky: 0 day, 1 dusk.
 constexpr std::array<SkyPalette, 2> kSkies = {{
-    {{0.16f, 0.34f, 0.75f, 0}, {0.62f, 0.75f, 0.9f, 0}, {0.28f, 0.3f, 0.28f, 0}, {1.0f, 0.9f, 0.7f, 0}},
-    {{0.05f, 0.07f, 0.2f, 0}, {0.8f, 0.42f, 0.22f, 0}, {0.07f, 0.06f, 0.06f, 0}, {1.0f, 0.45f, 0.15f, 0}},
+    {{0.16f, 0.34f, 0.75f, 0},
+     {0.62f, 0.75f, 0.9f, 0},
+     {0.28f, 0.3f, 0.28f, 0},
+     {1.0f, 0.9f, 0.7f, 0}},
+    {{0.05f, 0.07f, 0.2f, 0},
+     {0.8f, 0.42f, 0.22f, 0},
+     {0.07f, 0.06f, 0.06f, 0},
+     {1.0f, 0.45f, 0.15f, 0}},
 }};
 
 } // namespace
@@ -30,8 +36,8 @@ constexpr std::array<SkyPalette, 2> kSkies = {{
 LightsBlock packLights(const LightSettings& ls, const ParkLayout& layout) {
     LightsBlock l;
     l.ambient = glm::vec4(ls.ambient, 0.0f);
-    const glm::vec3 sunDir = glm::length(ls.sunDirection) > 1e-6f ? glm::normalize(ls.sunDirection)
-                                                                   : glm::vec3(0, 1, 0);
+    const glm::vec3 sunDir =
+        glm::length(ls.sunDirection) > 1e-6f ? glm::normalize(ls.sunDirection) : glm::vec3(0, 1, 0);
     l.sunDirection = glm::vec4(sunDir, ls.sun ? 1.0f : 0.0f);
     l.sunColor = glm::vec4(ls.sunColor, 0.0f);
     l.spotPosition = glm::vec4(layout.spotPosition, ls.spot ? 1.0f : 0.0f);

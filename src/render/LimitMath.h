@@ -26,9 +26,9 @@ namespace pfx::limits {
 
 /// Every TexelFormat, in the enum's order (the rates' index).
 inline constexpr std::array kTexelFormats = {
-    TexelFormat::Rgba8, TexelFormat::Rgba16F,       TexelFormat::Rg16F,
-    TexelFormat::Rg32F, TexelFormat::R32F,          TexelFormat::R8,
-    TexelFormat::Rgba16FLinear, TexelFormat::R32FLinear,  TexelFormat::Depth};
+    TexelFormat::Rgba8,         TexelFormat::Rgba16F,    TexelFormat::Rg16F,
+    TexelFormat::Rg32F,         TexelFormat::R32F,       TexelFormat::R8,
+    TexelFormat::Rgba16FLinear, TexelFormat::R32FLinear, TexelFormat::Depth};
 inline constexpr std::size_t kTexelFormatCount = kTexelFormats.size();
 
 constexpr std::size_t index(TexelFormat f) {

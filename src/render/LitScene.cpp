@@ -77,7 +77,9 @@ gl::ProgramDesc LitScene::objectProgramDesc(std::string name, std::string vertex
     return d;
 }
 
-gl::TextureUnit LitScene::surfacesUnit() { return gl::TextureUnit(0); }
+gl::TextureUnit LitScene::surfacesUnit() {
+    return gl::TextureUnit(0);
+}
 
 std::size_t LitScene::KeyHash::operator()(const Key& k) const {
     return k.shading ^ (static_cast<std::size_t>(k.program) * 0x100000001b3ull) ^
@@ -280,8 +282,7 @@ void LitScene::draw(FrameContext& ctx, const SceneView& view, const Plan& plan,
     }
 }
 
-void LitScene::drawGBuffer(FrameContext& ctx, const GBufferPlan& plan,
-                           const gl::Program& program) {
+void LitScene::drawGBuffer(FrameContext& ctx, const GBufferPlan& plan, const gl::Program& program) {
     for (std::size_t i = 0; i < m_objects.size(); ++i) {
         if (plan.objects[i] != nullptr) {
             plan.objects[i]->use();

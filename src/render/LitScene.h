@@ -69,8 +69,8 @@ struct ShadingPart {
     std::string define; ///< which of the technique's options
     /// Whether it shades `view` this frame (its technique is on).
     std::function<bool(const SceneView&)> applies;
-    std::vector<SceneTexture> textures;     ///< one per sampler of the option, in order
-    std::vector<const gl::Buffer*> blocks;  ///< one per block of the option, in order
+    std::vector<SceneTexture> textures;    ///< one per sampler of the option, in order
+    std::vector<const gl::Buffer*> blocks; ///< one per block of the option, in order
 };
 
 /// A program of the lit scene, chosen per view: `desc(variant)` for the variant the

@@ -77,12 +77,13 @@ struct PassDesc {
 enum class TargetChannels { Rgb, R, G, B, A, RG };
 
 struct TargetDesc {
-    std::string name;                ///< "scene.color", "shadows.moments"
-    std::function<const gl::Texture*()> texture; ///< current texture (targets are re-created on resize)
-    glm::vec2 range{0.0f, 1.0f};     ///< values mapped to black..white in the PNG view
+    std::string name; ///< "scene.color", "shadows.moments"
+    std::function<const gl::Texture*()>
+        texture;                 ///< current texture (targets are re-created on resize)
+    glm::vec2 range{0.0f, 1.0f}; ///< values mapped to black..white in the PNG view
     TargetChannels channels = TargetChannels::Rgb;
-    bool linearColor = false;        ///< scene colour: sRGB-encode for display
-    std::string note;                ///< what the values mean
+    bool linearColor = false; ///< scene colour: sRGB-encode for display
+    std::string note;         ///< what the values mean
 };
 
 } // namespace pfx

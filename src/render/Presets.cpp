@@ -13,10 +13,9 @@ namespace {
 constexpr std::size_t kMaxPresetBytes = 1 << 20;
 
 /// Built-in presets in the order the gallery shows them (the assignment's task order).
-constexpr const char* kOrder[] = {"park",     "dusk",        "fisheye",     "glass",
-                                  "dof",      "hatching",    "paint",       "shadows-vsm",
-                                  "shadows-pcf", "shadows-csm", "relief",   "ssao",
-                                  "all"};
+constexpr const char* kOrder[] = {"park",     "dusk",  "fisheye",     "glass",       "dof",
+                                  "hatching", "paint", "shadows-vsm", "shadows-pcf", "shadows-csm",
+                                  "relief",   "ssao",  "all"};
 
 float number(const nlohmann::json& j, const char* key, const std::string& where) {
     if (!j.contains(key) || !j[key].is_number()) {
@@ -76,9 +75,8 @@ Preset parsePreset(const std::string& text, const std::string& where) {
             c["position"].size() != 3 ||
             !std::all_of(c["position"].begin(), c["position"].end(),
                          [](const auto& v) { return v.is_number(); })) {
-            throw UsageError(where +
-                             ": \"camera\" must be {\"position\": [x, y, z], \"yaw\": deg, "
-                             "\"pitch\": deg}");
+            throw UsageError(where + ": \"camera\" must be {\"position\": [x, y, z], \"yaw\": deg, "
+                                     "\"pitch\": deg}");
         }
         CameraPose pose;
         pose.position = {c["position"][0].get<float>(), c["position"][1].get<float>(),

@@ -22,7 +22,7 @@ struct Preset {
     std::string name;
     std::string description;
     std::optional<CameraPose> camera;
-    int frames = 1;               ///< frames rendered by `parkfx render`/`gallery` by default
+    int frames = 1; ///< frames rendered by `parkfx render`/`gallery` by default
     nlohmann::json params = nlohmann::json::object();
     std::string source; ///< where it was read from, for messages ("preset file 'x.json'")
 };

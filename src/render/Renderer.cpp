@@ -27,7 +27,9 @@ gl::ProgramDesc phongProgramDesc() {
     return d;
 }
 
-gl::ProgramDesc skyProgramDesc() { return {"sky", "scene/sky.vert", "scene/sky.frag"}; }
+gl::ProgramDesc skyProgramDesc() {
+    return {"sky", "scene/sky.vert", "scene/sky.frag"};
+}
 
 struct PresentProgram {
     gl::ProgramDesc desc{"present", "common/fullscreen.vert", "post/present.frag"};
@@ -38,8 +40,7 @@ struct PresentProgram {
 constexpr const char* kRendererBlocks[] = {"Frame", "Lights", "Material"};
 
 double msSince(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t)
-        .count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
 /// The blocks of the library: the renderer's, then every technique's shading options'.
@@ -75,13 +76,18 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
     const auto align =
         static_cast<std::size_t>(std::max(m_context.info().uniformBufferOffsetAlignment, 16));
     m_viewStride = (sizeof(FrameBlock) + align - 1) / align * align;
-    m_viewBlocks = gl::Buffer(GL_UNIFORM_BUFFER, m_viewStride * kViewSlots, nullptr, GL_STREAM_DRAW);
+    m_viewBlocks =
+        gl::Buffer(GL_UNIFORM_BUFFER, m_viewStride * kViewSlots, nullptr, GL_STREAM_DRAW);
     // Fine enough that the per-vertex fisheye bends the horizon smoothly.
     m_skyDome = GpuMesh(meshgen::sphere(1.0f, 96, 48));
     m_emptyVao = gl::VertexArray::create();
 
-    addPass({"main", Stage::Main, [this] { return !cameraImageMade(); },
-             [this](FrameContext& c) { mainPass(c); }, {}, {ViewKind::Camera}});
+    addPass({"main",
+             Stage::Main,
+             [this] { return !cameraImageMade(); },
+             [this](FrameContext& c) { mainPass(c); },
+             {},
+             {ViewKind::Camera}});
     addPass({"gbuffer", Stage::GBuffer, [this] { return gbufferRead(); },
              [this](FrameContext& c) { gbufferPass(c); }});
     addPass({"present", Stage::Present, [] { return true; },
@@ -89,16 +95,29 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
              [](glm::ivec2 size) {
                  // One tap of the linear colour (texture(), filtered), sRGB-encoded
                  // into the 8-bit output.
-                 return std::vector<FullscreenWork>{{"encode", static_cast<double>(size.x) * size.y,
+                 return std::vector<FullscreenWork>{{"encode",
+                                                     static_cast<double>(size.x) * size.y,
                                                      TexelFormat::Rgba8,
                                                      {{TexelFormat::Rgba16FLinear, 1.0}}}};
              }});
-    m_inspector.add({"scene.color", [this] { return &m_targets.color; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "linear HDR scene colour (RGBA16F)"});
-    m_inspector.add({"scene.depth", [this] { return &m_targets.depth; }, {0.9f, 1.0f},
-                     TargetChannels::R, false, "window-space depth of the main pass, 0.9..1 shown"});
-    m_inspector.add({"output", [this] { return &m_targets.output; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, false, "final image (sRGB, RGBA8)"});
+    m_inspector.add({"scene.color",
+                     [this] { return &m_targets.color; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "linear HDR scene colour (RGBA16F)"});
+    m_inspector.add({"scene.depth",
+                     [this] { return &m_targets.depth; },
+                     {0.9f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "window-space depth of the main pass, 0.9..1 shown"});
+    m_inspector.add({"output",
+                     [this] { return &m_targets.output; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     false,
+                     "final image (sRGB, RGBA8)"});
     for (TargetDesc& t : m_targets.gbuffer.targets()) {
         m_inspector.add(std::move(t));
     }
@@ -144,7 +163,9 @@ std::vector<gl::ProgramDesc> Renderer::programs() {
             TargetInspector::programDesc()};
 }
 
-void Renderer::applyPreset(const Preset& preset) { m_settings->applyPreset(preset); }
+void Renderer::applyPreset(const Preset& preset) {
+    m_settings->applyPreset(preset);
+}
 
 void Renderer::addPass(PassDesc desc) {
     const Stage stage = desc.stage;
@@ -156,9 +177,8 @@ void Renderer::addPass(PassDesc desc) {
 }
 
 bool Renderer::cameraImageMade() const {
-    return std::any_of(m_passes.begin(), m_passes.end(), [](const Pass& p) {
-        return p.desc.makesCameraImage && p.desc.enabled();
-    });
+    return std::any_of(m_passes.begin(), m_passes.end(),
+                       [](const Pass& p) { return p.desc.makesCameraImage && p.desc.enabled(); });
 }
 
 bool Renderer::gbufferRead() const {

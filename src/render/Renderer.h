@@ -111,9 +111,7 @@ public:
 
     // The named render targets (TargetInspector).
     const std::vector<TargetDesc>& targets() const { return m_inspector.targets(); }
-    const TargetDesc* findTarget(const std::string& name) const {
-        return m_inspector.find(name);
-    }
+    const TargetDesc* findTarget(const std::string& name) const { return m_inspector.find(name); }
     /// Renders target `desc` (layer / cube face `layer`) as 8-bit colour into an image.
     Image viewTarget(const TargetDesc& desc, int layer) { return m_inspector.view(desc, layer); }
     /// Renders it into `dst` (the buffers panel); dst's size is kept.
@@ -183,10 +181,10 @@ private:
     LightsBlock m_lightsData;
     gl::UniformBlock<FrameBlock> m_frameBlock;
     gl::UniformBlock<LightsBlock> m_lightsBlock;
-    gl::Buffer m_viewBlocks;       ///< Frame blocks of the non-camera views, one slot each
+    gl::Buffer m_viewBlocks; ///< Frame blocks of the non-camera views, one slot each
     std::size_t m_viewStride = 0;
-    int m_viewSlot = 0;            ///< next free slot this frame
-    std::uint32_t m_enabled = 0;   ///< bit i: technique i is on this frame
+    int m_viewSlot = 0;          ///< next free slot this frame
+    std::uint32_t m_enabled = 0; ///< bit i: technique i is on this frame
     std::array<MeshReplacement, 4> m_replacements{};
     std::size_t m_replacementCount = 0;
 

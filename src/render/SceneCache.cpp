@@ -22,7 +22,8 @@ void SceneCache::update(const SceneSettings& s, bool vertexCache) {
                      s.bushes == m_built.bushes)) {
         if (m_gpuScene && m_gpuScene->vertexCache() != vertexCache) { // the same scene re-uploaded
             m_gpuScene.reset();
-            m_gpuScene = std::make_unique<GpuScene>(*m_scene, m_info, m_materialBinding, vertexCache);
+            m_gpuScene =
+                std::make_unique<GpuScene>(*m_scene, m_info, m_materialBinding, vertexCache);
         }
         return;
     }

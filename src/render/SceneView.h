@@ -19,7 +19,7 @@ struct SceneView {
     glm::mat4 proj{1.0f};
     glm::vec3 eye{0.0f};
     glm::ivec2 size{0};
-    glm::vec4 projection{0.0f};      ///< near, far, fisheye a, mode: as FrameBlock::projection
+    glm::vec4 projection{0.0f};       ///< near, far, fisheye a, mode: as FrameBlock::projection
     std::uint32_t exclude = kTagNone; ///< tags left out (the glass object in its own cube map)
 
     bool camera() const { return kind == ViewKind::Camera; }

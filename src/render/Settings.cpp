@@ -18,8 +18,8 @@ Settings::Settings() {
 
 void Settings::applyPreset(const Preset& preset) {
     m_params.resetAll();
-    m_params.apply(preset.params, preset.source.empty() ? "preset '" + preset.name + "'"
-                                                        : preset.source);
+    m_params.apply(preset.params,
+                   preset.source.empty() ? "preset '" + preset.name + "'" : preset.source);
 }
 
 } // namespace pfx

@@ -38,7 +38,9 @@ ImageF readFloats(const gl::Texture& src, gl::Texture::ReadPath path) {
 
 } // namespace
 
-gl::ProgramDesc TargetInspector::programDesc() { return ViewProgram{}.desc; }
+gl::ProgramDesc TargetInspector::programDesc() {
+    return ViewProgram{}.desc;
+}
 
 void TargetInspector::start(gl::ShaderLibrary& shaders, const gl::GlInfo& info) {
     m_program = &shaders.get(m_handles.desc);

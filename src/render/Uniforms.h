@@ -19,7 +19,7 @@ struct FrameBlock {
     glm::vec4 cameraPos{0.0f};  ///< xyz world position, w = time in seconds
     glm::vec4 viewport{0.0f};   ///< width, height, 1/width, 1/height
     glm::vec4 projection{0.0f}; ///< near, far, fisheye a, mode (0 perspective, 1 fisheye)
-    glm::vec4 misc{0.0f};       ///< x = dt (s), y = frame index, z = exposure, w = 0 camera, 1 other view
+    glm::vec4 misc{0.0f}; ///< x = dt (s), y = frame index, z = exposure, w = 0 camera, 1 other view
 };
 static_assert(sizeof(FrameBlock) == 5 * 64 + 4 * 16);
 
@@ -37,11 +37,12 @@ struct LightsBlock {
     glm::vec4 pointPosition[kMaxPointLights]{}; ///< xyz, w = range in metres (0 = unlimited)
     glm::vec4 pointColor[kMaxPointLights]{};    ///< rgb, w unused
     glm::ivec4 counts{0};                       ///< x = point lights in use
-    glm::vec4 skyZenith{0.0f};  ///< rgb sky colour straight up
-    glm::vec4 skyHorizon{0.0f}; ///< rgb at the horizon
-    glm::vec4 skyGround{0.0f};  ///< rgb below the horizon
-    glm::vec4 skySun{0.0f};     ///< rgb of the sun's disc and glow in the sky
-    glm::vec4 emission{1.0f};   ///< x = scale of lamp-glow materials' emission (the globes glow when lit)
+    glm::vec4 skyZenith{0.0f};                  ///< rgb sky colour straight up
+    glm::vec4 skyHorizon{0.0f};                 ///< rgb at the horizon
+    glm::vec4 skyGround{0.0f};                  ///< rgb below the horizon
+    glm::vec4 skySun{0.0f};                     ///< rgb of the sun's disc and glow in the sky
+    glm::vec4 emission{
+        1.0f}; ///< x = scale of lamp-glow materials' emission (the globes glow when lit)
 };
 static_assert(sizeof(LightsBlock) == 7 * 16 + 2 * kMaxPointLights * 16 + 16 + 5 * 16);
 

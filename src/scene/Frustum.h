@@ -47,8 +47,7 @@ public:
 
     /// A view that is no frustum (the fisheye lens): everything within `range` of
     /// `eye` and within `halfAngle` (radians) of the unit `axis` it looks along.
-    static Frustum cone(const glm::vec3& eye, const glm::vec3& axis, float halfAngle,
-                        float range) {
+    static Frustum cone(const glm::vec3& eye, const glm::vec3& axis, float halfAngle, float range) {
         Frustum f;
         f.m_eye = eye;
         f.m_axis = axis;

@@ -298,7 +298,9 @@ MeshData cone(float radius, float height, int slices, int stacks) {
     return mesh;
 }
 
-float coneDepthError(int slices) { return 1.0f - std::cos(kPi / static_cast<float>(slices)); }
+float coneDepthError(int slices) {
+    return 1.0f - std::cos(kPi / static_cast<float>(slices));
+}
 
 // A torus: one patch, u around +Y, v around the tube (0 on the outer equator, then upwards).
 MeshData torus(float ringRadius, float tubeRadius, int segments, int sides) {

@@ -11,8 +11,8 @@ namespace pfx::meshgen {
 
 /// How box faces map texture coordinates.
 enum class BoxUv {
-    PerFace,  ///< each face spans [0,1]^2 (the paint wall's front face)
-    Metric,   ///< u, v in metres along the face (textures tile at world scale)
+    PerFace, ///< each face spans [0,1]^2 (the paint wall's front face)
+    Metric,  ///< u, v in metres along the face (textures tile at world scale)
 };
 
 /// A grid in the XZ plane centred on the origin, normal +Y, `cells` quads,

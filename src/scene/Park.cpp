@@ -22,22 +22,31 @@ constexpr float kRingOuter = 8.5f;
 constexpr float kAvenueHalfWidth = 1.5f;
 constexpr float kAvenueLength = kParkHalfSize - 2.0f - kRingOuter + 0.5f;
 constexpr float kHedgeLength = kParkHalfSize - 1.0f - 3.0f; // each of the eight pieces
-constexpr float kPathLift = 0.03f; // paths sit this far above the lawn
+constexpr float kPathLift = 0.03f;                          // paths sit this far above the lawn
 constexpr float kPi = 3.14159265358979f;
 
-glm::mat4 at(float x, float y, float z) { return glm::translate(glm::mat4(1.0f), {x, y, z}); }
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(float x, float y, float z) {
+    return glm::translate(glm::mat4(1.0f), {x, y, z});
+}
+glm::mat4 at(glm::vec3 p) {
+    return glm::translate(glm::mat4(1.0f), p);
+}
 glm::mat4 rotY(float degrees) {
     return glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0));
 }
-glm::mat4 scaled(glm::vec3 s) { return glm::scale(glm::mat4(1.0f), s); }
-glm::mat4 scaled(float s) { return glm::scale(glm::mat4(1.0f), glm::vec3(s)); }
+glm::mat4 scaled(glm::vec3 s) {
+    return glm::scale(glm::mat4(1.0f), s);
+}
+glm::mat4 scaled(float s) {
+    return glm::scale(glm::mat4(1.0f), glm::vec3(s));
+}
 
 /// A flat annulus (a disc when inner is 0) in the XZ plane, normal +Y, UVs in metres.
 MeshData annulus(float inner, float outer, int segments, int rings) {
     MeshData m;
     for (int r = 0; r <= rings; ++r) {
-        const float radius = inner + (outer - inner) * static_cast<float>(r) / static_cast<float>(rings);
+        const float radius =
+            inner + (outer - inner) * static_cast<float>(r) / static_cast<float>(rings);
         for (int s = 0; s <= segments; ++s) {
             const float a = 2.0f * kPi * static_cast<float>(s) / static_cast<float>(segments);
             Vertex v;
@@ -48,7 +57,9 @@ MeshData annulus(float inner, float outer, int segments, int rings) {
             m.vertices.push_back(v);
         }
     }
-    const auto idx = [&](int r, int s) { return static_cast<std::uint32_t>(r * (segments + 1) + s); };
+    const auto idx = [&](int r, int s) {
+        return static_cast<std::uint32_t>(r * (segments + 1) + s);
+    };
     for (int r = 0; r < rings; ++r) {
         for (int s = 0; s < segments; ++s) {
             // Counter-clockwise seen from above (+Y): angle grows towards -Z.
@@ -113,7 +124,8 @@ Materials addMaterials(Scene& s) {
     m.foliage = mat("foliage", Surface::Foliage, 1.5f, {0.85f, 1.0f, 0.8f}, glm::vec3(0.02f), 8.0f);
     m.foliageLight =
         mat("foliage-light", Surface::Foliage, 1.5f, {1.1f, 1.2f, 0.75f}, glm::vec3(0.02f), 8.0f);
-    m.conifer = mat("conifer", Surface::Foliage, 2.0f, {0.55f, 0.75f, 0.6f}, glm::vec3(0.02f), 8.0f);
+    m.conifer =
+        mat("conifer", Surface::Foliage, 2.0f, {0.55f, 0.75f, 0.6f}, glm::vec3(0.02f), 8.0f);
     m.wood = mat("wood", Surface::Wood, 1.0f, glm::vec3(1.0f), glm::vec3(0.18f), 32.0f);
     m.metal = mat("metal", Surface::Metal, 1.0f, {0.8f, 0.9f, 0.85f}, glm::vec3(0.55f), 64.0f);
     m.plaster = mat("plaster", Surface::Plaster, 0.5f, glm::vec3(1.0f), glm::vec3(0.05f), 8.0f);
@@ -174,12 +186,12 @@ struct Builder {
         // A crown of overlapping spheres round the top of the trunk.
         const int clusters = 4 + rng.integer(0, 2);
         for (int i = 0; i < clusters; ++i) {
-            const float a =
-                2.0f * kPi * (static_cast<float>(i) + rng.range(-0.2f, 0.2f)) / static_cast<float>(clusters);
+            const float a = 2.0f * kPi * (static_cast<float>(i) + rng.range(-0.2f, 0.2f)) /
+                            static_cast<float>(clusters);
             const float r = i == 0 ? 0.0f : rng.range(0.7f, 1.1f);
-            const glm::vec3 c = i == 0 ? glm::vec3(0, 3.9f, 0)
-                                       : glm::vec3(r * std::cos(a), rng.range(3.0f, 3.8f),
-                                                   r * std::sin(a));
+            const glm::vec3 c =
+                i == 0 ? glm::vec3(0, 3.9f, 0)
+                       : glm::vec3(r * std::cos(a), rng.range(3.0f, 3.8f), r * std::sin(a));
             const float radius = i == 0 ? 1.6f : rng.range(1.0f, 1.35f);
             s.add(sphere, i % 2 == 0 ? m.foliage : m.foliageLight,
                   base * at(c) * scaled(glm::vec3(radius, radius * 0.85f, radius)));
@@ -228,12 +240,11 @@ MeshData benchMesh(bool wood) {
                                         at(0, 0.45f, 0.2f - 0.16f * static_cast<float>(i))));
         }
         for (int i = 0; i < 2; ++i) { // backrest slats, leaning back
-            meshgen::append(out,
-                            placed(box({1.9f, 0.13f, 0.04f}, 0.25f),
-                                   at(0, 0.65f + 0.18f * static_cast<float>(i),
-                                      -0.17f - 0.04f * static_cast<float>(i)) *
-                                       glm::rotate(glm::mat4(1.0f), glm::radians(-12.0f),
-                                                   glm::vec3(1, 0, 0))));
+            meshgen::append(out, placed(box({1.9f, 0.13f, 0.04f}, 0.25f),
+                                        at(0, 0.65f + 0.18f * static_cast<float>(i),
+                                           -0.17f - 0.04f * static_cast<float>(i)) *
+                                            glm::rotate(glm::mat4(1.0f), glm::radians(-12.0f),
+                                                        glm::vec3(1, 0, 0))));
         }
     } else {
         for (float x : {-0.8f, 0.8f}) {
@@ -298,7 +309,8 @@ Scene buildPark(const ParkOptions& options) {
     // --- Pavilion (north-west) with the paint wall as its back wall.
     {
         const glm::vec3 c{-22.0f, 0.0f, -21.0f};
-        s.add(s.addMesh("pavilion-floor", box({9.0f, 0.3f, 6.5f})), m.stone, at(c + glm::vec3(0, 0.15f, 0)));
+        s.add(s.addMesh("pavilion-floor", box({9.0f, 0.3f, 6.5f})), m.stone,
+              at(c + glm::vec3(0, 0.15f, 0)));
         const int column = s.addMesh("pavilion-column", cylinder(0.2f, 3.0f, 20, 8, true));
         for (float x : {-4.0f, 4.0f}) {
             for (float z : {-2.7f, 2.7f}) {
@@ -334,10 +346,11 @@ Scene buildPark(const ParkOptions& options) {
     // --- Pedestal with the glass object (south-west, on a gravel plaza).
     {
         const glm::vec3 p{-12.0f, 0.0f, 12.0f};
-        s.add(s.addMesh("plaza", annulus(0.0f, 2.8f, 64, 4)), m.gravel, at(p + glm::vec3(0, kPathLift, 0)),
-              kTagPath);
+        s.add(s.addMesh("plaza", annulus(0.0f, 2.8f, 64, 4)), m.gravel,
+              at(p + glm::vec3(0, kPathLift, 0)), kTagPath);
         s.instances.back().castsShadow = false;
-        s.add(s.addMesh("pedestal-base", box({1.3f, 0.2f, 1.3f})), m.stone, at(p + glm::vec3(0, 0.1f, 0)));
+        s.add(s.addMesh("pedestal-base", box({1.3f, 0.2f, 1.3f})), m.stone,
+              at(p + glm::vec3(0, 0.1f, 0)));
         s.add(s.addMesh("pedestal", cylinder(0.42f, 1.1f, 32, 6, true)), m.stone,
               at(p + glm::vec3(0, 0.2f, 0)));
         L.glassRadius = 0.75f;
@@ -442,7 +455,8 @@ Scene buildPark(const ParkOptions& options) {
         const int meadow = s.addMesh("meadow", grid({600.0f, 600.0f}, {120, 120}));
         s.add(meadow, m.grass, at(0, -0.05f, 0), kTagGround);
         s.instances.back().castsShadow = false;
-        s.instances.back().coarseMesh = s.addMesh("meadow-coarse", grid({600.0f, 600.0f}, {12, 12}));
+        s.instances.back().coarseMesh =
+            s.addMesh("meadow-coarse", grid({600.0f, 600.0f}, {12, 12}));
         Rng woods(options.seed * 7919u + 13u);
         for (int placed = 0; placed < 140;) {
             const float a = woods.range(0.0f, 2.0f * kPi);

@@ -16,7 +16,7 @@ namespace pfx {
 
 struct ParkOptions {
     std::uint32_t seed = 1;
-    int trees = 44;   ///< randomly placed trees (the fixed ones come on top)
+    int trees = 44; ///< randomly placed trees (the fixed ones come on top)
     int bushes = 30;
 };
 

@@ -9,18 +9,7 @@
 
 namespace pfx {
 
-enum class Surface {
-    Grass,
-    Bark,
-    Foliage,
-    Wood,
-    Stone,
-    Gravel,
-    Plaster,
-    Metal,
-    Water,
-    Count
-};
+enum class Surface { Grass, Bark, Foliage, Wood, Stone, Gravel, Plaster, Metal, Water, Count };
 
 inline constexpr int kSurfaceCount = static_cast<int>(Surface::Count);
 

@@ -17,27 +17,27 @@ namespace pfx {
 
 struct Material {
     std::string name;
-    glm::vec3 ambient{1.0f};  ///< reflectance of ambient light (times the texture)
-    glm::vec3 diffuse{1.0f};  ///< times the texture
+    glm::vec3 ambient{1.0f}; ///< reflectance of ambient light (times the texture)
+    glm::vec3 diffuse{1.0f}; ///< times the texture
     glm::vec3 specular{0.0f};
     float shininess = 16.0f;
     glm::vec3 emissive{0.0f};
     float opacity = 1.0f;
-    int surface = -1;    ///< Surface texture layer, -1 for none
-    float uvScale = 1.0f; ///< texture repeats per UV unit (mesh UVs are in metres mostly)
+    int surface = -1;      ///< Surface texture layer, -1 for none
+    float uvScale = 1.0f;  ///< texture repeats per UV unit (mesh UVs are in metres mostly)
     bool lampGlow = false; ///< emissive only at full strength while the lamp lights are on
 };
 
 /// What an instance is, for passes that draw some objects differently or not at all.
 enum Tag : std::uint32_t {
     kTagNone = 0,
-    kTagGround = 1u << 0,   ///< the lawn
+    kTagGround = 1u << 0, ///< the lawn
     kTagPath = 1u << 1,
-    kTagGlass = 1u << 2,    ///< the glass object (left out of its own cube map)
+    kTagGlass = 1u << 2, ///< the glass object (left out of its own cube map)
     kTagPaintWall = 1u << 3,
-    kTagRelief = 1u << 4,   ///< the three stone-wall pieces (Instance::index 0..2)
+    kTagRelief = 1u << 4, ///< the three stone-wall pieces (Instance::index 0..2)
     kTagWater = 1u << 5,
-    kTagLamp = 1u << 6,     ///< glowing lamp heads
+    kTagLamp = 1u << 6, ///< glowing lamp heads
     kTagAll = 0xffffffffu,
 };
 
@@ -46,7 +46,7 @@ struct Instance {
     int material = 0;
     glm::mat4 model{1.0f};
     std::uint32_t tags = kTagNone;
-    int index = 0;            ///< e.g. which relief wall
+    int index = 0; ///< e.g. which relief wall
     bool castsShadow = true;
     /// A coarser tessellation of the same surface (-1: none) for views without the
     /// fisheye lens; the fine one is there for the lens's per-vertex projection.
@@ -57,16 +57,16 @@ struct Instance {
 struct ParkLayout {
     glm::vec3 glassCenter{0.0f};
     float glassRadius = 0.0f;
-    glm::mat4 paintWall{1.0f};     ///< model of the paint-wall box; its +Z face is the painted one
+    glm::mat4 paintWall{1.0f}; ///< model of the paint-wall box; its +Z face is the painted one
     glm::vec3 paintWallSize{0.0f};
     std::array<glm::mat4, 3> reliefWalls{}; ///< models of the relief boxes; +Z faces the path
     glm::vec3 reliefWallSize{0.0f};
-    glm::vec3 spotPosition{0.0f};  ///< the spot lamp's head
+    glm::vec3 spotPosition{0.0f}; ///< the spot lamp's head
     glm::vec3 spotDirection{0.0f};
     std::vector<glm::vec3> lampLights; ///< point lights at lamp-post heads
     glm::vec3 fountainCenter{0.0f};
     std::array<glm::vec3, 3> sculptures{}; ///< near, middle, far from the DoF viewpoint
-    CameraPose dofViewpoint; ///< objects near, middle and far in one view
+    CameraPose dofViewpoint;               ///< objects near, middle and far in one view
     /// The park proper (without the meadow and woods beyond the hedge): the box
     /// depth of field takes its dmin / dmax from. Empty: use Scene::bounds.
     Bounds bounds;

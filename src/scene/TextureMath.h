@@ -33,22 +33,30 @@ struct Rgb {
     float b;
 };
 
-inline Rgb operator*(Rgb c, float s) { return {c.r * s, c.g * s, c.b * s}; }
+inline Rgb operator*(Rgb c, float s) {
+    return {c.r * s, c.g * s, c.b * s};
+}
 
-inline float saturate(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
+inline float saturate(float x) {
+    return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
+}
 
 inline float smoothstep(float e0, float e1, float x) {
     const float t = saturate((x - e0) / (e1 - e0));
     return t * t * (3.0f - 2.0f * t);
 }
 
-inline float mix(float a, float b, float t) { return a + (b - a) * t; }
+inline float mix(float a, float b, float t) {
+    return a + (b - a) * t;
+}
 
 inline Rgb mix(Rgb a, Rgb b, float t) {
     return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t};
 }
 
-inline float fract(float x) { return x - std::floor(x); }
+inline float fract(float x) {
+    return x - std::floor(x);
+}
 
 /// The sRGB transfer function (IEC 61966-2-1), as the GL decodes an sRGB texture: encoded
 /// [0, 1] to linear light [0, 1], and back.

@@ -43,7 +43,7 @@ struct TonalArtMap {
 /// Mean darkness in linear light (1 - the mean of the decoded values) each generated tone is
 /// drawn to, on every drawn level.
 /// (The stored values of level 0 average about 0.10, 0.22, 0.36, 0.50, 0.64 and 0.80 of black.)
-inline constexpr std::array<float, kHatchTones> kHatchToneDarkness = {0.16f, 0.34f, 0.535f,
+inline constexpr std::array<float, kHatchTones> kHatchToneDarkness = {0.16f,  0.34f, 0.535f,
                                                                       0.695f, 0.83f, 0.94f};
 
 /// Draws a tonal art map of side `size`: a power of two in [32, 1024], else RuntimeError

@@ -9,9 +9,8 @@ namespace pfx {
 
 std::vector<std::uint32_t> vertexCacheOrder(const MeshData& mesh) {
     const bool valid = mesh.indices.size() % 3 == 0 &&
-                       std::all_of(mesh.indices.begin(), mesh.indices.end(), [&](std::uint32_t i) {
-                           return i < mesh.vertices.size();
-                       });
+                       std::all_of(mesh.indices.begin(), mesh.indices.end(),
+                                   [&](std::uint32_t i) { return i < mesh.vertices.size(); });
     if (!valid) { // not a triangle list of its vertices: left as it is
         return mesh.indices;
     }

@@ -95,15 +95,23 @@ void* allocateOrNull(std::size_t size, std::size_t alignment) noexcept {
 
 /// Out of line, as is countedAllocation: inlined into the operators, the compiler would match
 /// their malloc and free and warn about the sized forms.
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void release(void* p) noexcept {
+    std::free(p);
+}
 
-std::size_t alignmentOf(std::align_val_t a) { return static_cast<std::size_t>(a); }
+std::size_t alignmentOf(std::align_val_t a) {
+    return static_cast<std::size_t>(a);
+}
 
 } // namespace
 
 // Every replaceable form, so none falls through to the library's uncounted one.
-void* operator new(std::size_t size) { return allocateOrThrow(size, 0); }
-void* operator new[](std::size_t size) { return allocateOrThrow(size, 0); }
+void* operator new(std::size_t size) {
+    return allocateOrThrow(size, 0);
+}
+void* operator new[](std::size_t size) {
+    return allocateOrThrow(size, 0);
+}
 void* operator new(std::size_t size, std::align_val_t a) {
     return allocateOrThrow(size, alignmentOf(a));
 }
@@ -122,18 +130,42 @@ void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) 
 void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
     return allocateOrNull(size, alignmentOf(a));
 }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { release(p); }
+void operator delete(void* p) noexcept {
+    release(p);
+}
+void operator delete[](void* p) noexcept {
+    release(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+    release(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+    release(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+    release(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+    release(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+    release(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+    release(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+    release(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+    release(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    release(p);
+}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+    release(p);
+}
 
 namespace pfx::test {
 namespace {
@@ -190,14 +222,16 @@ constexpr int kCountedFrames = 4;
 using FrameAllocationTest = GlTest;
 
 /// Keeps the compiler from dropping an allocation whose pointer it can see go unused.
-void escape(const void* p) { asm volatile("" : : "g"(p) : "memory"); }
+void escape(const void* p) {
+    asm volatile("" : : "g"(p) : "memory");
+}
 
 TEST_F(FrameAllocationTest, TheCounterSeesEveryFormOfAllocation) {
     // The test below means something only if the replacement counts.
     Counting counting;
     void* plain = ::operator new(100);
     void* array = ::operator new[](100);
-    void* aligned = ::operator new(100, std::align_val_t{64});
+    void* aligned = ::operator new (100, std::align_val_t{64});
     void* nothrow = ::operator new(100, std::nothrow);
     std::vector<int> v(100); // through the standard allocator
     escape(v.data());
@@ -209,7 +243,7 @@ TEST_F(FrameAllocationTest, TheCounterSeesEveryFormOfAllocation) {
         ::operator delete(p);
     }
     ::operator delete[](array);
-    ::operator delete(aligned, std::align_val_t{64});
+    ::operator delete (aligned, std::align_val_t{64});
 }
 
 TEST_F(FrameAllocationTest, AFrameOfEveryPresetAllocatesNothing) {

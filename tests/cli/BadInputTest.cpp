@@ -31,7 +31,9 @@ struct Row {
     std::string emulate = {};          ///< PARKFX_GL_EMULATE for this run, if any
 };
 
-std::ostream& operator<<(std::ostream& os, const Row& row) { return os << row.name; }
+std::ostream& operator<<(std::ostream& os, const Row& row) {
+    return os << row.name;
+}
 
 void writeFile(const fs::path& path, const std::string& bytes) {
     fs::create_directories(path.parent_path());
@@ -56,10 +58,11 @@ void writePng(const fs::path& path, int side, int channels, std::uint8_t value) 
 
 /// A PNG signature and IHDR that declare a 20000x20000 RGB image, and nothing else.
 std::string hugePngHeader() {
-    const unsigned char bytes[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', // signature
-                                   0, 0, 0, 13, 'I', 'H', 'D', 'R',           // chunk
-                                   0, 0, 0x4e, 0x20, 0, 0, 0x4e, 0x20,        // 20000 x 20000
-                                   8, 2, 0, 0, 0, 0, 0, 0, 0};                // 8-bit RGB, crc
+    const unsigned char bytes[] = {0x89, 'P', 'N',  'G',  '\r', '\n', 0x1a, '\n', // signature
+                                   0,    0,   0,    13,   'I',  'H',  'D',  'R',  // chunk
+                                   0,    0,   0x4e, 0x20, 0,    0,    0x4e, 0x20, // 20000 x 20000
+                                   8,    2,   0,    0,    0,    0,    0,    0,
+                                   0}; // 8-bit RGB, crc
     return {reinterpret_cast<const char*>(bytes), sizeof(bytes)};
 }
 

@@ -11,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
@@ -173,8 +172,7 @@ TEST_F(Cli, ListParamsShowsFovWithItsAllowedRange) {
     // "  camera.fov   = 60   ...\n                 allowed: a number in [10, 150]"
     static const std::regex kFov(
         R"(camera\.fov[^\n]*\n[^\n]*allowed: [^\n]*\[[-0-9.]+, [-0-9.]+\])");
-    EXPECT_TRUE(std::regex_search(r.output, kFov)) << "no 'camera.fov ... allowed: [a, b]':\n"
-                                                   << r;
+    EXPECT_TRUE(std::regex_search(r.output, kFov)) << "no 'camera.fov ... allowed: [a, b]':\n" << r;
 }
 
 TEST_F(Cli, ListParamsJsonIsValidJson) {
@@ -199,8 +197,8 @@ TEST_F(Cli, HelpExitsZero) {
 }
 
 RunResult bench(const std::string& json) {
-    return runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames", "2",
-                      "--warmup", "1", "--json", json});
+    return runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames", "2", "--warmup",
+                      "1", "--json", json});
 }
 
 TEST_F(Cli, BenchWritesJsonWithPassTimings) {
@@ -383,10 +381,10 @@ TEST_F(Cli, BenchCompareOfJsonThatIsNoBenchFileIsAUsageError) {
     const std::string good = path("good.json");
     writeFile(good, R"({"presets": [{"name": "park", "passes": []}]})");
     // Valid JSON each, but not what bench writes: no error may escape as an internal one.
-    for (const char* text : {R"([1, 2])", R"({"presets": [1, 2]})", R"({"presets": {"a": 1}})",
-                             R"({"presets": [{"name": 3, "passes": []}]})",
-                             R"({"presets": [{"name": "park"}]})",
-                             R"({"presets": [{"name": "park", "passes": [{"name": 3}]}]})"}) {
+    for (const char* text :
+         {R"([1, 2])", R"({"presets": [1, 2]})", R"({"presets": {"a": 1}})",
+          R"({"presets": [{"name": 3, "passes": []}]})", R"({"presets": [{"name": "park"}]})",
+          R"({"presets": [{"name": "park", "passes": [{"name": 3}]}]})"}) {
         const std::string bad = path("bad.json");
         writeFile(bad, text);
         const RunResult r = runParkfx({"bench", "--compare", bad, good});
@@ -452,9 +450,9 @@ TEST_F(Cli, WithoutDebugOutputOrTimerQueriesTheImageIsTheSameAndANoteSaysWhy) {
     const pfx::Image expected = pfx::loadImage(path("out.png"), 4, "render output");
     fs::remove(path("out.png"));
 
-    const RunResult r = runParkfx({"render", "--preset", "park", "--size", "64x48", "-o",
-                                   path("out.png")},
-                                  "no-debug,no-timer");
+    const RunResult r =
+        runParkfx({"render", "--preset", "park", "--size", "64x48", "-o", path("out.png")},
+                  "no-debug,no-timer");
     ASSERT_EQ(r.exitCode, 0) << r;
     EXPECT_TRUE(mentions(r, "note: no GL debug output (KHR_debug)"));
     EXPECT_TRUE(mentions(r, "note: no timer queries"));
@@ -463,9 +461,8 @@ TEST_F(Cli, WithoutDebugOutputOrTimerQueriesTheImageIsTheSameAndANoteSaysWhy) {
 }
 
 TEST_F(Cli, WithoutAnisotropicFilteringTheRenderSaysSo) {
-    const RunResult r = runParkfx({"render", "--preset", "park", "--size", "64x48", "-o",
-                                   path("out.png")},
-                                  "no-anisotropy");
+    const RunResult r = runParkfx(
+        {"render", "--preset", "park", "--size", "64x48", "-o", path("out.png")}, "no-anisotropy");
     ASSERT_EQ(r.exitCode, 0) << r;
     EXPECT_TRUE(mentions(r, "note: no anisotropic filtering"));
     EXPECT_TRUE(fs::exists(path("out.png")));
@@ -474,8 +471,8 @@ TEST_F(Cli, WithoutAnisotropicFilteringTheRenderSaysSo) {
 // The platform seam (gl/Platform.h): where OpenGL ES lacks a feature, the desktop build
 // can be made to take the same fallback.
 TEST_F(Cli, WithoutPolygonModeTheWireframeViewDrawsFilledTrianglesAndSaysSo) {
-    const std::vector<std::string> wire = {"render", "--preset", "fisheye", "--size", "64x48",
-                                           "--set", "render.wireframe=true", "-o"};
+    const std::vector<std::string> wire = {
+        "render", "--preset", "fisheye", "--size", "64x48", "--set", "render.wireframe=true", "-o"};
     auto args = wire;
     args.push_back(path("wire.png"));
     ASSERT_EQ(runParkfx(args).exitCode, 0);
@@ -533,9 +530,9 @@ TEST_F(Cli, MesasNoOpDriverMeasuresCpuTimesButWritesNoBlankImage) {
     EXPECT_GT(park["draw_calls"].get<int>(), 0);
     EXPECT_TRUE(park["gpu_frame_ms"]["median"].is_null()) << "zeros are not GPU times";
 
-    const RunResult r = pfx::test::runProcess({"/usr/bin/env", "GALLIUM_NOOP=1", PARKFX_BINARY,
-                                               "render", "--preset", "park", "--size", "64x48",
-                                               "-o", path("out.png")});
+    const RunResult r =
+        pfx::test::runProcess({"/usr/bin/env", "GALLIUM_NOOP=1", PARKFX_BINARY, "render",
+                               "--preset", "park", "--size", "64x48", "-o", path("out.png")});
     EXPECT_EQ(r.exitCode, 2) << r;
     EXPECT_TRUE(mentions(r, "no-op driver (GALLIUM_NOOP is set): it draws nothing"));
     EXPECT_FALSE(fs::exists(path("out.png")));
@@ -546,9 +543,9 @@ TEST_F(Cli, BenchFrameTimeCountsAPassMadeEveryNthFrameAsOftenAsItRuns) {
     // frame's passes added up) it counts on the frames it runs in, not in every frame
     // (the sum of the passes' medians, about the main pass's time only, or, with one
     // frame in two, the cube map's time in full).
-    const RunResult r = runParkfx({"bench", "--preset", "glass", "--size", "64x48", "--frames",
-                                   "6", "--warmup", "1", "--no-limits", "--set",
-                                   "glass.update_every=3", "--json", path("bench.json")});
+    const RunResult r = runParkfx({"bench", "--preset", "glass", "--size", "64x48", "--frames", "6",
+                                   "--warmup", "1", "--no-limits", "--set", "glass.update_every=3",
+                                   "--json", path("bench.json")});
     ASSERT_EQ(r.exitCode, 0) << r;
     const nlohmann::json j = nlohmann::json::parse(readFile(path("bench.json")));
     const nlohmann::json& glass = j["presets"][0];
@@ -581,8 +578,8 @@ TEST_F(Cli, BenchFrameTimeCountsAPassMadeEveryNthFrameAsOftenAsItRuns) {
 }
 
 TEST_F(Cli, BenchWithoutTimerQueriesReportsCpuTimesAndNoGpuTimes) {
-    const RunResult r = runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames",
-                                   "2", "--warmup", "1", "--json", path("bench.json")},
+    const RunResult r = runParkfx({"bench", "--preset", "park", "--size", "64x48", "--frames", "2",
+                                   "--warmup", "1", "--json", path("bench.json")},
                                   "no-timer");
     ASSERT_EQ(r.exitCode, 0) << r;
     EXPECT_TRUE(mentions(r, "no GPU times"));

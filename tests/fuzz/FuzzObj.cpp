@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             }
         }
         for (const pfx::Vertex& v : mesh.vertices) {
-            const float n = v.normal.x * v.normal.x + v.normal.y * v.normal.y +
-                            v.normal.z * v.normal.z;
+            const float n =
+                v.normal.x * v.normal.x + v.normal.y * v.normal.y + v.normal.z * v.normal.z;
             if (!std::isfinite(v.position.x + v.position.y + v.position.z) ||
                 std::abs(n - 1.0f) > 1e-3f) {
                 __builtin_trap();

@@ -32,7 +32,9 @@ using Sets = std::vector<std::pair<std::string, std::string>>;
 constexpr glm::ivec2 kSize{256, 256};
 constexpr float kWall = 0.05f; ///< the wall's emission: far under every threshold used
 
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(glm::vec3 p) {
+    return glm::translate(glm::mat4(1.0f), p);
+}
 
 /// A dark wall filling the view 30 m ahead and, in front of it at the image's centre,
 /// a square of emission `spot` and side `side` metres 10 m from the camera (with the
@@ -53,9 +55,9 @@ struct FloatImage {
     glm::ivec2 size{0};
     std::vector<float> rgba;
     glm::vec3 at(int x, int y) const {
-        const std::size_t i =
-            (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.x) +
-             static_cast<std::size_t>(x)) * 4;
+        const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.x) +
+                               static_cast<std::size_t>(x)) *
+                              4;
         return {rgba.at(i), rgba.at(i + 1), rgba.at(i + 2)};
     }
 };
@@ -193,8 +195,8 @@ TEST_F(BloomTest, MoreLevelsAndMoreScatterSpreadWider) {
     // The chain moves light, it does not make any: the same sum (within what the
     // image's edges clamp away).
     EXPECT_NEAR(six.sum(), two.sum(), 0.1 * two.sum());
-    const Added narrow = addedLight(spotScene(glm::vec3(20.0f)),
-                                    {{"bloom.levels", "6"}, {"bloom.scatter", "0.3"}});
+    const Added narrow =
+        addedLight(spotScene(glm::vec3(20.0f)), {{"bloom.levels", "6"}, {"bloom.scatter", "0.3"}});
     EXPECT_GT(at48(six), 2.0f * at48(narrow));
 }
 
@@ -208,9 +210,9 @@ TEST_F(BloomTest, BrightPassFollowsTheSoftKneeCurve) {
             auto s = std::make_unique<Scene>();
             s->add(s->addMesh("wall", meshgen::box({80.0f, 80.0f, 0.5f}, 2.0f)),
                    s->addMaterial(emissive(c, "wall")), at({0.0f, 0.0f, -30.0f}));
-            auto r = bloomRenderer(std::move(s), {{"bloom.threshold", "1"},
-                                                  {"bloom.knee", "0.5"},
-                                                  {"bloom.karis", karis}});
+            auto r = bloomRenderer(
+                std::move(s),
+                {{"bloom.threshold", "1"}, {"bloom.knee", "0.5"}, {"bloom.karis", karis}});
             renderImage(*r, {64, 64}, kAhead);
             const glm::vec3 scene = readTarget(*r, "scene.color").at(32, 32);
             const FloatImage bright = readTarget(*r, "bloom.bright");
@@ -282,10 +284,14 @@ TEST_F(BloomTest, OneLevelIsTheBrightPassAloneAndStillBlooms) {
 
 TEST_F(BloomTest, ExtremeParametersGiveFiniteColours) {
     const Preset preset = findPreset("bloom");
-    for (const Sets& sets : {Sets{{"bloom.threshold", "0"}, {"bloom.intensity", "10"},
-                                  {"bloom.levels", "8"}, {"bloom.scatter", "1"}},
-                             Sets{{"bloom.threshold", "0"}, {"bloom.knee", "0"},
-                                  {"bloom.levels", "1"}, {"bloom.scatter", "0"}},
+    for (const Sets& sets : {Sets{{"bloom.threshold", "0"},
+                                  {"bloom.intensity", "10"},
+                                  {"bloom.levels", "8"},
+                                  {"bloom.scatter", "1"}},
+                             Sets{{"bloom.threshold", "0"},
+                                  {"bloom.knee", "0"},
+                                  {"bloom.levels", "1"},
+                                  {"bloom.scatter", "0"}},
                              Sets{{"bloom.karis", "false"}, {"bloom.knee", "1"}}}) {
         auto r = makeRenderer(preset, sets);
         renderImage(*r, {96, 72}, *preset.camera, preset.frames);

@@ -20,7 +20,9 @@ namespace {
 
 constexpr glm::ivec2 kSize{256, 192};
 
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(glm::vec3 p) {
+    return glm::translate(glm::mat4(1.0f), p);
+}
 
 /// Near red box (3 m), far green box (15 m), grey wall behind (30 m); all emissive.
 std::unique_ptr<Scene> dofScene() {
@@ -89,10 +91,12 @@ protected:
 TEST_F(DofTest, FocusedObjectIsSharpAndTheOtherBlurred) {
     for (const char* precision : {"8bit", "float", "gbuffer"}) {
         SCOPED_TRACE(precision);
-        const Image nearFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+        const Image nearFocus = render({{"dof.s", "0.01"},
+                                        {"dof.focus", "pixel"},
                                         {"dof.focus_px", focusAt(m_near)},
                                         {"dof.precision", precision}});
-        const Image farFocus = render({{"dof.s", "0.01"}, {"dof.focus", "pixel"},
+        const Image farFocus = render({{"dof.s", "0.01"},
+                                       {"dof.focus", "pixel"},
                                        {"dof.focus_px", focusAt(m_far)},
                                        {"dof.precision", precision}});
         const int nearWhenNear = blurWidth(nearFocus, m_near, 0, 30);
@@ -113,9 +117,12 @@ TEST_F(DofTest, GBufferDistanceGivesTheFloatPassImageWithoutThePass) {
     const auto renderWith = [&](const char* precision, std::vector<PassStats>& passes) {
         auto r = makeRenderer();
         r->setCustomScene(dofScene());
-        for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
-                 {"dof.enabled", "true"}, {"dof.s", "0.05"}, {"dof.focus", "pixel"},
-                 {"dof.focus_px", focusAt(m_near)}, {"dof.precision", precision}}) {
+        for (const auto& [k, v] :
+             std::vector<std::pair<std::string, std::string>>{{"dof.enabled", "true"},
+                                                              {"dof.s", "0.05"},
+                                                              {"dof.focus", "pixel"},
+                                                              {"dof.focus_px", focusAt(m_near)},
+                                                              {"dof.precision", precision}}) {
             r->params().set(k, v);
         }
         Image img = renderImage(*r, kSize, CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f});
@@ -123,9 +130,8 @@ TEST_F(DofTest, GBufferDistanceGivesTheFloatPassImageWithoutThePass) {
         return img;
     };
     const auto ran = [](const std::vector<PassStats>& passes, const char* name) {
-        return std::any_of(passes.begin(), passes.end(), [&](const PassStats& p) {
-            return p.name == name && p.ranLastFrame;
-        });
+        return std::any_of(passes.begin(), passes.end(),
+                           [&](const PassStats& p) { return p.name == name && p.ranLastFrame; });
     };
     std::vector<PassStats> floatPasses;
     std::vector<PassStats> gbufferPasses;
@@ -169,8 +175,8 @@ TEST_F(DofTest, FocusFollowsTheMouse) {
         FrameInput in;
         in.size = kSize;
         in.camera = CameraPose{{0.0f, 0.0f, 0.0f}, 0.0f, 0.0f};
-        in.cursor = glm::ivec2(static_cast<int>(imagePos.x),
-                               kSize.y - 1 - static_cast<int>(imagePos.y));
+        in.cursor =
+            glm::ivec2(static_cast<int>(imagePos.x), kSize.y - 1 - static_cast<int>(imagePos.y));
         r->render(in);
         return r->readOutput();
     };

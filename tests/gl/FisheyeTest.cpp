@@ -69,8 +69,8 @@ Image renderMarkers(const std::vector<Marker>& markers, float radius, const std:
 
 /// Where the CPU twin puts view-space point v (image rows top first).
 glm::vec2 predicted(glm::vec3 v, float fovDeg) {
-    const glm::vec2 p = fisheye::pixelPosition(v, fisheye::aForFieldOfView(fovDeg), kFar,
-                                               glm::vec2(kSize));
+    const glm::vec2 p =
+        fisheye::pixelPosition(v, fisheye::aForFieldOfView(fovDeg), kFar, glm::vec2(kSize));
     return {p.x, static_cast<float>(kSize.y) - p.y};
 }
 
@@ -103,8 +103,7 @@ TEST_F(FisheyeTest, VertexLensPutsMarkersWhereTheTwinSays) {
 }
 
 TEST_F(FisheyeTest, PixelLensPutsMarkersWhereTheTwinSays) {
-    expectMarkersWhereTheTwinSays(renderMarkers(kDirections, 0.08f, "180", "pixel"), 2.0f,
-                                  "pixel");
+    expectMarkersWhereTheTwinSays(renderMarkers(kDirections, 0.08f, "180", "pixel"), 2.0f, "pixel");
 }
 
 TEST_F(FisheyeTest, PixelLensBendsTheScreenSpaceInputsToo) {
@@ -146,8 +145,8 @@ float bendOfRow(const Image& img, const std::vector<Marker>& row) {
 
 TEST_F(FisheyeTest, StraightRowOffTheAxisIsImagedOnACurve) {
     // Channels 0 or 255 only: emission is linear and the image sRGB-encoded.
-    const glm::ivec3 colors[5] = {{255, 0, 0}, {255, 255, 0}, {255, 0, 255}, {0, 255, 0},
-                                  {0, 0, 255}};
+    const glm::ivec3 colors[5] = {
+        {255, 0, 0}, {255, 255, 0}, {255, 0, 255}, {0, 255, 0}, {0, 0, 255}};
     std::vector<Marker> row;
     for (int i = 0; i < 5; ++i) {
         const float x = -3.2f + 1.6f * static_cast<float>(i);

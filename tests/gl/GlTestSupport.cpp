@@ -27,8 +27,8 @@ std::unique_ptr<Renderer> makeRenderer(std::shared_ptr<const gl::ShaderFiles> fi
     return r;
 }
 
-std::unique_ptr<Renderer> makeRenderer(const Preset& preset,
-                                       const std::vector<std::pair<std::string, std::string>>& sets) {
+std::unique_ptr<Renderer>
+makeRenderer(const Preset& preset, const std::vector<std::pair<std::string, std::string>>& sets) {
     auto r = makeRenderer();
     r->applyPreset(preset);
     r->params().set("scene.texture_size", "128");
@@ -117,7 +117,8 @@ double differingFraction(const Image& a, const Image& b, int threshold) {
     const std::size_t pixels = std::size_t(a.width) * a.height;
     for (std::size_t i = 0; i < pixels; ++i) {
         for (int c = 0; c < a.channels; ++c) {
-            const int d = std::abs(int(a.pixels[i * a.channels + c]) - int(b.pixels[i * b.channels + c]));
+            const int d =
+                std::abs(int(a.pixels[i * a.channels + c]) - int(b.pixels[i * b.channels + c]));
             if (d > threshold) {
                 ++differing;
                 break;
@@ -170,8 +171,8 @@ void expectMatchesGolden(const Image& img, const std::string& name, double maxMe
     const double fraction = differingFraction(img, golden, 24);
     EXPECT_LE(mean, maxMean) << "differs from " << path.string() << "; see "
                              << saveForInspection(img, "golden-" + name);
-    EXPECT_LE(fraction, maxFraction) << "differs from " << path.string() << "; see "
-                                     << saveForInspection(img, "golden-" + name);
+    EXPECT_LE(fraction, maxFraction)
+        << "differs from " << path.string() << "; see " << saveForInspection(img, "golden-" + name);
 }
 
 void GlTest::SetUp() {

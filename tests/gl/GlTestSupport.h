@@ -28,8 +28,8 @@ std::unique_ptr<Renderer> makeRenderer();
 std::unique_ptr<Renderer> makeRenderer(std::shared_ptr<const gl::ShaderFiles> files);
 
 /// A renderer with `preset` applied, small surface textures again, then each of `sets`.
-std::unique_ptr<Renderer> makeRenderer(const Preset& preset,
-                                       const std::vector<std::pair<std::string, std::string>>& sets);
+std::unique_ptr<Renderer>
+makeRenderer(const Preset& preset, const std::vector<std::pair<std::string, std::string>>& sets);
 
 /// Renders `frames` frames of the current settings and returns the output.
 Image renderImage(Renderer& r, glm::ivec2 size, const CameraPose& camera, int frames = 1,

@@ -13,8 +13,8 @@
 
 #include "core/Error.h"
 #include "effects/glass/Glass.h"
-#include "render/Presets.h"
 #include "effects/glass/GlassMath.h"
+#include "render/Presets.h"
 #include "scene/MeshGen.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -240,10 +240,10 @@ TEST_F(GlassTest, PerVertexGlassMatchesTheTwinOfItsRays) {
     MeshData white;
     MeshData black;
     for (std::size_t i = 0; i < room.indices.size(); i += 3) {
-        const glm::vec3 c = (room.vertices[room.indices[i]].position +
-                             room.vertices[room.indices[i + 1]].position +
-                             room.vertices[room.indices[i + 2]].position) /
-                            3.0f;
+        const glm::vec3 c =
+            (room.vertices[room.indices[i]].position + room.vertices[room.indices[i + 1]].position +
+             room.vertices[room.indices[i + 2]].position) /
+            3.0f;
         MeshData& into = c.x > 0.0f ? white : black;
         for (int k = 0; k < 3; ++k) {
             into.indices.push_back(static_cast<std::uint32_t>(into.vertices.size()));
@@ -263,7 +263,8 @@ TEST_F(GlassTest, PerVertexGlassMatchesTheTwinOfItsRays) {
     r->params().set("glass.eta", "1.25,1.15,1.05");
     const glm::vec3 eye{0.6f, 0.3f, 4.0f};
     const Image img = renderImage(*r, kSize, lookAt(eye, {0.6f, 0.3f, 0.0f}));
-    const glm::mat4 viewProj = r->projection(kSize) * Camera(lookAt(eye, {0.6f, 0.3f, 0.0f})).view();
+    const glm::mat4 viewProj =
+        r->projection(kSize) * Camera(lookAt(eye, {0.6f, 0.3f, 0.0f})).view();
 
     int compared = 0;
     int wrong = 0;
@@ -286,7 +287,7 @@ TEST_F(GlassTest, PerVertexGlassMatchesTheTwinOfItsRays) {
             wrong += ok ? 0 : 1;
             if (std::abs(t->color.r - t->color.b) > 0.3f) { // the twin splits red from blue here
                 ++split;
-                splitSeen += (static_cast<int>(px[0]) - static_cast<int>(px[2])) *
+                splitSeen += static_cast<float>(static_cast<int>(px[0]) - static_cast<int>(px[2])) *
                                          (t->color.r - t->color.b) >
                                      40.0f
                                  ? 1

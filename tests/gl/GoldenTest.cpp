@@ -52,7 +52,9 @@ struct Variation {
 };
 
 /// Names the variation in CTest's listing (instead of its bytes).
-[[maybe_unused]] void PrintTo(const Variation& v, std::ostream* os) { *os << v.name; }
+[[maybe_unused]] void PrintTo(const Variation& v, std::ostream* os) {
+    *os << v.name;
+}
 
 class GoldenVariationTest : public GlTest, public ::testing::WithParamInterface<Variation> {};
 
@@ -69,7 +71,9 @@ TEST_P(GoldenVariationTest, MatchesItsGoldenImage) {
 
 INSTANTIATE_TEST_SUITE_P(
     Variations, GoldenVariationTest,
-    ::testing::Values(Variation{"relief-split", "relief", {{"relief.split", "true"}},
+    ::testing::Values(Variation{"relief-split",
+                                "relief",
+                                {{"relief.split", "true"}},
                                 CameraPose{{15.2f, 1.0f, -1.6f}, 42.0f, -4.0f}},
                       Variation{"hatching-improved",
                                 "hatching",

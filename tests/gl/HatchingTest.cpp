@@ -127,20 +127,20 @@ TEST_F(HatchingTest, AKnownAngleShowsTheBlendOfTheTwoTonesTheWeightsPick) {
     EXPECT_NEAR(centre(0.0f, "vertex"), greys[0], 2.0);
     // cos^4 = 0.5: i = 2.5, half tone 2 and half tone 3 (blended in linear light).
     const float angle = glm::degrees(std::acos(std::pow(0.5f, 0.25f)));
-    const float blend = 0.5f * srgbToLinear(greys[2] / 255.0f) +
-                        0.5f * srgbToLinear(greys[3] / 255.0f);
+    const float blend =
+        0.5f * srgbToLinear(greys[2] / 255.0f) + 0.5f * srgbToLinear(greys[3] / 255.0f);
     const double expected = 255.0 * linearToSrgb(blend);
     EXPECT_NEAR(centre(angle, "vertex"), expected, 2.5);
     EXPECT_NEAR(centre(angle, "fragment"), expected, 2.5);
     // cos^4 = 0.65: i = 3.25, three quarters of tone 2 and a quarter of tone 1.
     const float light = glm::degrees(std::acos(std::pow(0.65f, 0.25f)));
-    const float lightBlend = 0.75f * srgbToLinear(greys[2] / 255.0f) +
-                             0.25f * srgbToLinear(greys[1] / 255.0f);
+    const float lightBlend =
+        0.75f * srgbToLinear(greys[2] / 255.0f) + 0.25f * srgbToLinear(greys[1] / 255.0f);
     EXPECT_NEAR(centre(light, "vertex"), 255.0 * linearToSrgb(lightBlend), 2.5);
     // cos^4 = 0.1: i = 0.5, half tone 5 and half tone 4.
     const float dark = glm::degrees(std::acos(std::pow(0.1f, 0.25f)));
-    const float darkBlend = 0.5f * srgbToLinear(greys[5] / 255.0f) +
-                            0.5f * srgbToLinear(greys[4] / 255.0f);
+    const float darkBlend =
+        0.5f * srgbToLinear(greys[5] / 255.0f) + 0.5f * srgbToLinear(greys[4] / 255.0f);
     EXPECT_NEAR(centre(dark, "vertex"), 255.0 * linearToSrgb(darkBlend), 2.5);
 }
 
@@ -181,10 +181,11 @@ TEST_F(HatchingTest, BrightnessFallsWithTheAngleToTheLight) {
     double previous = -1.0;
     for (int bin = 0; bin < 5; ++bin) {
         ASSERT_GT(count[static_cast<std::size_t>(bin)], 50) << "bin " << bin;
-        const double mean = sum[static_cast<std::size_t>(bin)] / count[static_cast<std::size_t>(bin)];
-        EXPECT_GT(mean, previous + 8.0) << "i in [" << bin << ", " << bin + 1
-                                        << "): not lighter than the bin below; "
-                                        << saveForInspection(img, "hatching-sphere");
+        const double mean =
+            sum[static_cast<std::size_t>(bin)] / count[static_cast<std::size_t>(bin)];
+        EXPECT_GT(mean, previous + 8.0)
+            << "i in [" << bin << ", " << bin + 1 << "): not lighter than the bin below; "
+            << saveForInspection(img, "hatching-sphere");
         previous = mean;
     }
 }
@@ -210,8 +211,8 @@ TEST_F(HatchingTest, AFarViewKeepsTheToneAndTheStrokes) {
     // The levels are matched in linear light, where the GL filters them: near and far give
     // the same light. (Matched in stored sRGB values, the coarse levels' thin anti-aliased
     // strokes made far about 0.09 darker: 0.30 against 0.39.)
-    EXPECT_NEAR(farMean, nearMean, 0.03) << "the tone changed with distance: near " << nearMean
-                                         << ", far " << farMean;
+    EXPECT_NEAR(farMean, nearMean, 0.03)
+        << "the tone changed with distance: near " << nearMean << ", far " << farMean;
     // The same level 0 loaded from files, its mipmaps filtered by the GL: at a
     // distance the strokes blur into grey; the drawn levels keep them.
     const auto [filteredMean, filteredSpread] = measure(writeGeneratedLevelZero().string(), 30.0f);

@@ -62,7 +62,8 @@ glm::vec4 expectedFetch(TexelFormat f, glm::ivec2 size, glm::ivec2 p, glm::ivec2
         const glm::ivec2 q = p + o + shift;
         if (corner && blend) {
             sum += (at(q) + at(q + glm::ivec2(1, 0)) + at(q + glm::ivec2(0, 1)) +
-                    at(q + glm::ivec2(1, 1))) * 0.25f;
+                    at(q + glm::ivec2(1, 1))) *
+                   0.25f;
         } else {
             sum += at(corner ? q + glm::ivec2(1, 1) : q);
         }

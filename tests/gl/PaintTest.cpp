@@ -25,7 +25,8 @@ namespace pfx::test {
 namespace {
 
 /// Writes a grey PNG of `w` x `h`: `paint(x, y)` (y = image row, top first) in 0..255.
-template <class F> std::filesystem::path writeImage(const std::string& name, int w, int h, F paint) {
+template <class F>
+std::filesystem::path writeImage(const std::string& name, int w, int h, F paint) {
     const auto path = std::filesystem::temp_directory_path() / ("parkfx-paint-" + name + ".png");
     Image img(w, h, 1);
     for (int y = 0; y < h; ++y) {
@@ -74,7 +75,9 @@ std::unique_ptr<Renderer> paintRenderer(const std::filesystem::path& image) {
     return r;
 }
 
-void frame(Renderer& r) { renderImage(r, {32, 24}, CameraPose{}); }
+void frame(Renderer& r) {
+    renderImage(r, {32, 24}, CameraPose{});
+}
 
 float maxDifference(const paint::Grid& a, const paint::Grid& b) {
     float d = 0.0f;
@@ -88,7 +91,8 @@ using PaintTest = GlTest;
 
 TEST_F(PaintTest, AStepWithZeroTimeIsAnExactCopy) {
     // Odd, non-square, every texel different from its neighbours: any shift or flip shows.
-    const auto file = writeImage("copy", 37, 23, [](int x, int y) { return (x * 7 + y * 31) % 256; });
+    const auto file =
+        writeImage("copy", 37, 23, [](int x, int y) { return (x * 7 + y * 31) % 256; });
     auto r = paintRenderer(file);
     r->params().set("paint.speed", "0");
     for (int i = 0; i < 3; ++i) {
@@ -115,7 +119,8 @@ TEST_F(PaintTest, OneStepEqualsTheCpuTwin) {
 
 TEST_F(PaintTest, PaintRunsDownAndNeverUp) {
     // A band of paint across the upper part of the image (image rows 10..17).
-    const auto file = writeImage("band", 48, 48, [](int, int y) { return y >= 10 && y < 18 ? 255 : 0; });
+    const auto file =
+        writeImage("band", 48, 48, [](int, int y) { return y >= 10 && y < 18 ? 255 : 0; });
     auto r = paintRenderer(file);
     const auto stats = [](const paint::Grid& g) {
         double mass = 0.0;
@@ -154,7 +159,8 @@ TEST_F(PaintTest, PaintRunsDownAndNeverUp) {
 }
 
 TEST_F(PaintTest, ResetRestoresTheImageExactly) {
-    const auto file = writeImage("reset", 40, 30, [](int x, int y) { return (x + 2 * y) % 5 == 0 ? 255 : 0; });
+    const auto file =
+        writeImage("reset", 40, 30, [](int x, int y) { return (x + 2 * y) % 5 == 0 ? 255 : 0; });
     auto r = paintRenderer(file);
     for (int i = 0; i < 20; ++i) {
         frame(*r);
@@ -173,7 +179,8 @@ TEST_F(PaintTest, ResetRestoresTheImageExactly) {
 }
 
 TEST_F(PaintTest, ResetEveryStartsTheSameRunAgain) {
-    const auto file = writeImage("again", 32, 32, [](int x, int y) { return (x / 3 + y / 5) % 2 ? 255 : 0; });
+    const auto file =
+        writeImage("again", 32, 32, [](int x, int y) { return (x / 3 + y / 5) % 2 ? 255 : 0; });
     auto r = paintRenderer(file);
     r->params().set("paint.reset_every", "5");
     for (int i = 0; i < 5; ++i) {

@@ -78,10 +78,9 @@ protected:
         if (nDotL <= 0.0f) {
             return 0.0f;
         }
-        const float spec = blinn ? std::pow(std::max(glm::dot(N, glm::normalize(L + V)), 0.0f),
-                                            s.shininess)
-                                 : std::pow(std::max(glm::dot(glm::reflect(-L, N), V), 0.0f),
-                                            s.shininess);
+        const float spec =
+            blinn ? std::pow(std::max(glm::dot(N, glm::normalize(L + V)), 0.0f), s.shininess)
+                  : std::pow(std::max(glm::dot(glm::reflect(-L, N), V), 0.0f), s.shininess);
         return s.diffuse * nDotL + s.specular * spec;
     }
 

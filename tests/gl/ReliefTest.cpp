@@ -33,7 +33,9 @@ float barDepth(glm::vec2 uv) {
 }
 
 /// Depth of the saw pattern: ramps from the outer surface to the deepest over each period.
-float sawDepth(glm::vec2 uv) { return uv.y - std::floor(uv.y); }
+float sawDepth(glm::vec2 uv) {
+    return uv.y - std::floor(uv.y);
+}
 
 /// Writes a pattern's maps (relief: flat normals, the pattern's depth). Bar: a white bar
 /// on grey. Saw: the colour is a grey ramp of v, so a pixel's grey tells where the search hit.
@@ -48,8 +50,8 @@ std::filesystem::path writeMaps(bool saw) {
             const glm::vec2 uv{(static_cast<float>(x) + 0.5f) / static_cast<float>(kMap),
                                (static_cast<float>(y) + 0.5f) / static_cast<float>(kMap)};
             const float d = saw ? sawDepth(uv) : barDepth(uv);
-            const std::uint8_t c = saw ? static_cast<std::uint8_t>(40.0f + 200.0f * uv.y)
-                                       : (d < 0.5f ? 255 : 60);
+            const std::uint8_t c =
+                saw ? static_cast<std::uint8_t>(40.0f + 200.0f * uv.y) : (d < 0.5f ? 255 : 60);
             std::uint8_t* pc = color.at(x, y);
             pc[0] = pc[1] = pc[2] = c;
             pc[3] = 255;
@@ -84,10 +86,13 @@ Image renderWall(const std::vector<std::pair<std::string, std::string>>& sets, b
     const std::filesystem::path& maps = saw ? sawMaps : bar;
     auto r = makeRenderer();
     r->setCustomScene(wallScene());
-    for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
-             {"relief.enabled", "true"}, {"relief.maps", maps.string()},
-             {"relief.depth", std::to_string(kDepth)}, {"relief.sun_direction", "0,0,1"},
-             {"relief.intensity", "1"}, {"camera.fov", "50"}}) {
+    for (const auto& [k, v] :
+         std::vector<std::pair<std::string, std::string>>{{"relief.enabled", "true"},
+                                                          {"relief.maps", maps.string()},
+                                                          {"relief.depth", std::to_string(kDepth)},
+                                                          {"relief.sun_direction", "0,0,1"},
+                                                          {"relief.intensity", "1"},
+                                                          {"camera.fov", "50"}}) {
         r->params().set(k, v);
     }
     for (const auto& [k, v] : sets) {
@@ -140,8 +145,8 @@ int mismatches(const Image& img, bool reliefSearch, int linear, int binary) {
 using ReliefTest = GlTest;
 
 TEST_F(ReliefTest, BarAppearsWhereTheSearchPutsItAndBumpShowsNoDisplacement) {
-    const Image reliefImg = renderWall({{"relief.mode", "relief"}, {"relief.linear_steps", "64"},
-                                        {"relief.binary_steps", "8"}});
+    const Image reliefImg = renderWall(
+        {{"relief.mode", "relief"}, {"relief.linear_steps", "64"}, {"relief.binary_steps", "8"}});
     const Image bump = renderWall({{"relief.mode", "bump"}});
     // Each picture matches its own twin to within the bar's edge pixels (about a
     // pixel at each of the four edges the 40 sampled columns cross)...
@@ -157,10 +162,12 @@ TEST_F(ReliefTest, BarAppearsWhereTheSearchPutsItAndBumpShowsNoDisplacement) {
 TEST_F(ReliefTest, TheGBufferHoldsTheSearchedSurface) {
     // SSAO's composite view shows the G-buffer's diffuse colour: the relief
     // walls must be there as the search finds them, not as plain boxes.
-    const Image composite =
-        renderWall({{"relief.mode", "relief"}, {"relief.linear_steps", "64"},
-                    {"relief.binary_steps", "8"}, {"ssao.enabled", "true"},
-                    {"ssao.view", "composite"}, {"ssao.strength", "0"}});
+    const Image composite = renderWall({{"relief.mode", "relief"},
+                                        {"relief.linear_steps", "64"},
+                                        {"relief.binary_steps", "8"},
+                                        {"ssao.enabled", "true"},
+                                        {"ssao.view", "composite"},
+                                        {"ssao.strength", "0"}});
     const int own = mismatches(composite, true, 64, 8);
     EXPECT_LT(own, 220) << saveForInspection(composite, "relief-gbuffer");
     EXPECT_GT(mismatches(composite, false, 0, 0), own * 2) << "the G-buffer shows no relief";
@@ -171,7 +178,8 @@ TEST_F(ReliefTest, MoreLinearStepsReduceTheStairSteps) {
     // the search with 256 linear and 12 binary steps (the bar test above checks
     // that one against the CPU twin), the error must fall with more steps.
     const auto render = [&](const char* linear, const char* binary) {
-        return renderWall({{"relief.mode", "relief"}, {"relief.linear_steps", linear},
+        return renderWall({{"relief.mode", "relief"},
+                           {"relief.linear_steps", linear},
                            {"relief.binary_steps", binary}},
                           true);
     };
@@ -202,7 +210,8 @@ TEST_F(ReliefTest, SemiTransparentWallShowsWhatIsBehind) {
         r->params().set("relief.maps", maps.string());
         r->params().set("relief.opacity", std::string(opacity) + ",1,1");
         const Image img = renderImage(*r, kSize, lookAt({0.0f, 0.0f, 3.0f}, {0.0f, 0.0f, 0.0f}));
-        const std::uint8_t* p = img.at(kSize.x / 2, kSize.y / 2 + 30); // the wall, in front of the box
+        const std::uint8_t* p =
+            img.at(kSize.x / 2, kSize.y / 2 + 30); // the wall, in front of the box
         return static_cast<int>(p[0]) - static_cast<int>(p[1]);
     };
     EXPECT_LT(behind("1"), 10) << "an opaque wall showed the box behind it";
@@ -227,8 +236,8 @@ TEST_F(ReliefTest, EachWallsLightLightsOnlyThatWall) {
     // The three walls' screen columns (x = 17, 24, 31 m, seen from x = 24 m).
     const auto columnOfWall = [&](float x) {
         const Camera c(pose);
-        const glm::mat4 proj = glm::perspective(glm::radians(60.0f),
-                                                static_cast<float>(kSize.x) / kSize.y, 0.1f, 400.0f);
+        const glm::mat4 proj = glm::perspective(
+            glm::radians(60.0f), static_cast<float>(kSize.x) / kSize.y, 0.1f, 400.0f);
         const glm::vec4 clip = proj * c.view() * glm::vec4(x, 1.0f, -4.35f, 1.0f);
         return static_cast<int>((clip.x / clip.w * 0.5f + 0.5f) * kSize.x);
     };

@@ -114,7 +114,8 @@ TEST_F(RendererTest, UniformBlocksMatchTheirCppMirrors) {
     EXPECT_EQ(offsetOf(id, "uSpotRange"), static_cast<GLint>(offsetof(LightsBlock, spotRange)));
     EXPECT_EQ(offsetOf(id, "uPointPosition[0]"),
               static_cast<GLint>(offsetof(LightsBlock, pointPosition)));
-    EXPECT_EQ(offsetOf(id, "uPointColor[0]"), static_cast<GLint>(offsetof(LightsBlock, pointColor)));
+    EXPECT_EQ(offsetOf(id, "uPointColor[0]"),
+              static_cast<GLint>(offsetof(LightsBlock, pointColor)));
     EXPECT_EQ(offsetOf(id, "uLightCounts"), static_cast<GLint>(offsetof(LightsBlock, counts)));
     EXPECT_EQ(offsetOf(id, "uMatAmbient"), static_cast<GLint>(offsetof(MaterialBlock, ambient)));
     EXPECT_EQ(offsetOf(id, "uMatTexture"), static_cast<GLint>(offsetof(MaterialBlock, texture)));
@@ -236,17 +237,17 @@ TEST_F(RendererTest, AConfiguredStartMakesTheParkOfItsSettings) {
 }
 
 /// A configured start of `preset` with `sets` (small surface textures), as `render` makes it.
-std::unique_ptr<Renderer> configuredStart(
-    const Preset& preset, const std::vector<std::pair<std::string, std::string>>& sets) {
+std::unique_ptr<Renderer>
+configuredStart(const Preset& preset,
+                const std::vector<std::pair<std::string, std::string>>& sets) {
     auto files = std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "built-in shaders");
-    return std::make_unique<Renderer>(context(), files, StartUp::ProgramsAndPark,
-                                      [&](Settings& s) {
-                                          s.applyPreset(preset);
-                                          s.params().set("scene.texture_size", "128");
-                                          for (const auto& [key, value] : sets) {
-                                              s.params().set(key, value);
-                                          }
-                                      });
+    return std::make_unique<Renderer>(context(), files, StartUp::ProgramsAndPark, [&](Settings& s) {
+        s.applyPreset(preset);
+        s.params().set("scene.texture_size", "128");
+        for (const auto& [key, value] : sets) {
+            s.params().set(key, value);
+        }
+    });
 }
 
 /// A start with a preset (and sets) as `render` makes it, then its first frame.
@@ -290,21 +291,22 @@ std::vector<StartCase> startCases() {
     }
     cases.push_back({"all", {{"fisheye.mode", "pixel"}}});
     cases.push_back({"hatching",
-                     {{"hatching.light", "scene"}, {"ssao.enabled", "true"}, {"ssao.view", "lit"},
+                     {{"hatching.light", "scene"},
+                      {"ssao.enabled", "true"},
+                      {"ssao.view", "lit"},
                       {"shadows.enabled", "true"}}});
     return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Presets, FirstFrameProgramsTest, ::testing::ValuesIn(startCases()),
-    [](const ::testing::TestParamInfo<StartCase>& test) {
-        std::string name = test.param.preset + "_" + std::to_string(test.index);
-        std::replace(name.begin(), name.end(), '-', '_');
-        return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Presets, FirstFrameProgramsTest, ::testing::ValuesIn(startCases()),
+                         [](const ::testing::TestParamInfo<StartCase>& test) {
+                             std::string name =
+                                 test.param.preset + "_" + std::to_string(test.index);
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
-template <typename E>
-const E& effectOf(Renderer& r) {
+template <typename E> const E& effectOf(Renderer& r) {
     for (const auto& e : r.settings().effects) {
         if (const auto* found = dynamic_cast<const E*>(e.get())) {
             return *found;

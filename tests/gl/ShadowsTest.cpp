@@ -32,7 +32,9 @@ constexpr float kShadowCenterX = 1.43f;
 constexpr float kShadowEdgeX = 2.286f;
 const CameraPose kTopView{{0.0f, 9.0f, 0.001f}, 0.0f, -89.0f};
 
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(glm::vec3 p) {
+    return glm::translate(glm::mat4(1.0f), p);
+}
 
 Material white() {
     Material m;
@@ -54,14 +56,19 @@ std::unique_ptr<Scene> occluderScene() {
     return s;
 }
 
-std::unique_ptr<Renderer> spotRenderer(const std::vector<std::pair<std::string, std::string>>& sets) {
+std::unique_ptr<Renderer>
+spotRenderer(const std::vector<std::pair<std::string, std::string>>& sets) {
     auto r = makeRenderer();
     r->setCustomScene(occluderScene());
-    for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
-             {"light.intensity", "0"}, {"light.ambient", "0,0,0"}, {"light.spot", "true"},
-             {"light.spot_color", "1,1,1"}, {"light.spot_intensity", "1"},
-             {"light.spot_softness", "0"}, {"shadows.enabled", "true"},
-             {"shadows.spot_size", "512"}}) {
+    for (const auto& [k, v] :
+         std::vector<std::pair<std::string, std::string>>{{"light.intensity", "0"},
+                                                          {"light.ambient", "0,0,0"},
+                                                          {"light.spot", "true"},
+                                                          {"light.spot_color", "1,1,1"},
+                                                          {"light.spot_intensity", "1"},
+                                                          {"light.spot_softness", "0"},
+                                                          {"shadows.enabled", "true"},
+                                                          {"shadows.spot_size", "512"}}) {
         r->params().set(k, v);
     }
     for (const auto& [k, v] : sets) {
@@ -97,7 +104,8 @@ TEST_F(ShadowsTest, EveryModeDarkensTheFloorUnderTheOccluder) {
         const Image img = renderSpot({{"shadows.spot_mode", mode}});
         const float under = luma(img, columnOf(kShadowCenterX), kSize.y / 2);
         const float outside = luma(img, columnOf(-2.0f), kSize.y / 2);
-        EXPECT_GT(outside, under + 80.0f) << mode << ": " << saveForInspection(img, std::string("shadow-") + mode);
+        EXPECT_GT(outside, under + 80.0f)
+            << mode << ": " << saveForInspection(img, std::string("shadow-") + mode);
     }
     const Image off = renderSpot({{"shadows.spot_mode", "off"}});
     const Image hard = renderSpot({{"shadows.spot_mode", "hard"}});
@@ -115,7 +123,8 @@ struct Edge {
 
 Edge edgeOf(const Image& img) {
     // Across the shadow's far edge, from inside the shadow out into the light.
-    const std::vector<float> v = row(img, columnOf(kShadowEdgeX - 0.6f), columnOf(kShadowEdgeX + 0.6f));
+    const std::vector<float> v =
+        row(img, columnOf(kShadowEdgeX - 0.6f), columnOf(kShadowEdgeX + 0.6f));
     const float lo = *std::min_element(v.begin(), v.end());
     const float hi = *std::max_element(v.begin(), v.end());
     Edge e;
@@ -131,9 +140,10 @@ Edge edgeOf(const Image& img) {
 
 TEST_F(ShadowsTest, HardEdgeIsStepPcfAndVsmRamp) {
     const Edge hard = edgeOf(renderSpot({{"shadows.spot_mode", "hard"}}));
-    const Edge pcf = edgeOf(renderSpot({{"shadows.spot_mode", "pcf"}, {"shadows.pcf_kernel", "7"},
-                                        {"shadows.pcf_radius", "3"}}));
-    const Edge vsm = edgeOf(renderSpot({{"shadows.spot_mode", "vsm"}, {"shadows.vsm_blur", "8"},
+    const Edge pcf = edgeOf(renderSpot(
+        {{"shadows.spot_mode", "pcf"}, {"shadows.pcf_kernel", "7"}, {"shadows.pcf_radius", "3"}}));
+    const Edge vsm = edgeOf(renderSpot({{"shadows.spot_mode", "vsm"},
+                                        {"shadows.vsm_blur", "8"},
                                         {"shadows.vsm_filter", "linear"}}));
     EXPECT_LE(hard.between, 1) << "the hard shadow's edge has in-between values";
     EXPECT_GE(pcf.between, 3);
@@ -158,8 +168,8 @@ TEST_F(ShadowsTest, VsmMomentsAreTheLightsLinearDepth) {
     const Settings& s = r->settings();
     const glm::mat4 m = shadow::spotViewProjection(kLamp, kLampDirection, s.light.spotAngle, 0.1f,
                                                    s.light.spotRange);
-    for (const glm::vec3& p : {glm::vec3(3.0f, 0, 0.5f), glm::vec3(-3.0f, 0, 1.0f),
-                               glm::vec3(0.5f, 0, -3.5f)}) {
+    for (const glm::vec3& p :
+         {glm::vec3(3.0f, 0, 0.5f), glm::vec3(-3.0f, 0, 1.0f), glm::vec3(0.5f, 0, -3.5f)}) {
         const glm::vec4 c = m * glm::vec4(p, 1.0f);
         const glm::vec2 uv = glm::vec2(c) / c.w * 0.5f + 0.5f;
         const glm::ivec2 t = glm::ivec2(uv * static_cast<float>(side));
@@ -179,18 +189,22 @@ TEST_F(ShadowsTest, EachCascadeShadesTheDepthsTheSplitsGiveIt) {
     scene->add(scene->addMesh("floor", meshgen::grid({400.0f, 400.0f}, {100, 100})),
                scene->addMaterial(white()), glm::mat4(1.0f));
     r->setCustomScene(std::move(scene));
-    for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
-             {"light.intensity", "0"}, {"light.ambient", "0.5,0.5,0.5"}, {"light.sun", "true"},
-             {"shadows.enabled", "true"}, {"shadows.sun_mode", "pcf"}, {"shadows.cascades", "4"},
-             {"shadows.cascade_debug", "true"}, {"shadows.sun_distance", "80"}}) {
+    for (const auto& [k, v] :
+         std::vector<std::pair<std::string, std::string>>{{"light.intensity", "0"},
+                                                          {"light.ambient", "0.5,0.5,0.5"},
+                                                          {"light.sun", "true"},
+                                                          {"shadows.enabled", "true"},
+                                                          {"shadows.sun_mode", "pcf"},
+                                                          {"shadows.cascades", "4"},
+                                                          {"shadows.cascade_debug", "true"},
+                                                          {"shadows.sun_distance", "80"}}) {
         r->params().set(k, v);
     }
     const CameraPose pose{{0.0f, 2.0f, 0.0f}, 0.0f, -10.0f};
     const Image img = renderImage(*r, kSize, pose);
     const auto& shadows = r->settings();
-    const std::vector<float> splits =
-        shadow::cascadeSplits(shadows.camera.nearPlane, 80.0f, 4,
-                              shadows.params().require("shadows.lambda").as<float>());
+    const std::vector<float> splits = shadow::cascadeSplits(
+        shadows.camera.nearPlane, 80.0f, 4, shadows.params().require("shadows.lambda").as<float>());
     const Camera cam(pose);
     const glm::mat4 invViewProj = glm::inverse(r->projection(kSize) * cam.view());
     int checked = 0;
@@ -207,9 +221,8 @@ TEST_F(ShadowsTest, EachCascadeShadesTheDepthsTheSplitsGiveIt) {
         const glm::vec3 hit = pose.position + dir * (-pose.position.y / dir.y);
         const float depth = glm::dot(hit - pose.position, cam.forward());
         const int expected = shadow::cascadeIndex(splits, depth);
-        const bool nearSplit = std::any_of(splits.begin(), splits.end(), [&](float s) {
-            return std::abs(depth - s) < 0.04f * s;
-        });
+        const bool nearSplit = std::any_of(
+            splits.begin(), splits.end(), [&](float s) { return std::abs(depth - s) < 0.04f * s; });
         if (nearSplit || depth > 78.0f) {
             continue;
         }
@@ -254,9 +267,13 @@ int shadowChangesAfterATinyMove(bool snap) {
     }
     r->setCustomScene(std::move(scene));
     for (const auto& [k, v] : std::vector<std::pair<std::string, std::string>>{
-             {"light.sun", "true"}, {"shadows.enabled", "true"}, {"shadows.sun_mode", "pcf"},
-             {"shadows.cascades", "1"}, {"shadows.sun_distance", "30"},
-             {"shadows.cascade_size", "512"}, {"shadows.snap", snap ? "true" : "false"}}) {
+             {"light.sun", "true"},
+             {"shadows.enabled", "true"},
+             {"shadows.sun_mode", "pcf"},
+             {"shadows.cascades", "1"},
+             {"shadows.sun_distance", "30"},
+             {"shadows.cascade_size", "512"},
+             {"shadows.snap", snap ? "true" : "false"}}) {
         r->params().set(k, v);
     }
     CameraPose pose{{0.3f, 2.0f, 4.0f}, 10.0f, -15.0f};

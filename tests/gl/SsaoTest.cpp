@@ -25,7 +25,9 @@ namespace {
 
 constexpr glm::ivec2 kSize{256, 192};
 
-glm::mat4 at(glm::vec3 p) { return glm::translate(glm::mat4(1.0f), p); }
+glm::mat4 at(glm::vec3 p) {
+    return glm::translate(glm::mat4(1.0f), p);
+}
 
 Material grey() {
     Material m;
@@ -73,8 +75,7 @@ AoImage readGreen(const gl::Texture& t) {
     return a;
 }
 
-AoRun renderAoOn(std::unique_ptr<Renderer> r, std::unique_ptr<Scene> scene,
-                 const CameraPose& pose,
+AoRun renderAoOn(std::unique_ptr<Renderer> r, std::unique_ptr<Scene> scene, const CameraPose& pose,
                  const std::vector<std::pair<std::string, std::string>>& sets) {
     r->setCustomScene(std::move(scene));
     r->params().set("ssao.enabled", "true");
@@ -90,7 +91,7 @@ AoRun renderAoOn(std::unique_ptr<Renderer> r, std::unique_ptr<Scene> scene,
 }
 
 AoRun renderAo(std::unique_ptr<Scene> scene, const CameraPose& pose,
-             const std::vector<std::pair<std::string, std::string>>& sets) {
+               const std::vector<std::pair<std::string, std::string>>& sets) {
     return renderAoOn(makeRenderer(), std::move(scene), pose, sets);
 }
 
@@ -110,8 +111,8 @@ const CameraPose kCornerView{{0.0f, 1.6f, 1.0f}, 0.0f, -20.0f};
 int creaseRow() {
     const Camera c(kCornerView);
     const float fov = glm::radians(60.0f);
-    const glm::mat4 proj = glm::perspective(fov, static_cast<float>(kSize.x) / kSize.y, 0.1f,
-                                            400.0f);
+    const glm::mat4 proj =
+        glm::perspective(fov, static_cast<float>(kSize.x) / kSize.y, 0.1f, 400.0f);
     const glm::vec4 clip = proj * c.view() * glm::vec4(0.0f, 0.0f, -4.0f, 1.0f);
     return static_cast<int>((clip.y / clip.w * 0.5f + 0.5f) * static_cast<float>(kSize.y));
 }
@@ -177,7 +178,8 @@ TEST_F(SsaoTest, OffCentreWallSeenObliquelyIsUnoccluded) {
 }
 
 TEST_F(SsaoTest, InsideCornerIsMoreOccludedThanTheOpenFloor) {
-    const AoRun run = renderAo(cornerScene(), kCornerView, {{"ssao.blur", "none"}, {"ssao.rays", "32"}});
+    const AoRun run =
+        renderAo(cornerScene(), kCornerView, {{"ssao.blur", "none"}, {"ssao.rays", "32"}});
     const int crease = creaseRow();
     ASSERT_GT(crease, 20);
     ASSERT_LT(crease, kSize.y - 20);
@@ -188,8 +190,9 @@ TEST_F(SsaoTest, InsideCornerIsMoreOccludedThanTheOpenFloor) {
 }
 
 TEST_F(SsaoTest, FourByFourBlocksComputeOncePerBlock) {
-    const AoRun run = renderAo(cornerScene(), kCornerView,
-                             {{"ssao.blur", "none"}, {"ssao.block_x", "4"}, {"ssao.block_y", "4"}});
+    const AoRun run =
+        renderAo(cornerScene(), kCornerView,
+                 {{"ssao.blur", "none"}, {"ssao.block_x", "4"}, {"ssao.block_y", "4"}});
     EXPECT_EQ(run.raw.size, (kSize + glm::ivec2(3)) / 4) << "the AO pass did not run on blocks";
     int varying = 0;
     for (int by = 0; by < kSize.y / 4; ++by) {
@@ -230,8 +233,8 @@ TEST_F(SsaoTest, TheMarchByAzimuthCountsTheSameHitsAsThePlainOrder) {
     ASSERT_NE(at, std::string::npos) << "ao.frag no longer has the switch";
     ao.replace(at, on.size(), "#define AO_COHERENT 0");
     for (const char* rays : {"16", "5", "1"}) {
-        const std::vector<std::pair<std::string, std::string>> sets = {
-            {"ssao.blur", "none"}, {"ssao.rays", rays}};
+        const std::vector<std::pair<std::string, std::string>> sets = {{"ssao.blur", "none"},
+                                                                       {"ssao.rays", rays}};
         const AoRun byAzimuth = renderAo(cornerScene(), kCornerView, sets);
         const AoRun inOrder =
             renderAoOn(makeRenderer(std::make_shared<gl::MemoryShaderFiles>(files, "plain order")),
@@ -251,8 +254,8 @@ TEST_F(SsaoTest, TheMarchByAzimuthCountsTheSameHitsAsThePlainOrder) {
 TEST_F(SsaoTest, MoreRaysLowerTheNoise) {
     const int crease = creaseRow();
     const auto noise = [&](const char* rays) {
-        const AoRun run = renderAo(cornerScene(), kCornerView,
-                                 {{"ssao.blur", "none"}, {"ssao.rays", rays}});
+        const AoRun run =
+            renderAo(cornerScene(), kCornerView, {{"ssao.blur", "none"}, {"ssao.rays", rays}});
         return varianceOver(run.raw, 40, 215, crease - 8, crease - 4);
     };
     const double few = noise("4");
@@ -272,7 +275,7 @@ TEST_F(SsaoTest, BilateralBlurKeepsADepthEdgeSharperThanGaussian) {
     const CameraPose pose{{0, 0, 0}, 0, 0};
     const auto boxFaceAo = [&](const char* blur) {
         const AoRun run = renderAo(std::make_unique<Scene>(*s), pose,
-                                 {{"ssao.blur", blur}, {"ssao.blur_radius", "6"}});
+                                   {{"ssao.blur", blur}, {"ssao.blur_radius", "6"}});
         // The box's face spans the image centre; its right outline is at about
         // x = 128 + 0.8/3.2 * f. Take the box pixels 1-3 px inside that outline.
         const float f = static_cast<float>(kSize.y) * 0.5f / std::tan(glm::radians(30.0f));
@@ -360,8 +363,8 @@ TEST_F(SsaoTest, ThePixelFisheyesPanoramaTakesTheAoWhereTheLensShowsIt) {
     std::vector<double> d[2];
     const char* modes[2] = {"vertex", "pixel"};
     for (int i = 0; i < 2; ++i) {
-        const std::vector<std::pair<std::string, std::string>> lens = {
-            {"fisheye.enabled", "true"}, {"fisheye.mode", modes[i]}};
+        const std::vector<std::pair<std::string, std::string>> lens = {{"fisheye.enabled", "true"},
+                                                                       {"fisheye.mode", modes[i]}};
         d[i] = darkening(renderLitCorner("0", lens), renderLitCorner("2", lens));
     }
     EXPECT_GT(mean(d[0]), 2.0) << "the vertex lens shows no AO";
@@ -371,4 +374,3 @@ TEST_F(SsaoTest, ThePixelFisheyesPanoramaTakesTheAoWhereTheLensShowsIt) {
 
 } // namespace
 } // namespace pfx::test
-

@@ -10,10 +10,10 @@
 namespace pfx::test {
 
 struct ProcessResult {
-    int exitCode = -1;    ///< the exit status, or 128 + signal
+    int exitCode = -1; ///< the exit status, or 128 + signal
     bool signaled = false;
-    std::string output;   ///< stdout and stderr together
-    std::string command;  ///< the command line, for messages
+    std::string output;  ///< stdout and stderr together
+    std::string command; ///< the command line, for messages
 };
 
 /// Runs argv[0] (a path) with its arguments; `input` becomes its stdin

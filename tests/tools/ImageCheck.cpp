@@ -40,8 +40,7 @@ int main(int argc, char** argv) {
                 const std::string value = argv[++i];
                 char* end = nullptr;
                 minStddev = std::strtod(value.c_str(), &end);
-                if (value.empty() || *end != '\0' || !std::isfinite(minStddev) ||
-                    minStddev < 0.0) {
+                if (value.empty() || *end != '\0' || !std::isfinite(minStddev) || minStddev < 0.0) {
                     return usage("--min-stddev '" + value + "' is not a number >= 0");
                 }
             } else if (arg == "--size") {
@@ -92,8 +91,7 @@ int main(int argc, char** argv) {
     int result = 0;
     if (size && (image.width != size->width || image.height != size->height)) {
         std::cerr << "parkfx_image_check: FAIL: " << file << " is " << image.width << "x"
-                  << image.height << ", expected " << size->width << "x" << size->height
-                  << "\n";
+                  << image.height << ", expected " << size->width << "x" << size->height << "\n";
         result = 1;
     }
     if (stddev < minStddev) {

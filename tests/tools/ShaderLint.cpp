@@ -56,7 +56,7 @@ std::string readableLog(const std::string& output, const std::vector<std::string
 struct StageReport {
     std::string label; ///< "phong [SHADOW_VSM] frag scene/phong.frag"
     bool ok = false;
-    std::string log;   ///< file:line messages when not ok
+    std::string log; ///< file:line messages when not ok
 };
 
 std::vector<StageReport> lintProgram(const std::string& validator,
@@ -73,8 +73,7 @@ std::vector<StageReport> lintProgram(const std::string& validator,
         StageReport r;
         r.label = name + " " + stage + " " + path;
         try {
-            const pfx::gl::ExpandedShader shader = pfx::gl::expandShader(files, path,
-                                                                         desc.defines);
+            const pfx::gl::ExpandedShader shader = pfx::gl::expandShader(files, path, desc.defines);
             const pfx::test::ProcessResult v = runValidator(validator, stage, shader.text);
             r.ok = v.exitCode == 0;
             if (!r.ok) {
@@ -218,8 +217,8 @@ int selfTest(const std::string& validator) {
     for (const auto& [file, badLine] : cases) {
         std::string where;
         const pfx::gl::MemoryShaderFiles broken = breakFile(file, badLine, where);
-        std::cout << "self-test: '" << badLine << "' appended to " << file
-                  << " must fail at " << where << "\n";
+        std::cout << "self-test: '" << badLine << "' appended to " << file << " must fail at "
+                  << where << "\n";
         std::ostringstream captured;
         std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
         const int failures = lintAll(validator, broken, {desc}, "  ");
@@ -246,7 +245,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     const std::string validator = argv[1];
-    struct stat st{};
+    struct stat st {};
     if (stat(validator.c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
         access(validator.c_str(), X_OK) != 0) {
         std::cerr << "parkfx_shader_lint: glslangValidator '" << validator
@@ -259,7 +258,7 @@ int main(int argc, char** argv) {
     const std::vector<pfx::gl::ProgramDesc> programs = allVariants();
     const pfx::gl::MemoryShaderFiles files(pfx::embeddedShaders(), "the built-in shaders");
     const int failures = lintAll(validator, files, programs);
-    std::cout << programs.size() << " programs, " << 2 * programs.size() << " stages, "
-              << failures << " failing\n";
+    std::cout << programs.size() << " programs, " << 2 * programs.size() << " stages, " << failures
+              << " failing\n";
     return failures == 0 ? 0 : 1;
 }

@@ -14,7 +14,9 @@ namespace pfx::bloom {
 namespace {
 
 /// What the bright pass keeps of a pixel of brightness b, in linear units.
-float kept(float b, float t, float k) { return b * kneeFactor(b, t, k); }
+float kept(float b, float t, float k) {
+    return b * kneeFactor(b, t, k);
+}
 
 TEST(BloomMathTest, KneeIsZeroBelowAndTheExcessAbove) {
     const float t = 1.0f;

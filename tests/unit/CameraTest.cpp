@@ -76,8 +76,8 @@ TEST(CameraTest, ParsesPoses) {
     EXPECT_EQ(p.position, glm::vec3(1.5f, -2.0f, 3.0f));
     EXPECT_FLOAT_EQ(p.yaw, 45.0f);
     EXPECT_FLOAT_EQ(p.pitch, -10.0f);
-    for (const char* bad : {"", "1,2,3,4", "1,2,3,4,5,6", "a,b,c,d,e", "1,2,3,4,90", "1,,3,4,5",
-                            "nan,0,0,0,0"}) {
+    for (const char* bad :
+         {"", "1,2,3,4", "1,2,3,4,5,6", "a,b,c,d,e", "1,2,3,4,90", "1,,3,4,5", "nan,0,0,0,0"}) {
         EXPECT_THROW(parseCameraPose(bad), UsageError) << bad;
     }
 }

@@ -37,9 +37,9 @@ TEST(CliParseTest, NoSubcommandIsTheViewer) {
 }
 
 TEST(CliParseTest, RenderTakesTheContractsFlags) {
-    const Options o = ok({"render", "--preset", "glass", "--size", "256x192", "--set", "a.b=1",
-                          "--set", "c.d=2", "--frames", "30", "--camera", "1,2,3,90,-10",
-                          "--dump-targets", "dump", "-o", "x.png"});
+    const Options o =
+        ok({"render", "--preset", "glass", "--size", "256x192", "--set", "a.b=1", "--set", "c.d=2",
+            "--frames", "30", "--camera", "1,2,3,90,-10", "--dump-targets", "dump", "-o", "x.png"});
     EXPECT_EQ(o.command, Command::Render);
     EXPECT_EQ(o.preset, "glass");
     ASSERT_TRUE(o.size);

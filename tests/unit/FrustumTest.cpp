@@ -43,9 +43,9 @@ TEST(FrustumTest, PlaneDistancesAreInWorldUnits) {
 }
 
 TEST(FrustumTest, WorksForAnOrthographicLightView) {
-    const glm::mat4 light = glm::ortho(-5.0f, 5.0f, -5.0f, 5.0f, 0.0f, 50.0f) *
-                            glm::lookAt(glm::vec3(0.0f, 20.0f, 0.0f), glm::vec3(0.0f),
-                                        glm::vec3(0.0f, 0.0f, -1.0f));
+    const glm::mat4 light =
+        glm::ortho(-5.0f, 5.0f, -5.0f, 5.0f, 0.0f, 50.0f) *
+        glm::lookAt(glm::vec3(0.0f, 20.0f, 0.0f), glm::vec3(0.0f), glm::vec3(0.0f, 0.0f, -1.0f));
     const Frustum f = Frustum::fromViewProj(light);
     EXPECT_TRUE(f.intersects({{4.0f, 0.0f, 4.0f}, 0.5f}));
     EXPECT_TRUE(f.intersects({{5.5f, 0.0f, 0.0f}, 1.0f}));
@@ -56,8 +56,8 @@ TEST(FrustumTest, WorksForAnOrthographicLightView) {
 TEST(FrustumTest, TheLensConeKeepsItsAngleAndRange) {
     // Looking down -Z with a 100-degree half angle: points a little behind the
     // eye's plane are seen; straight behind is not.
-    const Frustum f = Frustum::cone(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, glm::radians(100.0f),
-                                    50.0f);
+    const Frustum f =
+        Frustum::cone(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, glm::radians(100.0f), 50.0f);
     EXPECT_TRUE(f.intersects({{10.0f, 0.0f, 1.0f}, 0.1f}));
     EXPECT_FALSE(f.intersects({{0.0f, 0.0f, 10.0f}, 1.0f}));
     // Straight behind, but large enough to reach into the cone.

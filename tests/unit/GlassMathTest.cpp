@@ -78,7 +78,8 @@ TEST(GlassMathTest, FresnelWeights) {
     }
     EXPECT_NEAR(schlickFresnel(1.0f, 1.5f), 0.04f, 1e-6f);
     EXPECT_NEAR(schlickFresnel(0.0f, 1.5f), 1.0f, 1e-6f);
-    EXPECT_EQ(mixFresnel(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), 0.25f), glm::vec3(0.75f, 0, 0.25f));
+    EXPECT_EQ(mixFresnel(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), 0.25f),
+              glm::vec3(0.75f, 0, 0.25f));
 }
 
 } // namespace

@@ -126,7 +126,8 @@ TEST(LimitMathTest, AFilteredReadHasItsOwnFetchRateAndItsFormatsFill) {
     EXPECT_EQ(stored(TexelFormat::R32FLinear), TexelFormat::R32F);
     EXPECT_EQ(stored(TexelFormat::R8), TexelFormat::R8);
     // 1e6 px * 16 taps: 4 ms nearest, 8 ms filtered.
-    EXPECT_DOUBLE_EQ(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16F, 16.0}}), r), 4.0);
+    EXPECT_DOUBLE_EQ(limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16F, 16.0}}), r),
+                     4.0);
     EXPECT_DOUBLE_EQ(
         limitMs(draw(1e6, TexelFormat::Rgba8, {{TexelFormat::Rgba16FLinear, 16.0}}), r), 8.0);
     // Unmeasured filtered rate: unknown, not the nearest one.

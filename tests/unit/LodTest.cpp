@@ -4,8 +4,8 @@
 // through the fisheye lens; and the faces of the UV sphere and of the cone lie
 // within the depth errors their levels of detail are chosen by.
 
-#include "effects/fisheye/FisheyeMath.h"
 #include "scene/Lod.h"
+#include "effects/fisheye/FisheyeMath.h"
 #include "scene/MeshGen.h"
 
 #include <glm/ext/matrix_clip_space.hpp>

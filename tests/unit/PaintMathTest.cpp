@@ -37,7 +37,7 @@ TEST(PaintMathTest, ZeroTimeStepIsACopy) {
 
 TEST(PaintMathTest, PaintRunsDownAndNeverUp) {
     Grid g(5, 6);
-    g(2, 4) = 1.0f; // one drop, near the top (row 0 is the bottom)
+    g(2, 4) = 1.0f;                        // one drop, near the top (row 0 is the bottom)
     const Image noise = uniformNoise(128); // d about 0: straight down
     Grid s = g;
     for (int i = 0; i < 4; ++i) {
@@ -68,10 +68,10 @@ TEST(PaintMathTest, OutsideTheImageThereIsNoPaint) {
 TEST(PaintMathTest, NoiseIsSampledBilinearlyWithRepeat) {
     Image n(2, 1, 1);
     n.pixels = {0, 255};
-    EXPECT_NEAR(sampleRepeat(n, {0.25f, 0.5f}), 0.0f, 1e-6f);  // texel centre 0
-    EXPECT_NEAR(sampleRepeat(n, {0.75f, 0.5f}), 1.0f, 1e-6f);  // texel centre 1
-    EXPECT_NEAR(sampleRepeat(n, {0.5f, 0.5f}), 0.5f, 1e-6f);   // half way
-    EXPECT_NEAR(sampleRepeat(n, {1.0f, 0.5f}), 0.5f, 1e-6f);   // wraps to texel 0
+    EXPECT_NEAR(sampleRepeat(n, {0.25f, 0.5f}), 0.0f, 1e-6f); // texel centre 0
+    EXPECT_NEAR(sampleRepeat(n, {0.75f, 0.5f}), 1.0f, 1e-6f); // texel centre 1
+    EXPECT_NEAR(sampleRepeat(n, {0.5f, 0.5f}), 0.5f, 1e-6f);  // half way
+    EXPECT_NEAR(sampleRepeat(n, {1.0f, 0.5f}), 0.5f, 1e-6f);  // wraps to texel 0
     EXPECT_NEAR(sampleRepeat(n, {1.25f, 0.5f}), 0.0f, 1e-6f);
 }
 

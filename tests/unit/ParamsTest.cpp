@@ -2,8 +2,8 @@
 // parser that rejects unknown keys, wrong types, NaN and out-of-range values
 // with a message naming the key and what is allowed.
 
-#include "core/Error.h"
 #include "core/Params.h"
+#include "core/Error.h"
 #include "render/Settings.h"
 
 #include <gtest/gtest.h>

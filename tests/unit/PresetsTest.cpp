@@ -1,8 +1,8 @@
 // Presets: every built-in one parses and applies cleanly; malformed, truncated,
 // empty and oversized presets are refused with a message naming the source.
 
-#include "core/Error.h"
 #include "render/Presets.h"
+#include "core/Error.h"
 #include "render/Settings.h"
 
 #include <gtest/gtest.h>
@@ -53,14 +53,16 @@ TEST(PresetsTest, ParsesCameraFramesAndParams) {
 }
 
 TEST(PresetsTest, RefusesBadPresetsNamingTheSource) {
-    for (const char* bad : {"", "{", "{\"name\": \"x\"", "[1, 2]", "42", "{}", R"({"name": ""})",
-                            R"({"name": "x", "colour": 1})", R"({"name": "x", "frames": 0})",
-                            R"({"name": "x", "frames": 1.5})", R"({"name": "x", "params": []})",
-                            R"({"name": "x", "camera": {"position": [1, 2]}})",
-                            R"({"name": "x", "camera": {"position": [1, 2, 3], "yaw": 0}})",
-                            R"({"name": "x", "camera": {"position": [1,2,3], "yaw": 0, "pitch": 99}})"}) {
+    for (const char* bad :
+         {"", "{", "{\"name\": \"x\"", "[1, 2]", "42", "{}", R"({"name": ""})",
+          R"({"name": "x", "colour": 1})", R"({"name": "x", "frames": 0})",
+          R"({"name": "x", "frames": 1.5})", R"({"name": "x", "params": []})",
+          R"({"name": "x", "camera": {"position": [1, 2]}})",
+          R"({"name": "x", "camera": {"position": [1, 2, 3], "yaw": 0}})",
+          R"({"name": "x", "camera": {"position": [1,2,3], "yaw": 0, "pitch": 99}})"}) {
         const std::string e = errorOf(bad);
-        EXPECT_NE(e.find("x.json"), std::string::npos) << "accepted or unnamed: " << bad << " -> " << e;
+        EXPECT_NE(e.find("x.json"), std::string::npos)
+            << "accepted or unnamed: " << bad << " -> " << e;
     }
     EXPECT_NE(errorOf(std::string(2 << 20, ' ')).find("1 MiB"), std::string::npos);
 }

@@ -75,7 +75,8 @@ TEST(ResourcesTest, TwoTechniquesClaimingOneSceneSamplerIsAnError) {
         return e;
     };
     const std::vector<EffectInfo> fine = {info("a", {"uA"}), info("b", {"uB", "uC"})};
-    EXPECT_EQ(LitScene::samplersOf(fine), (std::vector<std::string>{"uSurfaces", "uA", "uB", "uC"}));
+    EXPECT_EQ(LitScene::samplersOf(fine),
+              (std::vector<std::string>{"uSurfaces", "uA", "uB", "uC"}));
     try {
         LitScene::samplersOf({info("a", {"uA"}), info("b", {"uB", "uA"})});
         FAIL() << "a sampler claimed twice was taken";

@@ -2,8 +2,8 @@
 // per file with #line markers, errors for missing files and include cycles,
 // and compiler logs mapped back to file:line.
 
-#include "gl/ShaderError.h"
 #include "gl/ShaderSource.h"
+#include "gl/ShaderError.h"
 #include "render/Embedded.h"
 
 #include <gtest/gtest.h>
@@ -14,17 +14,18 @@ namespace pfx::gl {
 namespace {
 
 MemoryShaderFiles files() {
-    return MemoryShaderFiles({{"main.frag", "#include \"common/a.glsl\"\nvoid main() {}\n"},
-                              {"common/a.glsl", "#include \"common/b.glsl\"\nfloat a;\n"},
-                              {"common/b.glsl", "float b;\n"},
-                              {"twice.frag", "#include \"common/b.glsl\"\n#include "
-                                             "\"common/b.glsl\"\nvoid main() {}\n"},
-                              {"cycle1.glsl", "#include \"cycle2.glsl\"\n"},
-                              {"cycle2.glsl", "#include \"cycle1.glsl\"\nfloat c;\n"},
-                              {"bad-include.frag", "float x;\n#include \"nope.glsl\"\n"},
-                              {"versioned.frag", "#version 450\nvoid main() {}\n"},
-                              {"conditional.frag", "#ifdef X\n#include \"common/b.glsl\"\n#endif\n"}},
-                             "test files");
+    return MemoryShaderFiles(
+        {{"main.frag", "#include \"common/a.glsl\"\nvoid main() {}\n"},
+         {"common/a.glsl", "#include \"common/b.glsl\"\nfloat a;\n"},
+         {"common/b.glsl", "float b;\n"},
+         {"twice.frag", "#include \"common/b.glsl\"\n#include "
+                        "\"common/b.glsl\"\nvoid main() {}\n"},
+         {"cycle1.glsl", "#include \"cycle2.glsl\"\n"},
+         {"cycle2.glsl", "#include \"cycle1.glsl\"\nfloat c;\n"},
+         {"bad-include.frag", "float x;\n#include \"nope.glsl\"\n"},
+         {"versioned.frag", "#version 450\nvoid main() {}\n"},
+         {"conditional.frag", "#ifdef X\n#include \"common/b.glsl\"\n#endif\n"}},
+        "test files");
 }
 
 TEST(ShaderSourceTest, PrependsVersionAndDefines) {

@@ -83,7 +83,8 @@ TEST(ShadowMathTest, CascadesHoldTheirSliceAndCasters) {
     const auto splits = cascadeSplits(0.1f, 60.0f, 4, 0.75f);
     float from = 0.1f;
     for (float to : splits) {
-        const Cascade c = cascadeFor(cameraToWorld, fov, 4.0f / 3.0f, from, to, toSun, 1024, casters);
+        const Cascade c =
+            cascadeFor(cameraToWorld, fov, 4.0f / 3.0f, from, to, toSun, 1024, casters);
         for (float z : {from, to}) {
             for (float sx : {-1.0f, 1.0f}) {
                 for (float sy : {-1.0f, 1.0f}) {
@@ -108,8 +109,8 @@ TEST(ShadowMathTest, CascadesMoveOnlyInWholeTexels) {
     casters.add({-30, 0, -30});
     casters.add({30, 12, 30});
     const auto at = [&](glm::vec3 eye) {
-        const glm::mat4 m = glm::inverse(
-            glm::lookAt(eye, eye + glm::vec3(0.2f, -0.3f, -1.0f), glm::vec3(0, 1, 0)));
+        const glm::mat4 m =
+            glm::inverse(glm::lookAt(eye, eye + glm::vec3(0.2f, -0.3f, -1.0f), glm::vec3(0, 1, 0)));
         return cascadeFor(m, glm::radians(60.0f), 1.5f, 0.1f, 20.0f, toSun, 512, casters);
     };
     const Cascade a = at({0, 2, 0});

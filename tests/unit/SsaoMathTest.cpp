@@ -71,7 +71,7 @@ TEST(SsaoMathTest, ByAzimuthReordersTheSameDirectionsRoundTheCircle) {
                     EXPECT_GE(azimuth, std::atan2(sorted[i - 1].y, sorted[i - 1].x));
                 }
                 const float even = -kPi + 2.0f * kPi * (static_cast<float>(i) + 0.5f) /
-                                               static_cast<float>(sorted.size());
+                                              static_cast<float>(sorted.size());
                 worst = std::max(worst, std::abs(azimuth - even));
             }
             if (n > 1) { // within 60 degrees of an even spread (unsorted: up to 180)

@@ -37,7 +37,9 @@ const Image& tone(const TonalArtMap& map, std::size_t level, int t) {
 }
 
 /// A stored (sRGB-encoded) byte in linear light.
-double linear(std::uint8_t v) { return pfx::texmath::srgbToLinear(static_cast<float>(v) / 255.0f); }
+double linear(std::uint8_t v) {
+    return pfx::texmath::srgbToLinear(static_cast<float>(v) / 255.0f);
+}
 
 /// 1 - the mean in linear light: 0 for white paper, 1 for black.
 double meanDarkness(const Image& image) {

@@ -4,8 +4,8 @@
 // fall from about one to about two thirds over the park; the FIFO count itself
 // on cases worked by hand.
 
-#include "scene/Park.h"
 #include "scene/VertexCache.h"
+#include "scene/Park.h"
 
 #include <gtest/gtest.h>
 

@@ -37,9 +37,13 @@ namespace pfx {
 namespace {
 
 /// One texel of a texture of `size`, in uv units.
-glm::vec2 texelOf(glm::ivec2 size) { return 1.0f / glm::vec2(size); }
+glm::vec2 texelOf(glm::ivec2 size) {
+    return 1.0f / glm::vec2(size);
+}
 
-double pixelsOf(glm::ivec2 size) { return static_cast<double>(size.x) * size.y; }
+double pixelsOf(glm::ivec2 size) {
+    return static_cast<double>(size.x) * size.y;
+}
 
 /// A downsample's (and the bright pass's) reads: 13 filtered taps of 16-bit float texels.
 std::vector<std::pair<TexelFormat, double>> downsampleTaps() {
@@ -85,7 +89,9 @@ void Bloom::Target::make(glm::ivec2 size, const std::string& name) {
     fbo = gl::Framebuffer::forColor(name, texture);
 }
 
-void Bloom::Target::bind() const { fbo.bindWithViewport(texture.size()); }
+void Bloom::Target::bind() const {
+    fbo.bindWithViewport(texture.size());
+}
 
 void Bloom::init(EffectSetup& setup) {
     gl::ShaderLibrary& shaders = setup.shaders();
@@ -95,13 +101,11 @@ void Bloom::init(EffectSetup& setup) {
 
     const auto on = [this] { return m_params.enabled; };
     const auto chain = [this] { return m_params.enabled && m_params.levels > 1; };
-    setup.addPass({"bloom.bright", Stage::Post, on,
-                   [this](FrameContext& ctx) { brightPass(ctx); },
+    setup.addPass({"bloom.bright", Stage::Post, on, [this](FrameContext& ctx) { brightPass(ctx); },
                    [](glm::ivec2 size) {
                        return std::vector<FullscreenWork>{{"bright",
                                                            pixelsOf(bloom::levelSize(size, 0)),
-                                                           TexelFormat::Rgba16F,
-                                                           downsampleTaps()}};
+                                                           TexelFormat::Rgba16F, downsampleTaps()}};
                    }});
     setup.addPass({"bloom.downsample", Stage::Post, chain,
                    [this](FrameContext& ctx) { downsamplePass(ctx); },
@@ -122,12 +126,19 @@ void Bloom::init(EffectSetup& setup) {
             return k < m_params.levels ? &m_down[static_cast<std::size_t>(k)].texture : nullptr;
         };
     };
-    setup.addTarget({"bloom.bright", down(0), {0.0f, 1.0f}, TargetChannels::Rgb, true,
+    setup.addTarget({"bloom.bright",
+                     down(0),
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
                      "the bright pass at half size: the light over the threshold, soft knee "
                      "and Karis average applied (linear, sRGB-encoded for display)"});
     for (int k = 1; k < bloom::kMaxLevels; ++k) {
-        setup.addTarget({"bloom.down" + std::to_string(k), down(k), {0.0f, 1.0f},
-                         TargetChannels::Rgb, true,
+        setup.addTarget({"bloom.down" + std::to_string(k),
+                         down(k),
+                         {0.0f, 1.0f},
+                         TargetChannels::Rgb,
+                         true,
                          "level " + std::to_string(k) + " of the downsampled chain, 1/" +
                              std::to_string(2 << k) + " of the frame's size"});
     }
@@ -138,12 +149,18 @@ void Bloom::init(EffectSetup& setup) {
                                         ? &m_up[static_cast<std::size_t>(k)].texture
                                         : nullptr;
                          },
-                         {0.0f, 1.0f}, TargetChannels::Rgb, true,
+                         {0.0f, 1.0f},
+                         TargetChannels::Rgb,
+                         true,
                          "level " + std::to_string(k) +
                              " after the upsample: mix(down, tent(the level below), scatter)"});
     }
-    setup.addTarget({"bloom.output", [this] { return &m_output.texture; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "the frame with the bloom added"});
+    setup.addTarget({"bloom.output",
+                     [this] { return &m_output.texture; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "the frame with the bloom added"});
 }
 
 void Bloom::ensureTargets(glm::ivec2 size) {

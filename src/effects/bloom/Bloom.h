@@ -45,8 +45,7 @@ private:
         gl::Uniform<int> karis{desc, "uKaris"};
     };
     struct DownsampleProgram {
-        gl::ProgramDesc desc{"bloom-downsample", "common/fullscreen.vert",
-                             "bloom/downsample.frag"};
+        gl::ProgramDesc desc{"bloom-downsample", "common/fullscreen.vert", "bloom/downsample.frag"};
         gl::TextureUnit source{desc, "uSource"};
         gl::Uniform<glm::vec2> texel{desc, "uTexel"};
     };

@@ -40,12 +40,16 @@ inline glm::vec3 brightPass(glm::vec3 color, float threshold, float softKnee) {
 }
 
 /// Rec. 709 luma, as common/math.glsl's luminance().
-inline float luminance(glm::vec3 c) { return glm::dot(c, glm::vec3(0.2126f, 0.7152f, 0.0722f)); }
+inline float luminance(glm::vec3 c) {
+    return glm::dot(c, glm::vec3(0.2126f, 0.7152f, 0.0722f));
+}
 
 /// Karis's weight of a box of the first downsample: 1 / (1 + luma). A lone very bright
 /// pixel (a firefly) counts about as much as a pixel of luma 1 would, so it cannot
 /// make a flickering blob of the whole chain.
-inline float karisWeight(glm::vec3 c) { return 1.0f / (1.0f + luminance(c)); }
+inline float karisWeight(glm::vec3 c) {
+    return 1.0f / (1.0f + luminance(c));
+}
 
 /// Size of level `level` of the chain for a frame of `frame`: level 0 (the bright
 /// pass) is half the frame, each next level half the previous, never under 1 x 1.

@@ -14,8 +14,8 @@
 #include "effects/dof/DepthOfField.h"
 
 #include "gl/ShaderLibrary.h"
-#include "render/FrameContext.h"
 #include "gl/State.h"
+#include "render/FrameContext.h"
 
 #include <cmath>
 
@@ -26,9 +26,12 @@ using Precision = DepthOfField::Precision;
 
 std::vector<std::string> precisionDefines(Precision precision) {
     switch (precision) {
-    case DepthOfField::kFloat: return {"DOF_FLOAT"};
-    case DepthOfField::kGBuffer: return {"DOF_FLOAT", "DOF_GBUFFER"};
-    default: return {};
+    case DepthOfField::kFloat:
+        return {"DOF_FLOAT"};
+    case DepthOfField::kGBuffer:
+        return {"DOF_FLOAT", "DOF_GBUFFER"};
+    default:
+        return {};
     }
 }
 
@@ -55,13 +58,13 @@ void DepthOfField::Params::describe(ParamBuilder& b) {
            "focus pixel x,y from the bottom-left corner (-1: the centre)", "px");
     b.number("focus_distance", focusDistance, 0.0f, 2000.0f, "d0 with focus = distance", "m");
     b.flag("reject", reject,
-           "skip samples whose coc is under half the centre's (the assignment's rule against bleeding)");
+           "skip samples whose coc is under half the centre's (the assignment's rule against "
+           "bleeding)");
     b.number("smoothing", smoothing, 0.0f, 5.0f,
              "improved: time for the focus to ease to a new distance (0 = at once)", "s");
     b.flag("aspect", aspect, "improved: round circles of confusion on non-square images");
     b.number("max_coc", maxCoc, 0.0f, 0.5f, "improved: largest coc, in screen units (0 = none)");
-    b.flag("focus_plane", focusPlane,
-           "debug view: in focus green, nearer red, farther blue");
+    b.flag("focus_plane", focusPlane, "debug view: in focus green, nearer red, farther blue");
 }
 
 DepthOfField::DistanceProgram::DistanceProgram(Precision precision)
@@ -107,9 +110,18 @@ void DepthOfField::init(EffectSetup& setup) {
     setup.addPass({"dof.distance", Stage::GBuffer,
                    [this] { return m_params.enabled && m_params.precision != kGBuffer; },
                    [this](FrameContext& ctx) { distancePass(ctx); }});
-    setup.addPass({"dof.focus", Stage::Post, on, [this](FrameContext& ctx) { focusPass(ctx); }, {},
-                   {}, false, readsGBuffer});
-    setup.addPass({"dof.blur", Stage::Post, on, [this](FrameContext& ctx) { blurPass(ctx); },
+    setup.addPass({"dof.focus",
+                   Stage::Post,
+                   on,
+                   [this](FrameContext& ctx) { focusPass(ctx); },
+                   {},
+                   {},
+                   false,
+                   readsGBuffer});
+    setup.addPass({"dof.blur",
+                   Stage::Post,
+                   on,
+                   [this](FrameContext& ctx) { blurPass(ctx); },
                    [this](glm::ivec2 size) {
                        // The centre and the 32 offsets: distance (nearest) and colour
                        // (filtered) each (an upper bound for the colour: rejected samples
@@ -118,19 +130,29 @@ void DepthOfField::init(EffectSetup& setup) {
                                                             TexelFormat::R32F};
                        const TexelFormat distance =
                            kDistance[static_cast<std::size_t>(m_params.precision)];
-                       return std::vector<FullscreenWork>{
-                           {"blur", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
-                            {{distance, 33.0}, {TexelFormat::Rgba16FLinear, 33.0}, {TexelFormat::R32F, 1.0}}}};
+                       return std::vector<FullscreenWork>{{"blur",
+                                                           static_cast<double>(size.x) * size.y,
+                                                           TexelFormat::Rgba16F,
+                                                           {{distance, 33.0},
+                                                            {TexelFormat::Rgba16FLinear, 33.0},
+                                                            {TexelFormat::R32F, 1.0}}}};
                    },
                    {},
                    false,
                    readsGBuffer});
-    setup.addTarget({"dof.distance", [this] { return m_distanceRead; }, {0.0f, 1.0f},
-                     TargetChannels::R, false,
+    setup.addTarget({"dof.distance",
+                     [this] { return m_distanceRead; },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
                      "distance from the camera: 8bit encoded (d-dmin)/(dmax-dmin), or float "
                      "metres (its own or the G-buffer's; shown 0..1)"});
-    setup.addTarget({"dof.output", [this] { return &m_output; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "the blurred image"});
+    setup.addTarget({"dof.output",
+                     [this] { return &m_output; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "the blurred image"});
 }
 
 void DepthOfField::ensureTargets(glm::ivec2 size) {

@@ -39,14 +39,18 @@ int Fisheye::Params::cubeSide() const {
     return kSides[static_cast<std::size_t>(cubeSize)];
 }
 
-std::vector<gl::ProgramDesc> Fisheye::programs() { return {RemapProgram{}.desc}; }
+std::vector<gl::ProgramDesc> Fisheye::programs() {
+    return {RemapProgram{}.desc};
+}
 
 void Fisheye::init(EffectSetup& setup) {
     m_remap = &setup.shaders().get(m_handles.desc);
     const auto pixelMode = [this] { return m_params.enabled && m_params.mode == kPixel; };
     // In the main stage, just before the remap: after the G-buffer and SSAO, whose AO the
     // panorama's faces read (ssao.view = lit) where the lens shows their points.
-    setup.addPass({"fisheye.cubemap", Stage::Main, pixelMode,
+    setup.addPass({"fisheye.cubemap",
+                   Stage::Main,
+                   pixelMode,
                    [this](FrameContext& ctx) {
                        m_cube.ensure(m_params.cubeSide(), false, "fisheye panorama");
                        m_cube.render(ctx, ctx.camera.eye, ctx.camera.projection.x,
@@ -54,11 +58,14 @@ void Fisheye::init(EffectSetup& setup) {
                    },
                    {},
                    {ViewKind::EyeCubeFace}});
-    setup.addPass({"fisheye.remap", Stage::Main, pixelMode,
+    setup.addPass({"fisheye.remap",
+                   Stage::Main,
+                   pixelMode,
                    [this](FrameContext& ctx) { remap(ctx); },
                    [](glm::ivec2 size) {
                        // One filtered tap of the panorama (an RGBA16F cube map) per pixel.
-                       return std::vector<FullscreenWork>{{"remap", static_cast<double>(size.x) * size.y,
+                       return std::vector<FullscreenWork>{{"remap",
+                                                           static_cast<double>(size.x) * size.y,
                                                            TexelFormat::Rgba16F,
                                                            {{TexelFormat::Rgba16FLinear, 1.0}}}};
                    },
@@ -72,8 +79,11 @@ void Fisheye::init(EffectSetup& setup) {
         frame.projection.z = m_params.lensA();
         frame.projection.w = 1.0f; // kProjectionFisheye
     });
-    setup.addTarget({"fisheye.panorama", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true,
+    setup.addTarget({"fisheye.panorama",
+                     [this] { return &m_cube.texture(); },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
                      "the pixel mode's cube map round the camera (linear colour)"});
 }
 

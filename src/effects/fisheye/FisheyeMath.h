@@ -22,7 +22,9 @@ inline float aForFieldOfView(float fovDegrees) {
 }
 
 /// Image radius of a point at angle theta from the viewing axis.
-inline float imageRadius(float theta, float a) { return a * std::sin(theta * 0.5f); }
+inline float imageRadius(float theta, float a) {
+    return a * std::sin(theta * 0.5f);
+}
 
 /// a sin(theta/2) / r, and its limit a / (2|v|) as r -> 0 in front of the camera.
 inline float scale(glm::vec3 v, float a) {
@@ -36,7 +38,9 @@ inline float scale(glm::vec3 v, float a) {
 }
 
 /// Lens position of view-space point v (the viewing direction is -Z).
-inline glm::vec2 lensPosition(glm::vec3 v, float a) { return glm::vec2(v.x, v.y) * scale(v, a); }
+inline glm::vec2 lensPosition(glm::vec3 v, float a) {
+    return glm::vec2(v.x, v.y) * scale(v, a);
+}
 
 /// The clip position projectToClip() writes: w = 1, z = 2|v|/far - 1, xy in NDC.
 inline glm::vec4 clipPosition(glm::vec3 v, float a, float farPlane, glm::vec2 viewport) {

@@ -71,7 +71,9 @@ std::vector<gl::ProgramDesc> Glass::programs() {
 
 void Glass::init(EffectSetup& setup) {
     m_checkCube = GpuMesh(meshgen::box(glm::vec3(1.0f), 0.05f));
-    setup.addPass({"glass.cubemap", Stage::Environment, [this] { return m_params.enabled; },
+    setup.addPass({"glass.cubemap",
+                   Stage::Environment,
+                   [this] { return m_params.enabled; },
                    [this](FrameContext& ctx) { renderEnvironment(ctx); },
                    {},
                    {ViewKind::CubeFace}});
@@ -85,8 +87,11 @@ void Glass::init(EffectSetup& setup) {
                      {},
                      {},
                      [this](MeshReplacement& out) { return replacement(out); }});
-    setup.addTarget({"glass.cubemap", [this] { return &m_cube.texture(); }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true,
+    setup.addTarget({"glass.cubemap",
+                     [this] { return &m_cube.texture(); },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
                      "the glass's environment: the scene from its centre, one face per layer"});
 }
 

@@ -4,9 +4,9 @@
 /// chromatically refracted rays looked up in it, mixed by a Fresnel weight.
 
 #include "render/CubeMapRenderer.h"
-#include "render/UpdateCadence.h"
 #include "render/Effect.h"
 #include "render/GpuMesh.h"
+#include "render/UpdateCadence.h"
 
 #include <memory>
 #include <string>
@@ -25,9 +25,9 @@ public:
         float dispersion = 0.03f;           ///< improved mode: IOR spread from red to blue
         int cubeSize = 2;                   ///< index into {64, 128, 256, 512, 1024}
         bool mipmaps = true;
-        std::string model;                  ///< an OBJ file replacing the torus knot
-        bool checkCube = false;             ///< the assignment's check: an environment-textured cube
-        int updateEvery = 1;                ///< frames between cube-map updates (1: every frame)
+        std::string model;      ///< an OBJ file replacing the torus knot
+        bool checkCube = false; ///< the assignment's check: an environment-textured cube
+        int updateEvery = 1;    ///< frames between cube-map updates (1: every frame)
 
         void describe(ParamBuilder& b);
         int cubeSide() const;

@@ -13,7 +13,9 @@
 namespace pfx::glass {
 
 /// The assignment's reflected ray 2 n <n, v> - v.
-inline glm::vec3 reflected(glm::vec3 n, glm::vec3 v) { return 2.0f * glm::dot(n, v) * n - v; }
+inline glm::vec3 reflected(glm::vec3 n, glm::vec3 v) {
+    return 2.0f * glm::dot(n, v) * n - v;
+}
 
 /// Whether the assignment's refraction has a negative square root (total internal reflection).
 inline bool totalInternalReflection(glm::vec3 n, glm::vec3 v, float r) {

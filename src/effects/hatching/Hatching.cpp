@@ -51,7 +51,8 @@ void Hatching::Params::describe(ParamBuilder& b) {
     b.number("scene_exponent", sceneExponent, 0.25f, 8.0f,
              "light = scene: i = 5 * light^k with this k");
     b.flag("tint", tint, "improved: the ink takes each material's colour instead of one colour");
-    b.flag("outline", outline, "improved: ink outlines at silhouettes and creases (from the G-buffer)");
+    b.flag("outline", outline,
+           "improved: ink outlines at silhouettes and creases (from the G-buffer)");
     b.integer("outline_width", outlineWidth, 1, 4, "outline width", "px");
     b.number("outline_depth", outlineDepth, 0.005f, 1.0f,
              "an outline where the distance jumps by more than this fraction");
@@ -59,7 +60,9 @@ void Hatching::Params::describe(ParamBuilder& b) {
              "an outline where the normal turns by more than this", "deg");
 }
 
-int Hatching::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
+int Hatching::Params::mapSide() const {
+    return kMapSides[static_cast<std::size_t>(mapSize)];
+}
 
 Hatching::HatchingProgram::HatchingProgram(int light)
     : desc(LitScene::programDesc("hatching", "hatching/hatching.vert", "hatching/hatching.frag")) {
@@ -80,13 +83,16 @@ void Hatching::init(EffectSetup& setup) {
     m_hasAnisotropy = setup.glInfo().hasAnisotropy;
     m_software = setup.glInfo().softwareRenderer();
     m_outline = &setup.shaders().get(m_outlineHandles.desc);
-    setup.addPass({"hatching.outline", Stage::Post,
+    setup.addPass({"hatching.outline",
+                   Stage::Post,
                    [this] { return m_params.enabled && m_params.outline; },
                    [this](FrameContext& ctx) { outlinePass(ctx); },
                    [](glm::ivec2 size) {
                        // Distance and normal at the pixel and its four neighbours; the image.
                        return std::vector<FullscreenWork>{
-                           {"outline", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
+                           {"outline",
+                            static_cast<double>(size.x) * size.y,
+                            TexelFormat::Rgba16F,
                             {{TexelFormat::R32F, 5.0}, {TexelFormat::Rgba16F, 6.0}}}};
                    },
                    {},
@@ -98,10 +104,18 @@ void Hatching::init(EffectSetup& setup) {
          [this](const gl::Program& p) { useHatching(p); },
          {[](int) { return PaperProgram{}.desc; }},
          [this](const gl::Program& p) { p.set(m_paperHandles.paper, m_params.paper); }});
-    setup.addTarget({"hatching.tones_light", [this] { return &m_tonesA; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "tones 1, 2, 3 (lightest) in r, g, b"});
-    setup.addTarget({"hatching.tones_dark", [this] { return &m_tonesB; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "tones 4, 5, 6 (darkest) in r, g, b"});
+    setup.addTarget({"hatching.tones_light",
+                     [this] { return &m_tonesA; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "tones 1, 2, 3 (lightest) in r, g, b"});
+    setup.addTarget({"hatching.tones_dark",
+                     [this] { return &m_tonesB; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "tones 4, 5, 6 (darkest) in r, g, b"});
 }
 
 void Hatching::resize(glm::ivec2 /*size*/) {

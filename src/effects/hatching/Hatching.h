@@ -23,12 +23,12 @@ public:
 
     struct Params {
         bool enabled = false;
-        int mapSize = 1;          ///< index into {128, 256, 512}
-        std::string tones;        ///< a directory with tone1.png .. tone6.png (empty: procedural)
-        float scale = 1.0f;       ///< texture repeats per unit of texture coordinate
+        int mapSize = 1;    ///< index into {128, 256, 512}
+        std::string tones;  ///< a directory with tone1.png .. tone6.png (empty: procedural)
+        float scale = 1.0f; ///< texture repeats per unit of texture coordinate
         glm::vec3 ink{0.02f, 0.02f, 0.03f};
         glm::vec3 paper{1.0f, 1.0f, 1.0f};
-        float exponent = 4.0f;    ///< the assignment: <N,L>^4
+        float exponent = 4.0f; ///< the assignment: <N,L>^4
         int weights = kPerVertex;
         int light = kCameraAxis;
         float sceneExponent = 1.0f;

@@ -21,7 +21,8 @@ namespace pfx::hatching {
 
 inline constexpr int kTones = 6;
 
-/// The assignment's intensity: 5 * max(<N, L>, 0)^exponent (exponent 4 in the assignment), in [0, 5].
+/// The assignment's intensity: 5 * max(<N, L>, 0)^exponent (exponent 4 in the assignment), in [0,
+/// 5].
 inline float intensity(float nDotL, float exponent = 4.0f) {
     return 5.0f * std::pow(glm::clamp(nDotL, 0.0f, 1.0f), exponent);
 }

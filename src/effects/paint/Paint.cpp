@@ -64,12 +64,17 @@ void Paint::Params::describe(ParamBuilder& b) {
     b.color("paint_color", paintColor, "colour of the paint (state 1)");
     b.color("wall_color", wallColor, "colour of the bare wall (state 0)");
     b.flag("lit", lit,
-           "improved: the painted face lit by the park's lights (the assignment: the colours as they are)");
+           "improved: the painted face lit by the park's lights (the assignment: the colours as "
+           "they are)");
 }
 
-int Paint::Params::noiseSide() const { return kNoiseSides[static_cast<std::size_t>(noiseSize)]; }
+int Paint::Params::noiseSide() const {
+    return kNoiseSides[static_cast<std::size_t>(noiseSize)];
+}
 
-int Paint::Params::cells() const { return 2 << noiseCells; }
+int Paint::Params::cells() const {
+    return 2 << noiseCells;
+}
 
 int Paint::Params::octaves() const {
     int n = 1;
@@ -92,9 +97,9 @@ void Paint::init(EffectSetup& setup) {
     m_step = &setup.shaders().get(m_stepHandles.desc);
     // Nearest, and no paint outside: the step's shader reads 0 beyond the edges itself.
     m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
-    m_trilinear = gl::Sampler::create(gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR_MIPMAP_LINEAR),
-                                      gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR),
-                                      GL_CLAMP_TO_EDGE);
+    m_trilinear =
+        gl::Sampler::create(gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR_MIPMAP_LINEAR),
+                            gl::filterFor(setup.glInfo(), GL_R32F, GL_LINEAR), GL_CLAMP_TO_EDGE);
     m_stepTimer = &setup.addPartTimer("paint.step");
     setup.addStat("paint.step.texels", [this] { return static_cast<double>(m_size.x) * m_size.y; });
     setup.addStat("paint.steps", [this] { return static_cast<double>(m_steps); });
@@ -108,10 +113,18 @@ void Paint::init(EffectSetup& setup) {
                      {},
                      {[](int) { return WallProgram(true).desc; }},
                      [this](const ObjectDraw& d) { drawWall(d); }});
-    setup.addTarget({"paint.state", [this] { return &state(); }, {0.0f, 1.0f}, TargetChannels::R,
-                     false, "the simulation's current state (1 = paint)"});
-    setup.addTarget({"paint.noise", [this] { return &m_noise; }, {0.0f, 1.0f}, TargetChannels::R,
-                     false, "the Perlin noise texture"});
+    setup.addTarget({"paint.state",
+                     [this] { return &state(); },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "the simulation's current state (1 = paint)"});
+    setup.addTarget({"paint.noise",
+                     [this] { return &m_noise; },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "the Perlin noise texture"});
 }
 
 void Paint::ensureResources() {
@@ -135,7 +148,8 @@ void Paint::ensureResources() {
         m_size = {grey.width, grey.height};
         for (std::size_t i = 0; i < 2; ++i) {
             m_state[i] = gl::Texture2D(m_size, GL_R32F, gl::kFullMipChain);
-            m_stateFbo[i] = gl::Framebuffer::forColor("paint state " + std::to_string(i), m_state[i]);
+            m_stateFbo[i] =
+                gl::Framebuffer::forColor("paint state " + std::to_string(i), m_state[i]);
         }
         m_builtImage = m_params.image;
         m_resetRequested = true;

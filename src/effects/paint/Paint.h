@@ -19,12 +19,12 @@ class Paint : public Effect {
 public:
     struct Params {
         bool enabled = false;
-        std::string image;         ///< PNG/JPEG file (empty: the built-in assets/paint/parkfx.png)
-        float speed = 1.0f;        ///< simulation time per frame time
+        std::string image;  ///< PNG/JPEG file (empty: the built-in assets/paint/parkfx.png)
+        float speed = 1.0f; ///< simulation time per frame time
         bool paused = false;
-        int resetEvery = 0;        ///< steps; 0 = never
-        int noiseSize = 2;         ///< index into {64, 128, 256, 512}
-        int noiseCells = 3;        ///< index into {2, 4, 8, 16, 32, 64}
+        int resetEvery = 0; ///< steps; 0 = never
+        int noiseSize = 2;  ///< index into {64, 128, 256, 512}
+        int noiseCells = 3; ///< index into {2, 4, 8, 16, 32, 64}
         int noiseOctaves = 4;
         glm::vec3 paintColor{0.60f, 0.04f, 0.03f};
         glm::vec3 wallColor{0.72f, 0.70f, 0.64f};
@@ -90,17 +90,16 @@ private:
     glm::ivec2 m_size{0};
     std::array<gl::Texture2D, 2> m_state;
     std::array<gl::Framebuffer, 2> m_stateFbo;
-    int m_current = 0;             ///< index of the latest state
+    int m_current = 0; ///< index of the latest state
     gl::Texture2D m_noise;
-    gl::Sampler m_nearest;         ///< the step's input: nearest, no paint outside
-    gl::Sampler m_trilinear;       ///< the wall's view of the state
+    gl::Sampler m_nearest;   ///< the step's input: nearest, no paint outside
+    gl::Sampler m_trilinear; ///< the wall's view of the state
     std::string m_builtImage = "-";
     glm::ivec3 m_builtNoise{0}; ///< size, cells, octaves
     bool m_resetRequested = true;
     int m_steps = 0;
-    double m_time = 0.0;           ///< simulation time (s)
+    double m_time = 0.0;                 ///< simulation time (s)
     gl::GpuTimer* m_stepTimer = nullptr; ///< the renderer's
-
 };
 
 } // namespace pfx

@@ -29,14 +29,17 @@ namespace {
 constexpr std::array<int, 4> kMapSides = {128, 256, 512, 1024};
 constexpr std::uint32_t kMapSeed = 7u;
 
-glm::vec3 column(const glm::mat4& m, int c) { return glm::vec3(m[c]); }
+glm::vec3 column(const glm::mat4& m, int c) {
+    return glm::vec3(m[c]);
+}
 
 } // namespace
 
 void Relief::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "relief mapping on the three stone-wall pieces");
-    b.choice("mode", mode, {"relief", "bump", "flat"},
-             "relief: the assignment's search; bump: the same normal map without it; flat: neither");
+    b.choice(
+        "mode", mode, {"relief", "bump", "flat"},
+        "relief: the assignment's search; bump: the same normal map without it; flat: neither");
     b.flag("split", split, "split view: relief on the left half of the image, bump on the right");
     b.number("depth", depth, 0.0f, 0.3f, "depth of the relief", "m");
     b.integer("linear_steps", linearSteps, 1, 256, "steps of the linear search");
@@ -52,7 +55,8 @@ void Relief::Params::describe(ParamBuilder& b) {
            "the first wall's directional light: direction towards it");
     b.vec3("opacity", opacity, 0.0f, 1.0f,
            "opacity of each wall (below 1: semi-transparent, blended back to front)");
-    b.flag("self_shadow", selfShadow, "improved: the relief shadows itself (a search to the light)");
+    b.flag("self_shadow", selfShadow,
+           "improved: the relief shadows itself (a search to the light)");
     b.flag("depth_correction", depthCorrection,
            "improved: write the hit point's depth (relief surfaces intersect correctly)");
     b.size("map_size", mapSize, {"128", "256", "512", "1024"}, "size of the procedural maps");
@@ -61,7 +65,9 @@ void Relief::Params::describe(ParamBuilder& b) {
            "wall (empty: the procedural bricks, cobblestones and tiles)");
 }
 
-int Relief::Params::mapSide() const { return kMapSides[static_cast<std::size_t>(mapSize)]; }
+int Relief::Params::mapSide() const {
+    return kMapSides[static_cast<std::size_t>(mapSize)];
+}
 
 Relief::ReliefProgram::ReliefProgram(bool gbuffer)
     : desc(LitScene::objectProgramDesc("relief", "relief/relief.vert", "relief/relief.frag",
@@ -86,11 +92,18 @@ void Relief::init(EffectSetup& setup) {
                      [this](const ObjectDraw& d) { drawTransparent(d); },
                      {[](int) { return ReliefProgram(true).desc; }},
                      [this](const ObjectDraw& d) { drawGBuffer(d); }});
-    setup.addTarget({"relief.relief_map", [this] { return &m_relief; }, {0.0f, 1.0f},
-                     TargetChannels::A, false,
+    setup.addTarget({"relief.relief_map",
+                     [this] { return &m_relief; },
+                     {0.0f, 1.0f},
+                     TargetChannels::A,
+                     false,
                      "relief maps, a layer a wall: depth (alpha) shown; rgb holds the normal"});
-    setup.addTarget({"relief.color_map", [this] { return &m_color; }, {0.0f, 1.0f},
-                     TargetChannels::Rgb, true, "colour maps, a layer a wall"});
+    setup.addTarget({"relief.color_map",
+                     [this] { return &m_color; },
+                     {0.0f, 1.0f},
+                     TargetChannels::Rgb,
+                     true,
+                     "colour maps, a layer a wall"});
 }
 
 void Relief::startResources() {
@@ -176,7 +189,8 @@ void Relief::setWallUniforms(FrameContext& ctx, const gl::Program& p, int wall) 
         const glm::vec3 pos = center + front * 2.6f + right * 1.6f + up * 1.6f;
         p.set(m_handles.ownPosition, pos);
         p.set(m_handles.ownDirection, glm::normalize(center - pos));
-        p.set(m_handles.ownCone, glm::vec2(std::cos(glm::radians(34.0f)), std::cos(glm::radians(24.0f))));
+        p.set(m_handles.ownCone,
+              glm::vec2(std::cos(glm::radians(34.0f)), std::cos(glm::radians(24.0f))));
     }
     (void)ctx;
 }
@@ -253,7 +267,8 @@ void Relief::drawTransparent(const ObjectDraw& d) {
         // Back to front from this view's eye.
         const ParkLayout& layout = ctx.scene.layout;
         const auto distance = [&](int wall) {
-            return glm::distance(view.eye, column(layout.reliefWalls[static_cast<std::size_t>(wall)], 3));
+            return glm::distance(view.eye,
+                                 column(layout.reliefWalls[static_cast<std::size_t>(wall)], 3));
         };
         std::sort(order.begin(), order.begin() + count,
                   [&](int a, int b) { return distance(a) > distance(b); });

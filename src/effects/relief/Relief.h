@@ -28,7 +28,7 @@ public:
         bool enabled = false;
         int mode = kRelief;
         bool split = false;
-        float depth = 0.06f;     ///< m (the walls' texture coordinates are in metres)
+        float depth = 0.06f; ///< m (the walls' texture coordinates are in metres)
         int linearSteps = 16;
         int binarySteps = 6;
         int lighting = kOwnLights;
@@ -40,8 +40,8 @@ public:
         glm::vec3 opacity{1.0f};
         bool selfShadow = false;
         bool depthCorrection = false;
-        int mapSize = 2;         ///< index into {128, 256, 512, 1024}
-        std::string maps;        ///< a directory with color.png and relief.png (empty: procedural)
+        int mapSize = 2;  ///< index into {128, 256, 512, 1024}
+        std::string maps; ///< a directory with color.png and relief.png (empty: procedural)
 
         void describe(ParamBuilder& b);
         int mapSide() const;

@@ -31,8 +31,8 @@ inline Entry entry(glm::vec3 v, glm::vec2 uv, float depthScale) {
 }
 
 struct Hit {
-    float t = 1.0f;      ///< ray depth at the hit, 0..1 along A -> B
-    glm::vec2 uv{0.0f};  ///< texture coordinate of the hit
+    float t = 1.0f;     ///< ray depth at the hit, 0..1 along A -> B
+    glm::vec2 uv{0.0f}; ///< texture coordinate of the hit
 };
 
 /// The assignment's search: `linearSteps` equal steps from A to B, then

@@ -59,7 +59,8 @@ void Shadows::Params::describe(ParamBuilder& b) {
     b.integer("pcf_kernel", pcfKernel, 1, 7, "PCF: taps along each side of the kernel");
     b.number("pcf_radius", pcfRadius, 0.25f, 8.0f, "PCF: spacing of the taps", "texels");
     b.integer("vsm_blur", vsmBlur, 0, 16,
-              "VSM: separable Gaussian blur of the moments (0 = the assignment's 1 x 1 region)", "texels");
+              "VSM: separable Gaussian blur of the moments (0 = the assignment's 1 x 1 region)",
+              "texels");
     b.choice("vsm_filter", vsmFilter, {"nearest", "linear", "mipmap"},
              "VSM: how the moments are sampled (nearest = the assignment's 1 x 1 region)");
     b.number("vsm_min_sigma", vsmMinSigma, 0.0f, 0.5f,
@@ -79,7 +80,9 @@ void Shadows::Params::describe(ParamBuilder& b) {
               "frames");
 }
 
-int Shadows::Params::spotSide() const { return kMapSides[static_cast<std::size_t>(spotSize)]; }
+int Shadows::Params::spotSide() const {
+    return kMapSides[static_cast<std::size_t>(spotSize)];
+}
 int Shadows::Params::cascadeSide() const {
     return kMapSides[static_cast<std::size_t>(cascadeSize)];
 }
@@ -141,46 +144,59 @@ void Shadows::init(EffectSetup& setup) {
         }
         return m_dummyDepth;
     };
-    setup.addShading(
-        {"SHADOWS",
-         [this](const SceneView&) { return spotActive() || sunActive(); },
-         {{spotMap, &m_valueSampler},
-          {spotMap, &m_compareSampler},
-          {[this]() -> const gl::Texture& {
-               if (spotActive() && m_spotDepth.id() != 0 && m_spotMoments.id() != 0) {
-                   return m_spotMoments;
-               }
-               return m_dummyMoments;
-           }},
-          {[this]() -> const gl::Texture& {
-               if (sunActive() && m_sunDepth.id() != 0) {
-                   return m_sunDepth;
-               }
-               return m_dummyDepthArray;
-           },
-           &m_compareSampler},
-          {[this]() -> const gl::Texture& {
-              if (sunActive() && m_sunDepth.id() != 0 && m_sunMoments.id() != 0) {
-                  return m_sunMoments;
-              }
-              return m_dummyMomentsArray;
-          }}},
-         {&m_ubo.buffer()}});
+    setup.addShading({"SHADOWS",
+                      [this](const SceneView&) { return spotActive() || sunActive(); },
+                      {{spotMap, &m_valueSampler},
+                       {spotMap, &m_compareSampler},
+                       {[this]() -> const gl::Texture& {
+                           if (spotActive() && m_spotDepth.id() != 0 && m_spotMoments.id() != 0) {
+                               return m_spotMoments;
+                           }
+                           return m_dummyMoments;
+                       }},
+                       {[this]() -> const gl::Texture& {
+                            if (sunActive() && m_sunDepth.id() != 0) {
+                                return m_sunDepth;
+                            }
+                            return m_dummyDepthArray;
+                        },
+                        &m_compareSampler},
+                       {[this]() -> const gl::Texture& {
+                           if (sunActive() && m_sunDepth.id() != 0 && m_sunMoments.id() != 0) {
+                               return m_sunMoments;
+                           }
+                           return m_dummyMomentsArray;
+                       }}},
+                      {&m_ubo.buffer()}});
 
     setup.addPass({"shadows.spot", Stage::ShadowMaps, [this] { return spotActive(); },
                    [this](FrameContext& ctx) { spotPass(ctx); }});
     setup.addPass({"shadows.sun", Stage::ShadowMaps, [this] { return sunActive(); },
                    [this](FrameContext& ctx) { sunPass(ctx); }});
-    setup.addTarget({"shadows.spot.depth", [this] { return &m_spotDepth; }, {0.9f, 1.0f},
-                     TargetChannels::R, false,
+    setup.addTarget({"shadows.spot.depth",
+                     [this] { return &m_spotDepth; },
+                     {0.9f, 1.0f},
+                     TargetChannels::R,
+                     false,
                      "the spot lamp's shadow map (window depth, 0.9..1 shown)"});
-    setup.addTarget({"shadows.spot.moments", [this] { return &m_spotMoments; }, {0.0f, 1.0f},
-                     TargetChannels::RG, false,
+    setup.addTarget({"shadows.spot.moments",
+                     [this] { return &m_spotMoments; },
+                     {0.0f, 1.0f},
+                     TargetChannels::RG,
+                     false,
                      "VSM moments: red M1 = Z (distance / far), green M2"});
-    setup.addTarget({"shadows.sun.depth", [this] { return &m_sunDepth; }, {0.0f, 1.0f},
-                     TargetChannels::R, false, "the sun's cascades (orthographic depth), a layer each"});
-    setup.addTarget({"shadows.sun.moments", [this] { return &m_sunMoments; }, {0.0f, 1.0f},
-                     TargetChannels::RG, false, "the cascades' VSM moments, a layer each"});
+    setup.addTarget({"shadows.sun.depth",
+                     [this] { return &m_sunDepth; },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "the sun's cascades (orthographic depth), a layer each"});
+    setup.addTarget({"shadows.sun.moments",
+                     [this] { return &m_sunMoments; },
+                     {0.0f, 1.0f},
+                     TargetChannels::RG,
+                     false,
+                     "the cascades' VSM moments, a layer each"});
 }
 
 bool Shadows::spotActive() const {
@@ -244,9 +260,15 @@ void Shadows::applyMomentFilter(gl::Texture& moments) {
         return;
     }
     switch (m_params.vsmFilter) {
-    case kVsmNearest: moments.setFilter(GL_NEAREST, GL_NEAREST); break;
-    case kVsmLinear: moments.setFilter(GL_LINEAR, GL_LINEAR); break;
-    default: moments.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR); break;
+    case kVsmNearest:
+        moments.setFilter(GL_NEAREST, GL_NEAREST);
+        break;
+    case kVsmLinear:
+        moments.setFilter(GL_LINEAR, GL_LINEAR);
+        break;
+    default:
+        moments.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+        break;
     }
 }
 
@@ -338,10 +360,14 @@ void Shadows::spotPass(FrameContext& ctx) {
     const glm::mat4 viewProj = shadow::spotViewProjection(layout.spotPosition, layout.spotDirection,
                                                           ls.spotAngle, kSpotNear, far);
     // Everything the map's texels depend on: a change makes it again at once.
-    const SpotMapKey key = {static_cast<float>(m_params.spotMode), static_cast<float>(side),
+    const SpotMapKey key = {static_cast<float>(m_params.spotMode),
+                            static_cast<float>(side),
                             static_cast<float>(m_params.vsmBlur),
-                            static_cast<float>(m_params.vsmFilter), m_params.biasConstant,
-                            m_params.biasSlope, ls.spotAngle, far};
+                            static_cast<float>(m_params.vsmFilter),
+                            m_params.biasConstant,
+                            m_params.biasSlope,
+                            ls.spotAngle,
+                            far};
     if (m_spotCadence.due(m_params.spotUpdateEvery, fresh || key != m_spotKey)) {
         m_spotKey = key;
         drawSpotMap(ctx, viewProj, moments, side);
@@ -351,8 +377,8 @@ void Shadows::spotPass(FrameContext& ctx) {
     m_block.spotParams = {static_cast<float>(m_params.spotMode), m_params.normalOffset, far,
                           std::tan(fov * 0.5f) * 2.0f / static_cast<float>(side)};
     const float sigma = m_params.vsmMinSigma / far;
-    m_block.spotFilter = {static_cast<float>(m_params.pcfKernel), m_params.pcfRadius,
-                          sigma * sigma, m_params.vsmBleed};
+    m_block.spotFilter = {static_cast<float>(m_params.pcfKernel), m_params.pcfRadius, sigma * sigma,
+                          m_params.vsmBleed};
     m_block.spotPosition = glm::vec4(layout.spotPosition, m_params.vsmBias / far);
     uploadBlock();
 }
@@ -373,10 +399,9 @@ void Shadows::sunPass(FrameContext& ctx) {
     DrawFilter casters = casterFilter(moments);
     for (int i = 0; i < count; ++i) {
         const float from = i == 0 ? cam.nearPlane : m_splits[static_cast<std::size_t>(i - 1)];
-        const shadow::Cascade c =
-            shadow::cascadeFor(ctx.frame.invView, glm::radians(cam.fov), aspect, from,
-                               m_splits[static_cast<std::size_t>(i)], toSun, side,
-                               ctx.scene.bounds, m_params.snap);
+        const shadow::Cascade c = shadow::cascadeFor(
+            ctx.frame.invView, glm::radians(cam.fov), aspect, from,
+            m_splits[static_cast<std::size_t>(i)], toSun, side, ctx.scene.bounds, m_params.snap);
         m_cascades.push_back(c);
         m_sunFbo[static_cast<std::size_t>(i)].bindWithViewport({side, side});
         const float farMoments[4] = {1.0f, 1.0f, 0.0f, 0.0f};

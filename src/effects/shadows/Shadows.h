@@ -25,9 +25,9 @@ struct ShadowBlock {
     glm::vec4 spotPosition{0.0f}; ///< xyz, w = VSM bias
     glm::mat4 sunMatrix[4]{};
     glm::vec4 sunSplits{0.0f};
-    glm::vec4 sunParams{0.0f};    ///< mode, cascades, normal offset (texels), debug colours
-    glm::vec4 sunFilter{0.0f};    ///< PCF kernel, PCF radius, -, VSM bleed
-    glm::vec4 sunTexel[4]{};      ///< texel world size, VSM bias, VSM least variance
+    glm::vec4 sunParams{0.0f}; ///< mode, cascades, normal offset (texels), debug colours
+    glm::vec4 sunFilter{0.0f}; ///< PCF kernel, PCF radius, -, VSM bleed
+    glm::vec4 sunTexel[4]{};   ///< texel world size, VSM bias, VSM least variance
 };
 static_assert(sizeof(ShadowBlock) == 64 + 3 * 16 + 4 * 64 + 3 * 16 + 4 * 16);
 
@@ -57,8 +57,8 @@ public:
         float vsmBleed = 0.0f;
         float biasConstant = 1.5f;
         float biasSlope = 2.0f;
-        float normalOffset = 1.0f;  ///< texels
-        int spotUpdateEvery = 1;    ///< frames between spot shadow-map updates
+        float normalOffset = 1.0f; ///< texels
+        int spotUpdateEvery = 1;   ///< frames between spot shadow-map updates
 
         void describe(ParamBuilder& b);
         int spotSide() const;
@@ -115,7 +115,7 @@ private:
 
     const Settings* m_settings = nullptr;
     CasterProgram m_caster{"shadow-depth", "shadows/depth.frag", {}}; ///< handles of every caster
-    BlurProgram m_blur{false}; ///< handles of both blurs
+    BlurProgram m_blur{false};                                        ///< handles of both blurs
     const gl::Program* m_depthProgram = nullptr;
     const gl::Program* m_momentsRadialProgram = nullptr;
     const gl::Program* m_momentsProgram = nullptr;

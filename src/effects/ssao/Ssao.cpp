@@ -85,23 +85,38 @@ void Ssao::init(EffectSetup& setup) {
     m_compositeProgram = &shaders.get(m_composite.desc);
     const auto on = [this] { return m_params.enabled; };
     const auto always = [] { return true; };
-    setup.addPass({"ssao.ao", Stage::AmbientOcclusion, on,
+    setup.addPass({"ssao.ao",
+                   Stage::AmbientOcclusion,
+                   on,
                    [this](FrameContext& ctx) { aoPass(ctx); },
-                   [this](glm::ivec2 size) { return aoWork(size); }, {}, false, always});
-    setup.addPass({"ssao.blur", Stage::AmbientOcclusion, on,
+                   [this](glm::ivec2 size) { return aoWork(size); },
+                   {},
+                   false,
+                   always});
+    setup.addPass({"ssao.blur",
+                   Stage::AmbientOcclusion,
+                   on,
                    [this](FrameContext& ctx) { blurPass(ctx); },
-                   [this](glm::ivec2 size) { return blurWork(size); }, {}, false, always});
-    setup.addPass({"ssao.composite", Stage::Main,
+                   [this](glm::ivec2 size) { return blurWork(size); },
+                   {},
+                   false,
+                   always});
+    setup.addPass({"ssao.composite",
+                   Stage::Main,
                    [this] { return m_params.enabled && m_params.view != kLit; },
                    [this](FrameContext& ctx) { compositePass(ctx); },
                    [](glm::ivec2 size) {
                        // AO, the diffuse colour (sRGB 8-bit) and the depth at the pixel.
-                       return std::vector<FullscreenWork>{
-                           {"composite", static_cast<double>(size.x) * size.y, TexelFormat::Rgba16F,
-                            {{TexelFormat::Rg16F, 1.0}, {TexelFormat::Rgba8, 1.0},
-                             {TexelFormat::R32F, 1.0}}}};
+                       return std::vector<FullscreenWork>{{"composite",
+                                                           static_cast<double>(size.x) * size.y,
+                                                           TexelFormat::Rgba16F,
+                                                           {{TexelFormat::Rg16F, 1.0},
+                                                            {TexelFormat::Rgba8, 1.0},
+                                                            {TexelFormat::R32F, 1.0}}}};
                    },
-                   {}, true, always});
+                   {},
+                   true,
+                   always});
     // The AO is of the camera's image: it lights the camera's view, and the views from its
     // eye (the per-pixel fisheye's panorama), which read it where the lens shows their points.
     setup.addShading({"SSAO_LIGHTING",
@@ -114,10 +129,18 @@ void Ssao::init(EffectSetup& setup) {
                       },
                       {},
                       {&m_lensBlock.buffer()}});
-    setup.addTarget({"ssao.raw", [this] { return &m_raw; }, {0.0f, 1.0f}, TargetChannels::R,
-                     false, "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
-    setup.addTarget({"ssao.ao", [this] { return m_final; }, {0.0f, 1.0f}, TargetChannels::R,
-                     false, "smoothed full-resolution AO times the strength"});
+    setup.addTarget({"ssao.raw",
+                     [this] { return &m_raw; },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "AO per dX x dY block (one texel a block), 0 = open, 1 = occluded"});
+    setup.addTarget({"ssao.ao",
+                     [this] { return m_final; },
+                     {0.0f, 1.0f},
+                     TargetChannels::R,
+                     false,
+                     "smoothed full-resolution AO times the strength"});
 }
 
 void Ssao::ensureTargets(glm::ivec2 size) {
@@ -147,10 +170,14 @@ std::vector<FullscreenWork> Ssao::aoWork(glm::ivec2 size) const {
     const glm::ivec2 grid = ssao::blockGridSize(size, m_params.block());
     const double pixels = static_cast<double>(grid.x) * grid.y;
     if (m_params.method == kViewSpace) {
-        return {{"ao", pixels, TexelFormat::Rg16F,
+        return {{"ao",
+                 pixels,
+                 TexelFormat::Rg16F,
                  {{TexelFormat::R32F, 1.0 + m_params.rays}, {TexelFormat::Rgba16F, 2.0}}}};
     }
-    return {{"ao", pixels, TexelFormat::Rg16F,
+    return {{"ao",
+             pixels,
+             TexelFormat::Rg16F,
              {{TexelFormat::R32F, 1.0},
               {TexelFormat::R32FLinear, static_cast<double>(m_params.rays) * m_params.steps},
               {TexelFormat::Rgba16F, 2.0}}}};
@@ -160,18 +187,22 @@ std::vector<FullscreenWork> Ssao::blurWork(glm::ivec2 size) const {
     const double pixels = static_cast<double>(size.x) * size.y;
     const bool smooth = m_params.blur != kBlurNone && m_params.blurRadius > 0;
     if (!smooth) { // the upsampling alone
-        return {{"upsample", pixels, TexelFormat::Rg16F,
-                 {{TexelFormat::Rg16F, 1.0},
-                  {TexelFormat::R32F, 1.0},
-                  {TexelFormat::Rgba16F, 1.0}}}};
+        return {
+            {"upsample",
+             pixels,
+             TexelFormat::Rg16F,
+             {{TexelFormat::Rg16F, 1.0}, {TexelFormat::R32F, 1.0}, {TexelFormat::Rgba16F, 1.0}}}};
     }
     // Per direction: 2r + 1 AO taps, the centre's depth and normal, and with the
     // bilateral weights the normal of every tap.
     const double taps = 2.0 * m_params.blurRadius + 1.0;
     const double normals = 1.0 + (m_params.blur == kBlurBilateral ? taps : 0.0);
     const auto direction = [&](const char* what) {
-        return FullscreenWork{what, pixels, TexelFormat::Rg16F,
-                              {{TexelFormat::Rg16F, taps}, {TexelFormat::R32F, 1.0},
+        return FullscreenWork{what,
+                              pixels,
+                              TexelFormat::Rg16F,
+                              {{TexelFormat::Rg16F, taps},
+                               {TexelFormat::R32F, 1.0},
                                {TexelFormat::Rgba16F, normals}}};
     };
     return {direction("x"), direction("y")};

@@ -21,7 +21,7 @@ public:
 
     struct Params {
         bool enabled = false;
-        int blockX = 0;      ///< index into {1, 2, 4, 8}
+        int blockX = 0; ///< index into {1, 2, 4, 8}
         int blockY = 0;
         int rays = 16;
         int steps = 8;

@@ -56,9 +56,8 @@ std::vector<glm::vec3> kernel(int count, Distribution distribution, std::uint32_
     int failures = 0;
     while (static_cast<int>(out.size()) < count) {
         const glm::vec3 c = uniformHemisphere(rng);
-        const bool farEnough = std::all_of(out.begin(), out.end(), [&](const glm::vec3& o) {
-            return glm::dot(o, c) < minCos;
-        });
+        const bool farEnough = std::all_of(
+            out.begin(), out.end(), [&](const glm::vec3& o) { return glm::dot(o, c) < minCos; });
         if (farEnough) {
             out.push_back(c);
             failures = 0;

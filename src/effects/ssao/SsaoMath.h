@@ -31,6 +31,8 @@ glm::ivec2 blockGridSize(glm::ivec2 frame, glm::ivec2 block);
 glm::ivec2 representativePixel(glm::ivec2 b, glm::ivec2 block, glm::ivec2 frame);
 
 /// The block a pixel belongs to.
-inline glm::ivec2 blockOf(glm::ivec2 pixel, glm::ivec2 block) { return pixel / block; }
+inline glm::ivec2 blockOf(glm::ivec2 pixel, glm::ivec2 block) {
+    return pixel / block;
+}
 
 } // namespace pfx::ssao
