@@ -48,6 +48,8 @@ struct GlInfo {
     /// Mesa's no-op driver (GALLIUM_NOOP=1): takes every call, draws nothing. Good for the
     /// CPU cost of a frame (parkfx's and the GL front end's), not for images.
     bool drawsNothing() const { return renderer == "NOOP"; }
+    /// What its shaders are compiled for (gl/Platform.h).
+    ShaderTarget shaderTarget() const { return {dialect, hasClipDistance}; }
     /// "renderer | version", as the bench reports it.
     std::string summary() const;
 };

@@ -7,21 +7,27 @@
 
 namespace pfx::gl {
 
-std::string shaderHeader(ShaderDialect dialect) {
-    switch (dialect) {
-    case ShaderDialect::GlslEs300:
-        return "#version 300 es\n"
-               "precision highp float;\n"
-               "precision highp int;\n"
-               "precision highp sampler2D;\n"
-               "precision highp sampler2DArray;\n"
-               "precision highp samplerCube;\n"
-               "precision highp sampler2DShadow;\n"
-               "precision highp sampler2DArrayShadow;\n";
-    case ShaderDialect::Glsl330Core:
-        break;
+std::string shaderHeader(const ShaderTarget& target) {
+    std::string header;
+    if (target.dialect == ShaderDialect::GlslEs300) {
+        header = "#version 300 es\n";
+        if (target.clipDistance) {
+            header += "#extension GL_EXT_clip_cull_distance : require\n";
+        }
+        header += "precision highp float;\n"
+                  "precision highp int;\n"
+                  "precision highp sampler2D;\n"
+                  "precision highp sampler2DArray;\n"
+                  "precision highp samplerCube;\n"
+                  "precision highp sampler2DShadow;\n"
+                  "precision highp sampler2DArrayShadow;\n";
+    } else {
+        header = "#version 330 core\n";
     }
-    return "#version 330 core\n";
+    if (target.clipDistance) {
+        header += "#define PLATFORM_CLIP_DISTANCE 1\n";
+    }
+    return header;
 }
 
 ShaderDialect currentDialect() {

@@ -28,9 +28,18 @@ enum class ShaderDialect {
     GlslEs300,   ///< OpenGL ES 3.0 and WebGL2
 };
 
-/// The first lines of every shader of `dialect`: the #version line and, for GLSL ES, the
-/// default precisions (high everywhere: the techniques' maths is written for 32-bit floats).
-std::string shaderHeader(ShaderDialect dialect);
+/// What the shaders are compiled for: the language, and whether gl_ClipDistance exists
+/// (desktop core; ES only with EXT_clip_cull_distance).
+struct ShaderTarget {
+    ShaderDialect dialect = ShaderDialect::Glsl330Core;
+    bool clipDistance = true;
+};
+
+/// The first lines of every shader for `target`: the #version line; for GLSL ES the
+/// default precisions (high everywhere: the techniques' maths is written for 32-bit
+/// floats) and the clip-distance extension where there is one; and PLATFORM_CLIP_DISTANCE
+/// defined where shaders may write gl_ClipDistance.
+std::string shaderHeader(const ShaderTarget& target);
 
 /// The dialect of the current context (from GL_VERSION: "OpenGL ES ..." is ES).
 ShaderDialect currentDialect();

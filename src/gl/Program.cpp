@@ -44,8 +44,8 @@ struct StartedShader {
 };
 
 StartedShader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
-                      const ShaderFiles& files, ShaderDialect dialect) {
-    ExpandedShader source = expandShader(files, path, desc.defines, dialect);
+                      const ShaderFiles& files, const ShaderTarget& target) {
+    ExpandedShader source = expandShader(files, path, desc.defines, target);
     Shader shader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -213,17 +213,17 @@ struct Program::Pending {
 };
 
 Program Program::build(const ProgramDesc& desc, const ShaderFiles& files,
-                       const BlockBindings& blocks, ShaderDialect dialect) {
-    Program program = start(desc, files, blocks, dialect);
+                       const BlockBindings& blocks, const ShaderTarget& target) {
+    Program program = start(desc, files, blocks, target);
     program.finish();
     return program;
 }
 
 Program Program::start(const ProgramDesc& desc, const ShaderFiles& files,
-                       const BlockBindings& blocks, ShaderDialect dialect) {
+                       const BlockBindings& blocks, const ShaderTarget& target) {
     auto pending = std::make_shared<Pending>(
-        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files, dialect),
-                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files, dialect), blocks});
+        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files, target),
+                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files, target), blocks});
     Program program(glCreateProgram(), desc);
     const GLuint id = program.id();
     glAttachShader(id, pending->vertex.shader.id());

@@ -94,15 +94,13 @@ public:
 
     /// Compiles and links; throws ShaderError with file:line messages.
     static Program build(const ProgramDesc& desc, const ShaderFiles& files,
-                         const BlockBindings& blocks = {},
-                         ShaderDialect dialect = ShaderDialect::Glsl330Core);
+                         const BlockBindings& blocks = {}, const ShaderTarget& target = {});
     /// build() in two halves: start() issues the compiles and the link and returns at
     /// once (a driver with KHR_parallel_shader_compile works on them meanwhile);
     /// finish() waits for them, checks them (throwing as build() does) and reads the
     /// uniforms. A started program must be finished before it is used.
     static Program start(const ProgramDesc& desc, const ShaderFiles& files,
-                         const BlockBindings& blocks = {},
-                         ShaderDialect dialect = ShaderDialect::Glsl330Core);
+                         const BlockBindings& blocks = {}, const ShaderTarget& target = {});
     void finish();
     bool finished() const { return m_pending == nullptr; }
 

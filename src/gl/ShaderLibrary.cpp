@@ -4,16 +4,16 @@
 
 namespace pfx::gl {
 
-ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files, ShaderDialect dialect)
-    : m_files(std::move(files)), m_dialect(dialect) {}
+ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files, const ShaderTarget& target)
+    : m_files(std::move(files)), m_target(target) {}
 
 const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     const std::string key = desc.key();
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
-        auto program = std::make_unique<Program>(
-            m_batch ? Program::start(desc, *m_files, m_blocks, m_dialect)
-                    : Program::build(desc, *m_files, m_blocks, m_dialect));
+        auto program =
+            std::make_unique<Program>(m_batch ? Program::start(desc, *m_files, m_blocks, m_target)
+                                              : Program::build(desc, *m_files, m_blocks, m_target));
         program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }
@@ -56,7 +56,7 @@ ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFi
     ReloadResult result;
     for (auto& [key, program] : m_programs) {
         try {
-            *program = Program::build(program->desc(), *m_files, m_blocks, m_dialect);
+            *program = Program::build(program->desc(), *m_files, m_blocks, m_target);
             program->setGeneration(++m_builds);
             ++result.rebuilt;
         } catch (const ShaderError& e) {

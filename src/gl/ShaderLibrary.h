@@ -19,7 +19,7 @@ namespace pfx::gl {
 class ShaderLibrary {
 public:
     explicit ShaderLibrary(std::shared_ptr<const ShaderFiles> files,
-                           ShaderDialect dialect = ShaderDialect::Glsl330Core);
+                           const ShaderTarget& target = {});
 
     /// Builds on first use; throws ShaderError when that first build fails.
     const Program& get(const ProgramDesc& desc);
@@ -49,7 +49,7 @@ public:
 
 private:
     std::shared_ptr<const ShaderFiles> m_files;
-    ShaderDialect m_dialect;
+    ShaderTarget m_target;
     BlockBindings m_blocks;
     std::map<std::string, std::unique_ptr<Program>> m_programs;
     std::uint64_t m_builds = 0; ///< numbers each build (Program::generation)

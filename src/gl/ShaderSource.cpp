@@ -137,9 +137,9 @@ struct Expander {
 } // namespace
 
 ExpandedShader expandShader(const ShaderFiles& files, const std::string& path,
-                            const std::vector<std::string>& defines, ShaderDialect dialect) {
+                            const std::vector<std::string>& defines, const ShaderTarget& target) {
     Expander e{files, {}, {}};
-    e.out.text = shaderHeader(dialect);
+    e.out.text = shaderHeader(target);
     for (const std::string& d : defines) {
         e.out.text += "#define " + d + "\n";
     }

@@ -64,10 +64,10 @@ struct ExpandedShader {
 };
 
 /// Throws ShaderError for a missing file or include.
-/// The text starts with `dialect`'s header (gl/Platform.h), then the defines.
+/// The text starts with `target`'s header (gl/Platform.h), then the defines.
 ExpandedShader expandShader(const ShaderFiles& files, const std::string& path,
                             const std::vector<std::string>& defines,
-                            ShaderDialect dialect = ShaderDialect::Glsl330Core);
+                            const ShaderTarget& target = {});
 
 /// Rewrites compiler messages of the forms "0:12(3): ..." (Mesa) and
 /// "0(12) : ..." (NVIDIA) to "common/lighting.glsl:12: ...".

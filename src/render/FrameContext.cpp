@@ -34,6 +34,31 @@ void SharedTargets::resize(glm::ivec2 newSize) {
     size = newSize;
 }
 
+std::vector<TargetDesc> SharedTargets::targets() const {
+    std::vector<TargetDesc> out = {{"scene.color",
+                                    [this] { return &color; },
+                                    {0.0f, 1.0f},
+                                    TargetChannels::Rgb,
+                                    true,
+                                    "linear HDR scene colour (RGBA16F)"},
+                                   {"scene.depth",
+                                    [this] { return &depth; },
+                                    {0.9f, 1.0f},
+                                    TargetChannels::R,
+                                    false,
+                                    "window-space depth of the main pass, 0.9..1 shown"},
+                                   {"output",
+                                    [this] { return &output; },
+                                    {0.0f, 1.0f},
+                                    TargetChannels::Rgb,
+                                    false,
+                                    "final image (sRGB, RGBA8)"}};
+    for (TargetDesc& t : gbuffer.targets()) {
+        out.push_back(std::move(t));
+    }
+    return out;
+}
+
 void FrameContext::drawScene(const DrawFilter& filter) {
     draws += gpuScene.draw(filter, replacements);
 }

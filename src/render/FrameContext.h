@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include <optional>
+#include <vector>
 
 namespace pfx {
 
@@ -47,6 +48,8 @@ struct SharedTargets {
 
     /// (Re)makes the colour, depth and output targets at `size`.
     void resize(glm::ivec2 size);
+    /// The buffers panel's and --dump-targets' views of them, the G-buffer's included.
+    std::vector<TargetDesc> targets() const;
 };
 
 struct FrameContext {

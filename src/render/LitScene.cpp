@@ -132,6 +132,12 @@ void LitScene::addObject(int owner, SceneObject object) {
     if (m_objects.size() == kMaxObjects) {
         throw RuntimeError("internal error: more than 8 scene objects");
     }
+    if (static_cast<bool>(object.program) != static_cast<bool>(object.draw) ||
+        static_cast<bool>(object.gbufferProgram) != static_cast<bool>(object.drawGBuffer) ||
+        (object.drawTransparent && !object.program)) {
+        throw RuntimeError("internal error: a scene object has a program without its draw, "
+                           "or a draw without its program");
+    }
     m_objectOwners.push_back(owner);
     m_objectPrograms.push_back(addProgram(object.program));
     m_objectGBufferPrograms.push_back(addProgram(object.gbufferProgram));
@@ -179,7 +185,7 @@ LitScene::Plan LitScene::plan(const SceneView& view, std::uint32_t enabled) {
     const bool replaced = m_parkShading && on(m_parkShadingOwner);
     p.parkShading = replaced ? m_parkShading.get() : nullptr;
     p.park = resolve(replaced ? m_parkShadingProgram : 0, p.shading);
-    p.sky = resolve(replaced ? m_parkShadingSky : 1, p.shading);
+    p.sky = resolve(replaced && m_parkShadingSky >= 0 ? m_parkShadingSky : 1, p.shading);
     p.exclude = view.exclude;
     for (std::size_t i = 0; i < m_objects.size(); ++i) {
         if (!on(m_objectOwners[i])) {
@@ -246,7 +252,7 @@ std::size_t LitScene::replacements(std::uint32_t enabled, std::span<MeshReplacem
 void LitScene::draw(FrameContext& ctx, const SceneView& view, const Plan& plan,
                     const GpuMesh& sky) {
     plan.park->use();
-    if (plan.parkShading != nullptr) {
+    if (plan.parkShading != nullptr && plan.parkShading->use) {
         plan.parkShading->use(*plan.park);
     }
     bindShading(plan);
@@ -263,7 +269,7 @@ void LitScene::draw(FrameContext& ctx, const SceneView& view, const Plan& plan,
     }
     gl::setWireframe(ctx.info, false);
     plan.sky->use();
-    if (plan.parkShading != nullptr) {
+    if (plan.parkShading != nullptr && plan.parkShading->useSky) {
         plan.parkShading->useSky(*plan.sky);
     }
     glDepthFunc(GL_LEQUAL);

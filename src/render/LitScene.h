@@ -109,8 +109,8 @@ struct SceneObject {
 struct ParkShading {
     ShadedProgram program;
     std::function<void(const gl::Program&)> use; ///< sets its uniforms and textures
-    ShadedProgram sky;
-    std::function<void(const gl::Program&)> useSky;
+    ShadedProgram sky = {};                      ///< empty: the sky's own program
+    std::function<void(const gl::Program&)> useSky = {};
 };
 
 /// The shading defines of one view, in the order of the shading parts.

@@ -62,7 +62,7 @@ gl::BlockBindings& claimBlocks(gl::BlockBindings& blocks) {
 
 Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
                    StartUp startUp, const ConfigureSettings& configure)
-    : m_context(context), m_shaders(std::move(shaders), context.info().dialect),
+    : m_context(context), m_shaders(std::move(shaders), context.info().shaderTarget()),
       m_settings(std::make_unique<Settings>()),
       // Every uniform block is claimed before the first program is asked for.
       m_scene(context.info(), claimBlocks(m_shaders.blocks()).at("Material")),
@@ -100,25 +100,7 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
                                                      TexelFormat::Rgba8,
                                                      {{TexelFormat::Rgba16FLinear, 1.0}}}};
              }});
-    m_inspector.add({"scene.color",
-                     [this] { return &m_targets.color; },
-                     {0.0f, 1.0f},
-                     TargetChannels::Rgb,
-                     true,
-                     "linear HDR scene colour (RGBA16F)"});
-    m_inspector.add({"scene.depth",
-                     [this] { return &m_targets.depth; },
-                     {0.9f, 1.0f},
-                     TargetChannels::R,
-                     false,
-                     "window-space depth of the main pass, 0.9..1 shown"});
-    m_inspector.add({"output",
-                     [this] { return &m_targets.output; },
-                     {0.0f, 1.0f},
-                     TargetChannels::Rgb,
-                     false,
-                     "final image (sRGB, RGBA8)"});
-    for (TargetDesc& t : m_targets.gbuffer.targets()) {
+    for (TargetDesc& t : m_targets.targets()) {
         m_inspector.add(std::move(t));
     }
 

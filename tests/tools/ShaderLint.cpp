@@ -1,6 +1,8 @@
 // parkfx_shader_lint VALIDATOR [--self-test]: compiles every program variant of the renderer
-// and of every registered effect with glslangValidator, offline and without GL. glslang
-// enforces GLSL 3.30 strictly, so this catches shaders that only a lenient driver accepts.
+// and of every registered technique with glslangValidator, offline and without GL, as GLSL
+// 3.30 core and as GLSL ES 3.00 (the platform seam's two targets, gl/Platform.h; ES without
+// the clip-distance extension, its lowest form). glslang enforces both strictly, so this
+// catches shaders that only a lenient driver accepts.
 // --self-test lints deliberately broken copies of the shaders and succeeds only if the
 // breakage is reported as failing, with the right file:line (so the lint itself can fail).
 
@@ -59,9 +61,19 @@ struct StageReport {
     std::string log; ///< file:line messages when not ok
 };
 
+/// The shader targets every program is linted for.
+const std::vector<std::pair<std::string, pfx::gl::ShaderTarget>>& targets() {
+    static const std::vector<std::pair<std::string, pfx::gl::ShaderTarget>> all = {
+        {"330", {pfx::gl::ShaderDialect::Glsl330Core, true}},
+        {"es300", {pfx::gl::ShaderDialect::GlslEs300, false}}};
+    return all;
+}
+
 std::vector<StageReport> lintProgram(const std::string& validator,
                                      const pfx::gl::ShaderFiles& files,
-                                     const pfx::gl::ProgramDesc& desc) {
+                                     const pfx::gl::ProgramDesc& desc,
+                                     const std::string& targetName,
+                                     const pfx::gl::ShaderTarget& target) {
     std::vector<StageReport> reports;
     std::string defines;
     for (const std::string& d : desc.defines) {
@@ -71,9 +83,10 @@ std::vector<StageReport> lintProgram(const std::string& validator,
     for (const auto& [stage, path] : {std::pair{std::string("vert"), desc.vertex},
                                       std::pair{std::string("frag"), desc.fragment}}) {
         StageReport r;
-        r.label = name + " " + stage + " " + path;
+        r.label = targetName + " " + name + " " + stage + " " + path;
         try {
-            const pfx::gl::ExpandedShader shader = pfx::gl::expandShader(files, path, desc.defines);
+            const pfx::gl::ExpandedShader shader =
+                pfx::gl::expandShader(files, path, desc.defines, target);
             const pfx::test::ProcessResult v = runValidator(validator, stage, shader.text);
             r.ok = v.exitCode == 0;
             if (!r.ok) {
@@ -139,17 +152,19 @@ std::vector<pfx::gl::ProgramDesc> allVariants() {
 int lintAll(const std::string& validator, const pfx::gl::ShaderFiles& files,
             const std::vector<pfx::gl::ProgramDesc>& programs, const std::string& indent = "") {
     int failures = 0;
-    for (const pfx::gl::ProgramDesc& desc : programs) {
-        for (const StageReport& r : lintProgram(validator, files, desc)) {
-            if (r.ok) {
-                std::cout << indent << "ok    " << r.label << "\n";
-                continue;
-            }
-            ++failures;
-            std::cout << indent << "FAIL  " << r.label << "\n";
-            std::istringstream log(r.log);
-            for (std::string line; std::getline(log, line);) {
-                std::cout << indent << "      " << line << "\n";
+    for (const auto& [targetName, target] : targets()) {
+        for (const pfx::gl::ProgramDesc& desc : programs) {
+            for (const StageReport& r : lintProgram(validator, files, desc, targetName, target)) {
+                if (r.ok) {
+                    std::cout << indent << "ok    " << r.label << "\n";
+                    continue;
+                }
+                ++failures;
+                std::cout << indent << "FAIL  " << r.label << "\n";
+                std::istringstream log(r.log);
+                for (std::string line; std::getline(log, line);) {
+                    std::cout << indent << "      " << line << "\n";
+                }
             }
         }
     }
@@ -258,7 +273,8 @@ int main(int argc, char** argv) {
     const std::vector<pfx::gl::ProgramDesc> programs = allVariants();
     const pfx::gl::MemoryShaderFiles files(pfx::embeddedShaders(), "the built-in shaders");
     const int failures = lintAll(validator, files, programs);
-    std::cout << programs.size() << " programs, " << 2 * programs.size() << " stages, " << failures
+    std::cout << programs.size() << " programs, " << 2 * programs.size() * targets().size()
+              << " stages in " << targets().size() << " shading languages, " << failures
               << " failing\n";
     return failures == 0 ? 0 : 1;
 }

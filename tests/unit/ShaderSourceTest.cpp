@@ -30,8 +30,28 @@ MemoryShaderFiles files() {
 
 TEST(ShaderSourceTest, PrependsVersionAndDefines) {
     const ExpandedShader s = expandShader(files(), "main.frag", {"SHADOW_VSM", "CASCADES 4"});
-    EXPECT_EQ(s.text.rfind("#version 330 core\n#define SHADOW_VSM\n#define CASCADES 4\n", 0), 0u)
+    EXPECT_EQ(s.text.rfind("#version 330 core\n#define PLATFORM_CLIP_DISTANCE 1\n"
+                           "#define SHADOW_VSM\n#define CASCADES 4\n",
+                           0),
+              0u)
         << s.text;
+}
+
+// The platform seam: GLSL ES 3.00 gets its version, default precisions and, only where
+// the context has the extension, clip distances.
+TEST(ShaderSourceTest, GlslEsGetsItsHeaderAndClipDistancesOnlyWithTheExtension) {
+    const ShaderTarget es{ShaderDialect::GlslEs300, false};
+    const ExpandedShader s = expandShader(files(), "main.frag", {"SHADOW_VSM"}, es);
+    EXPECT_EQ(s.text.rfind("#version 300 es\nprecision highp float;\n", 0), 0u) << s.text;
+    EXPECT_NE(s.text.find("precision highp sampler2DArrayShadow;\n"), std::string::npos);
+    EXPECT_EQ(s.text.find("PLATFORM_CLIP_DISTANCE"), std::string::npos);
+    EXPECT_LT(s.text.find("precision highp int;"), s.text.find("#define SHADOW_VSM"));
+    const ExpandedShader clip =
+        expandShader(files(), "main.frag", {}, {ShaderDialect::GlslEs300, true});
+    EXPECT_EQ(
+        clip.text.rfind("#version 300 es\n#extension GL_EXT_clip_cull_distance : require\n", 0), 0u)
+        << clip.text;
+    EXPECT_NE(clip.text.find("#define PLATFORM_CLIP_DISTANCE 1\n"), std::string::npos);
 }
 
 TEST(ShaderSourceTest, ResolvesIncludesWithLineMarkers) {
