@@ -39,8 +39,7 @@ void renderFrames(Renderer& r, const app::Options& o, const Preset& preset, Size
     }
 }
 
-} // namespace
-
+/// Refuses Mesa's no-op driver: it would write blank images.
 void requireDrawingDriver(const gl::Context& ctx) {
     if (ctx.info().drawsNothing()) {
         throw UsageError("the GL driver is Mesa's no-op driver (GALLIUM_NOOP is set): it draws "
@@ -48,6 +47,8 @@ void requireDrawingDriver(const gl::Context& ctx) {
                          "bench measures CPU times with it)");
     }
 }
+
+} // namespace
 
 int runRender(const app::Options& o) {
     const Preset preset = findPreset(o.preset);
