@@ -98,6 +98,16 @@ GlInfo queryGlInfo() {
     info.hasClipDistance = !es || hasExtension("GL_EXT_clip_cull_distance");
     info.hasFloatLinear = !es || hasExtension("GL_OES_texture_float_linear");
     info.hasTextureReadback = !es;
+    info.hasBaseVertex = !es;
+    info.hasSampleCounts = !es;
+    info.hasSrgbSwitch = !es;
+#if defined(__EMSCRIPTEN__)
+    info.webgl = true;
+    info.hasTimerQuery = hasExtension("EXT_disjoint_timer_query_webgl2");
+    info.hasAnisotropy = hasExtension("EXT_texture_filter_anisotropic");
+    info.hasClipDistance = hasExtension("WEBGL_clip_cull_distance");
+    info.hasFloatLinear = hasExtension("OES_texture_float_linear");
+#endif
     queryMemory(info);
     return info;
 }

@@ -35,6 +35,10 @@ struct GlInfo {
     bool hasClipDistance = true;    ///< gl_ClipDistance (the fisheye's cut behind the eye)
     bool hasFloatLinear = true;     ///< linear filtering of 32-bit float textures
     bool hasTextureReadback = true; ///< glGetTexImage (else reads go through a framebuffer)
+    bool hasBaseVertex = true;      ///< glDrawElementsInstancedBaseVertex (not in ES 3.0)
+    bool hasSampleCounts = true;    ///< GL_SAMPLES_PASSED queries (ES: any-samples only)
+    bool hasSrgbSwitch = true;      ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
+    bool webgl = false;             ///< the context is a browser's WebGL2
     /// Memory the render targets may use, in MiB; 0 where the driver does not say.
     /// NVIDIA (NVX_gpu_memory_info): dedicated memory; AMD (ATI_meminfo): free texture
     /// memory; software renderers: the free system memory.
@@ -49,7 +53,7 @@ struct GlInfo {
     /// CPU cost of a frame (parkfx's and the GL front end's), not for images.
     bool drawsNothing() const { return renderer == "NOOP"; }
     /// What its shaders are compiled for (gl/Platform.h).
-    ShaderTarget shaderTarget() const { return {dialect, hasClipDistance}; }
+    ShaderTarget shaderTarget() const { return {dialect, hasClipDistance, webgl}; }
     /// "renderer | version", as the bench reports it.
     std::string summary() const;
 };

@@ -87,7 +87,8 @@ void Framebuffer::attachDepth(const Renderbuffer& renderbuffer) {
 void Framebuffer::setDrawBuffers(int count) {
     bind();
     if (count == 0) {
-        glDrawBuffer(GL_NONE);
+        const GLenum none = GL_NONE;
+        glDrawBuffers(1, &none);
         glReadBuffer(GL_NONE);
         return;
     }

@@ -93,10 +93,10 @@ int QueryRing::poll() {
         if (!m_pending[static_cast<std::size_t>(i)]) {
             continue;
         }
-        GLint available = 0;
+        GLuint available = 0;
         const auto slot = static_cast<std::size_t>(i);
         const Query& last = m_target == GL_TIMESTAMP ? m_ends[slot] : m_queries[slot];
-        glGetQueryObjectiv(last.id(), GL_QUERY_RESULT_AVAILABLE, &available);
+        glGetQueryObjectuiv(last.id(), GL_QUERY_RESULT_AVAILABLE, &available);
         if (available == 0) {
             break; // later ones cannot be done before earlier ones
         }

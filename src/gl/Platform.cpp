@@ -12,7 +12,8 @@ std::string shaderHeader(const ShaderTarget& target) {
     if (target.dialect == ShaderDialect::GlslEs300) {
         header = "#version 300 es\n";
         if (target.clipDistance) {
-            header += "#extension GL_EXT_clip_cull_distance : require\n";
+            header += target.webgl ? "#extension GL_ANGLE_clip_cull_distance : require\n"
+                                   : "#extension GL_EXT_clip_cull_distance : require\n";
         }
         header += "precision highp float;\n"
                   "precision highp int;\n"
@@ -37,6 +38,29 @@ ShaderDialect currentDialect() {
                : ShaderDialect::Glsl330Core;
 }
 
+#if defined(__EMSCRIPTEN__)
+
+int currentVersion() {
+    return 30;
+} // WebGL2 is OpenGL ES 3.0
+
+bool hasExtension(const char* name) {
+    // The browser's names are WebGL's ("EXT_color_buffer_float"); emscripten lists each
+    // with and without the "GL_" of OpenGL's, so either form is found.
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+        const auto* ext =
+            reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+        if (ext != nullptr && std::strcmp(ext, name) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+#else
+
 int currentVersion() {
     return epoxy_gl_version();
 }
@@ -44,6 +68,8 @@ int currentVersion() {
 bool hasExtension(const char* name) {
     return epoxy_has_gl_extension(name);
 }
+
+#endif
 
 bool allowParallelCompile() {
     if (hasExtension("GL_KHR_parallel_shader_compile")) {

@@ -33,6 +33,7 @@ enum class ShaderDialect {
 struct ShaderTarget {
     ShaderDialect dialect = ShaderDialect::Glsl330Core;
     bool clipDistance = true;
+    bool webgl = false; ///< WebGL2 (its clip distances come with WEBGL_clip_cull_distance)
 };
 
 /// The first lines of every shader for `target`: the #version line; for GLSL ES the

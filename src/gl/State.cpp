@@ -28,7 +28,7 @@ void resetPassState(const GlInfo& info, glm::ivec2 size) {
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
     setClipDistance(info, false);
-    glDisable(GL_FRAMEBUFFER_SRGB);
+    setSrgbWrites(info, false);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     setWireframe(info, false);
     for (GLuint unit = 0; unit < kSamplerUnitsReset; ++unit) {
@@ -46,6 +46,12 @@ void setWireframe(const GlInfo& info, bool on) {
 void setClipDistance(const GlInfo& info, bool on) {
     if (info.hasClipDistance) {
         (on ? glEnable : glDisable)(GL_CLIP_DISTANCE0);
+    }
+}
+
+void setSrgbWrites(const GlInfo& info, bool on) {
+    if (info.hasSrgbSwitch) {
+        (on ? glEnable : glDisable)(GL_FRAMEBUFFER_SRGB);
     }
 }
 

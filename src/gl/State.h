@@ -18,6 +18,9 @@ void resetPassState(const GlInfo& info, glm::ivec2 size);
 void setWireframe(const GlInfo& info, bool on);
 /// gl_ClipDistance[0] (the fisheye's cut behind the eye); nothing where it is missing.
 void setClipDistance(const GlInfo& info, bool on);
+/// sRGB encoding of writes to sRGB targets (the G-buffer's diffuse colour); where there is
+/// no switch (ES: always on) nothing changes.
+void setSrgbWrites(const GlInfo& info, bool on);
 /// Cube maps filtered across their faces' edges (desktop GL clamps at each face unless
 /// asked; ES 3.0 always filters across).
 void enableSeamlessCubeMaps(const GlInfo& info);

@@ -134,12 +134,6 @@ void Texture::setWrap(GLenum wrap) {
     glTexParameteri(m_target, GL_TEXTURE_WRAP_R, w);
 }
 
-void Texture::setBorderColor(glm::vec4 color) {
-    glActiveTexture(kEditUnit);
-    glBindTexture(m_target, id());
-    glTexParameterfv(m_target, GL_TEXTURE_BORDER_COLOR, &color.x);
-}
-
 void Texture::setDepthCompare(bool enabled) {
     glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
@@ -300,10 +294,6 @@ void Sampler::setDepthCompare(bool enabled) {
     glSamplerParameteri(id(), GL_TEXTURE_COMPARE_MODE,
                         enabled ? GL_COMPARE_REF_TO_TEXTURE : GL_NONE);
     glSamplerParameteri(id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-}
-
-void Sampler::setBorderColor(glm::vec4 color) {
-    glSamplerParameterfv(id(), GL_TEXTURE_BORDER_COLOR, &color.x);
 }
 
 void Sampler::bind(TextureUnit unit) const {

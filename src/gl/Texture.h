@@ -50,7 +50,6 @@ public:
     void bind(TextureUnit unit) const;
     void setFilter(GLenum minFilter, GLenum magFilter);
     void setWrap(GLenum wrap);
-    void setBorderColor(glm::vec4 color);
     /// Depth textures: enables GL_COMPARE_REF_TO_TEXTURE (sampler2DShadow) or disables it.
     void setDepthCompare(bool enabled);
     /// Anisotropic filtering (where the driver has it; `info.hasAnisotropy`).
@@ -114,7 +113,6 @@ public:
     void setDepthCompare(bool enabled);
     /// Anisotropic filtering (where the driver has it; `info.hasAnisotropy`).
     void setMaxAnisotropy(float amount);
-    void setBorderColor(glm::vec4 color);
     void bind(TextureUnit unit) const;
     static void unbind(TextureUnit unit);
 

@@ -58,17 +58,26 @@ GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBi
                    bool vertexCache)
     : m_scene(scene), m_vertexCache(vertexCache), m_materialBinding(materialBinding) {
     // One vertex and one index buffer for every mesh.
+    // Where the context has no base vertex (OpenGL ES 3.0), each mesh's indices are stored
+    // counted from the buffer's first vertex instead, and drawn from 0.
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
     for (const MeshData& mesh : scene.meshes) {
+        const auto base = static_cast<std::uint32_t>(vertices.size());
         m_meshes.push_back({static_cast<int>(indices.size()), static_cast<int>(mesh.indices.size()),
-                            static_cast<int>(vertices.size())});
+                            info.hasBaseVertex ? static_cast<int>(base) : 0});
         vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+        const std::size_t first = indices.size();
         if (vertexCache) {
             const std::vector<std::uint32_t> ordered = vertexCacheOrder(mesh);
             indices.insert(indices.end(), ordered.begin(), ordered.end());
         } else {
             indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
+        }
+        if (!info.hasBaseVertex) {
+            for (std::size_t i = first; i < indices.size(); ++i) {
+                indices[i] += base;
+            }
         }
     }
     m_vertices = gl::Buffer::fromSpan<Vertex>(GL_ARRAY_BUFFER, vertices);

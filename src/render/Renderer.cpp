@@ -364,10 +364,10 @@ void Renderer::gbufferPass(FrameContext& ctx) {
     const gl::GlInfo& info = m_context.info();
     m_targets.gbuffer.bindCleared(ctx.targets.size, ctx.camera.projection.y);
     gl::setClipDistance(info, true);
-    glEnable(GL_FRAMEBUFFER_SRGB); // the diffuse target is sRGB: encode what is written to it
+    gl::setSrgbWrites(info, true); // the diffuse target is sRGB: encode what is written to it
     m_scene.surfaces().bind(LitScene::surfacesUnit());
     m_lit.drawGBuffer(ctx, m_lit.planGBuffer(m_enabled), *m_gbufferProgram);
-    glDisable(GL_FRAMEBUFFER_SRGB);
+    gl::setSrgbWrites(info, false);
     gl::setClipDistance(info, false);
 }
 

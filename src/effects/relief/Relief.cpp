@@ -78,12 +78,14 @@ std::vector<gl::ProgramDesc> Relief::programs() {
 }
 
 void Relief::init(EffectSetup& setup) {
-    m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
     m_timer = &setup.addPartTimer("relief");
-    setup.addStat("relief.covered_pixels", [this] {
-        const auto last = m_samples->last();
-        return last ? static_cast<double>(*last) : 0.0;
-    });
+    if (setup.glInfo().hasSampleCounts) { // OpenGL ES counts no samples
+        m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
+        setup.addStat("relief.covered_pixels", [this] {
+            const auto last = m_samples->last();
+            return last ? static_cast<double>(*last) : 0.0;
+        });
+    }
     // The three walls, drawn with the search in the lit scene (the semi-transparent ones
     // after the sky) and into the G-buffer.
     setup.addObject({kTagRelief,
@@ -238,8 +240,10 @@ void Relief::drawOpaque(const ObjectDraw& d) {
     // view; semi-transparent ones are drawn later, after the sky.
     const bool measure = d.view.camera();
     if (measure) {
-        m_samples->poll();
-        m_samples->begin();
+        if (m_samples) {
+            m_samples->poll();
+            m_samples->begin();
+        }
         m_timer->begin();
     }
     for (int wall = 0; wall < 3; ++wall) {
@@ -249,7 +253,9 @@ void Relief::drawOpaque(const ObjectDraw& d) {
     }
     if (measure) {
         m_timer->end();
-        m_samples->end();
+        if (m_samples) {
+            m_samples->end();
+        }
     }
 }
 
