@@ -23,7 +23,8 @@ if(PARKFX_BUILD_VIEWER)
     target_compile_options(parkfx_imgui_backends PRIVATE -include epoxy/gl.h)
     target_link_libraries(parkfx_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
 
-    add_library(parkfx_viewer STATIC viewer/Viewer.cpp viewer/Panels.cpp viewer/Window.cpp)
+    add_library(parkfx_viewer STATIC viewer/Viewer.cpp viewer/Panels.cpp viewer/Window.cpp
+                viewer/Desktop.cpp)
     target_link_libraries(parkfx_viewer PUBLIC parkfx_app parkfx_imgui_backends
                           PRIVATE parkfx_warnings)
 else()

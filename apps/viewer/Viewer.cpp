@@ -1,6 +1,7 @@
-// The viewer loop: input -> camera, Renderer::render(), the output blitted
-// to the window, ImGui on top, swap. Hot reload polls the shader directory;
-// F12 writes screenshots/parkfx-<time>.png.
+// The viewer: a session of window, ImGui, renderer, camera and panels, and
+// its frame: input -> camera, Renderer::render(), the output blitted to the
+// window, ImGui on top, swap. Hot reload polls the shader directory; F12
+// saves a screenshot where the platform keeps them (viewer/Platform.h).
 
 #include "viewer/Viewer.h"
 
@@ -10,6 +11,7 @@
 #include "render/Presets.h"
 #include "render/Renderer.h"
 #include "viewer/Panels.h"
+#include "viewer/Platform.h"
 #include "viewer/Window.h"
 
 #include <GLFW/glfw3.h>
@@ -19,7 +21,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <vector>
@@ -35,7 +36,7 @@ struct ImGuiScope {
         ImGui::GetIO().IniFilename = nullptr; // no imgui.ini written next to the user's files
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 330 core");
+        ImGui_ImplOpenGL3_Init(imguiShaderVersion());
     }
     ~ImGuiScope() {
         ImGui_ImplOpenGL3_Shutdown();
@@ -129,193 +130,250 @@ void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
     input.scroll = 0.0f;
 }
 
-std::string screenshotPath() {
-    const std::time_t t = std::time(nullptr);
-    char buf[64];
-    std::strftime(buf, sizeof(buf), "screenshots/parkfx-%Y%m%d-%H%M%S.png", std::localtime(&t));
-    return buf;
-}
-
 } // namespace
 
-int run(const app::Options& o) {
-    const Preset first = findPreset(o.preset);
-    app::validateSettings(first, o.sets); // bad --set values before a window opens
-    const Size2 size = o.size.value_or(Size2{1280, 800});
-    auto window = WindowContext::create({size.width, size.height}, "parkfx", o.glDebug);
-    ImGuiScope imgui(window->window());
-    Input input;
-    glfwSetWindowUserPointer(window->window(), &input);
-    glfwSetScrollCallback(window->window(), scrollCallback);
-    glfwSetKeyCallback(window->window(), keyCallback);
+/// Everything one viewer holds, in the order it is made (and the reverse it goes).
+struct Session::State {
+    explicit State(const app::Options& options)
+        : o(options), first(findPreset(o.preset)),
+          window((app::validateSettings(first, o.sets), // bad --set values before a window opens
+                  WindowContext::create(windowSize(o), "parkfx", o.glDebug))),
+          imgui(window->window()) {}
 
-    UiState ui;
-    // Start from the built-in shaders (or --shaders); reloads read the directory.
-    const std::string reloadDir = reloadDirectory(o);
-    std::shared_ptr<const gl::ShaderFiles> reloadFiles;
-    if (!reloadDir.empty()) {
-        reloadFiles = std::make_shared<gl::DirectoryShaderFiles>(reloadDir);
+    static glm::ivec2 windowSize(const app::Options& o) {
+        const Size2 size = o.size.value_or(Size2{1280, 800});
+        return {size.width, size.height};
     }
-    ui.reloadAvailable = reloadFiles != nullptr;
-    ui.shaderSource =
-        "running: " +
-        (o.shaderDir.empty() ? std::string("the built-in shaders") : reloadFiles->describe()) +
-        (reloadFiles ? "; reload reads " + reloadFiles->describe()
-                     : "; no shader directory to reload from");
-    // The first preset's park is made while the programs compile.
-    Renderer renderer(*window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
-                      [&](Settings& s) { app::configure(s, first, o.sets); });
-    ui.actions = renderer.actions();
 
+    app::Options o;
+    Preset first;
+    std::unique_ptr<WindowContext> window;
+    ImGuiScope imgui;
+    Input input;
+    UiState ui;
+    std::shared_ptr<const gl::ShaderFiles> reloadFiles;
+    std::unique_ptr<Renderer> renderer;
     Camera camera;
-    Preset preset = first;
-    const auto applyPreset = [&](const Preset& p) {
-        app::configure(renderer, p, o.sets);
+    Preset preset;
+    long long shaderStamp = 0;
+    std::chrono::steady_clock::time_point lastStampCheck;
+    std::chrono::steady_clock::time_point last;
+    int frame = 0;
+
+    bool pressed(int key) const {
+        return std::find(input.pressedKeys.begin(), input.pressedKeys.end(), key) !=
+               input.pressedKeys.end();
+    }
+    /// The preset (with the command line's --set values after it) and its bookmark.
+    void applyPreset(const Preset& p) {
+        app::configure(*renderer, p, o.sets);
         camera.setPose(presetCamera(p));
         preset = p;
         ui.presetName = p.name;
         ui.time = 0.0;
-    };
-    applyPreset(first);
+    }
+    void keys();
+    void reloadShaders(std::chrono::steady_clock::time_point now);
+    void requests();
+};
 
-    long long shaderStamp = reloadFiles ? reloadFiles->stamp() : 0;
-    auto lastStampCheck = std::chrono::steady_clock::now();
-    auto last = std::chrono::steady_clock::now();
-    int frame = 0;
-    const auto pressed = [&](int key) {
-        return std::find(input.pressedKeys.begin(), input.pressedKeys.end(), key) !=
-               input.pressedKeys.end();
-    };
+Session::Session(const app::Options& o) : m(std::make_unique<State>(o)) {
+    State& s = *m;
+    GLFWwindow* w = s.window->window();
+    glfwSetWindowUserPointer(w, &s.input);
+    glfwSetScrollCallback(w, scrollCallback);
+    glfwSetKeyCallback(w, keyCallback);
+    // Start from the built-in shaders (or --shaders); reloads read the directory.
+    const std::string reloadDir = reloadDirectory(o);
+    if (!reloadDir.empty()) {
+        s.reloadFiles = std::make_shared<gl::DirectoryShaderFiles>(reloadDir);
+    }
+    s.ui.reloadAvailable = s.reloadFiles != nullptr;
+    s.ui.shaderSource =
+        "running: " +
+        (o.shaderDir.empty() ? std::string("the built-in shaders") : s.reloadFiles->describe()) +
+        (s.reloadFiles ? "; reload reads " + s.reloadFiles->describe()
+                       : "; no shader directory to reload from");
+    // The first preset's park is made while the programs compile.
+    s.renderer = std::make_unique<Renderer>(
+        *s.window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
+        [&](Settings& settings) { app::configure(settings, s.first, o.sets); });
+    s.ui.actions = s.renderer->actions();
+    applyPreset(s.first);
+    s.shaderStamp = s.reloadFiles ? s.reloadFiles->stamp() : 0;
+    s.lastStampCheck = std::chrono::steady_clock::now();
+    s.last = std::chrono::steady_clock::now();
+}
 
-    while (!glfwWindowShouldClose(window->window())) {
-        glfwPollEvents();
-        if (window->minimised()) {
-            glfwWaitEventsTimeout(0.1); // nothing to draw while minimised
-            last = std::chrono::steady_clock::now();
-            continue;
-        }
-        const auto now = std::chrono::steady_clock::now();
-        const float dt = std::min(std::chrono::duration<float>(now - last).count(), 0.1f);
-        last = now;
-        if (!ui.paused) {
-            ui.time += static_cast<double>(dt * ui.timeScale);
-        }
+Session::~Session() = default;
 
-        // Keys.
-        if (pressed(GLFW_KEY_ESCAPE)) {
-            glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
+Renderer& Session::renderer() {
+    return *m->renderer;
+}
+UiState& Session::ui() {
+    return m->ui;
+}
+Camera& Session::camera() {
+    return m->camera;
+}
+const Preset& Session::preset() const {
+    return m->preset;
+}
+glm::ivec2 Session::framebufferSize() const {
+    return m->window->framebufferSize();
+}
+
+void Session::applyPreset(const Preset& p) {
+    m->applyPreset(p);
+}
+
+void Session::State::keys() {
+    if (pressed(GLFW_KEY_ESCAPE)) {
+        glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
+    }
+    if (pressed(GLFW_KEY_TAB)) {
+        ui.visible = !ui.visible;
+    }
+    if (pressed(GLFW_KEY_C)) {
+        camera.setMode(camera.mode() == Camera::Mode::Fly ? Camera::Mode::Orbit
+                                                          : Camera::Mode::Fly);
+    }
+    if (pressed(GLFW_KEY_B)) {
+        ui.requestBookmark = true;
+    }
+    if (pressed(GLFW_KEY_F5)) {
+        ui.requestReload = true;
+    }
+    if (pressed(GLFW_KEY_F12)) {
+        ui.requestScreenshot = true;
+    }
+    for (const EffectAction& a : ui.actions) {
+        if (a.key != 0 && pressed(a.key)) {
+            a.run();
         }
-        if (pressed(GLFW_KEY_TAB)) {
-            ui.visible = !ui.visible;
-        }
-        if (pressed(GLFW_KEY_C)) {
-            camera.setMode(camera.mode() == Camera::Mode::Fly ? Camera::Mode::Orbit
-                                                              : Camera::Mode::Fly);
-        }
-        if (pressed(GLFW_KEY_B)) {
-            ui.requestBookmark = true;
-        }
-        if (pressed(GLFW_KEY_F5)) {
+    }
+    input.pressedKeys.clear();
+}
+
+void Session::State::reloadShaders(std::chrono::steady_clock::time_point now) {
+    // Auto reload: poll the directory twice a second.
+    if (ui.autoReload && reloadFiles && now - lastStampCheck > std::chrono::milliseconds(500)) {
+        lastStampCheck = now;
+        const long long stamp = reloadFiles->stamp();
+        if (stamp != shaderStamp) {
+            shaderStamp = stamp;
             ui.requestReload = true;
         }
-        if (pressed(GLFW_KEY_F12)) {
-            ui.requestScreenshot = true;
-        }
-        for (const EffectAction& a : ui.actions) {
-            if (a.key != 0 && pressed(a.key)) {
-                a.run();
-            }
-        }
-        input.pressedKeys.clear();
-        moveCamera(window->window(), camera, input, dt);
+    }
+    if (ui.requestReload && ui.reloadAvailable) {
+        const auto result = renderer->shaders().reload(reloadFiles);
+        ui.reloadErrors = result.errors;
+        ui.reloadStatus = std::to_string(result.rebuilt) + " programs rebuilt, " +
+                          std::to_string(result.errors.size()) +
+                          " failed (those keep their last good version)";
+    }
+    ui.requestReload = false;
+}
 
-        // Auto reload: poll the directory twice a second.
-        if (ui.autoReload && reloadFiles && now - lastStampCheck > std::chrono::milliseconds(500)) {
-            lastStampCheck = now;
-            const long long stamp = reloadFiles->stamp();
-            if (stamp != shaderStamp) {
-                shaderStamp = stamp;
-                ui.requestReload = true;
-            }
-        }
-        if (ui.requestReload && ui.reloadAvailable) {
-            const auto result = renderer.shaders().reload(reloadFiles);
-            ui.reloadErrors = result.errors;
-            ui.reloadStatus = std::to_string(result.rebuilt) + " programs rebuilt, " +
-                              std::to_string(result.errors.size()) +
-                              " failed (those keep their last good version)";
-        }
-        ui.requestReload = false;
+bool Session::step() {
+    State& s = *m;
+    GLFWwindow* w = s.window->window();
+    if (glfwWindowShouldClose(w)) {
+        return false;
+    }
+    glfwPollEvents();
+    if (s.window->minimised()) {
+        glfwWaitEventsTimeout(0.1); // nothing to draw while minimised
+        s.last = std::chrono::steady_clock::now();
+        return true;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    const float dt = std::min(std::chrono::duration<float>(now - s.last).count(), 0.1f);
+    s.last = now;
+    if (!s.ui.paused) {
+        s.ui.time += static_cast<double>(dt * s.ui.timeScale);
+    }
+    s.keys();
+    moveCamera(w, s.camera, s.input, dt);
+    s.reloadShaders(now);
 
-        FrameInput in;
-        in.size = window->framebufferSize();
-        in.camera = camera.pose();
-        in.time = ui.time;
-        in.dt = ui.paused ? 0.0f : dt * ui.timeScale;
-        double cx = 0.0;
-        double cy = 0.0;
-        glfwGetCursorPos(window->window(), &cx, &cy);
-        glm::ivec2 winSize{1};
-        glfwGetWindowSize(window->window(), &winSize.x, &winSize.y);
-        const glm::vec2 scale = glm::vec2(in.size) / glm::vec2(glm::max(winSize, glm::ivec2(1)));
-        in.cursor = glm::ivec2(static_cast<int>(cx * scale.x),
-                               in.size.y - 1 - static_cast<int>(cy * scale.y));
+    FrameInput in;
+    in.size = s.window->framebufferSize();
+    in.camera = s.camera.pose();
+    in.time = s.ui.time;
+    in.dt = s.ui.paused ? 0.0f : dt * s.ui.timeScale;
+    double cx = 0.0;
+    double cy = 0.0;
+    glfwGetCursorPos(w, &cx, &cy);
+    glm::ivec2 winSize{1};
+    glfwGetWindowSize(w, &winSize.x, &winSize.y);
+    const glm::vec2 scale = glm::vec2(in.size) / glm::vec2(glm::max(winSize, glm::ivec2(1)));
+    in.cursor =
+        glm::ivec2(static_cast<int>(cx * scale.x), in.size.y - 1 - static_cast<int>(cy * scale.y));
+    try {
+        s.renderer->render(in);
+    } catch (const UsageError& e) {
+        s.ui.lastError = e.what();
+    }
+    s.renderer->blitOutputToDefault(in.size);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    drawPanels(*s.renderer, s.camera, s.ui);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(w);
+    s.requests();
+
+    ++s.frame;
+    return s.o.viewFrames <= 0 || s.frame < s.o.viewFrames;
+}
+
+void Session::State::requests() {
+    if (ui.requestPreset >= 0) {
         try {
-            renderer.render(in);
+            applyPreset(builtinPresets()[static_cast<std::size_t>(ui.requestPreset)]);
         } catch (const UsageError& e) {
             ui.lastError = e.what();
         }
-        renderer.blitOutputToDefault(in.size);
-
-        ImGui_ImplOpenGL3_NewFrame();
-        ImGui_ImplGlfw_NewFrame();
-        ImGui::NewFrame();
-        drawPanels(renderer, camera, ui);
-        ImGui::Render();
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-        glfwSwapBuffers(window->window());
-
-        if (ui.requestPreset >= 0) {
-            try {
-                applyPreset(builtinPresets()[static_cast<std::size_t>(ui.requestPreset)]);
-            } catch (const UsageError& e) {
-                ui.lastError = e.what();
-            }
-            ui.requestPreset = -1;
-        }
-        if (ui.requestBookmark) {
-            camera.setPose(presetCamera(preset));
-        }
-        ui.requestBookmark = false;
-        if (ui.requestScreenshot) {
-            const std::string path = screenshotPath();
-            try {
-                savePng(path, renderer.readOutput());
-                ui.lastScreenshot = path;
-                std::cout << "screenshot: " << path << "\n";
-            } catch (const UsageError& e) {
-                ui.lastError = std::string("screenshot failed: ") + e.what();
-            }
-        }
-        ui.requestScreenshot = false;
-
-        ++frame;
-        if (o.viewFrames > 0 && frame >= o.viewFrames) {
-            break;
+        ui.requestPreset = -1;
+    }
+    if (ui.requestBookmark) {
+        camera.setPose(presetCamera(preset));
+    }
+    ui.requestBookmark = false;
+    if (ui.requestScreenshot) {
+        try {
+            ui.lastScreenshot = saveScreenshot(renderer->readOutput());
+        } catch (const UsageError& e) {
+            ui.lastError = std::string("screenshot failed: ") + e.what();
         }
     }
-    if (!o.screenshot.empty() && frame > 0) {
-        savePng(o.screenshot, renderer.readOutput());
-        std::cout << o.screenshot << "\n";
+    ui.requestScreenshot = false;
+}
+
+int Session::finish() {
+    State& s = *m;
+    if (!s.o.screenshot.empty() && s.frame > 0) {
+        savePng(s.o.screenshot, s.renderer->readOutput());
+        std::cout << s.o.screenshot << "\n";
     }
-    window->debug().checkErrors();
-    if (window->debug().errorCount() > 0) {
-        for (const std::string& m : window->debug().messages()) {
-            std::cerr << m << "\n";
+    s.window->debug().checkErrors();
+    if (s.window->debug().errorCount() > 0) {
+        for (const std::string& message : s.window->debug().messages()) {
+            std::cerr << message << "\n";
         }
         throw RuntimeError("GL errors in the viewer (see above)");
     }
     return kExitOk;
+}
+
+int run(const app::Options& o) {
+    Session session(o);
+    while (session.step()) {
+    }
+    return session.finish();
 }
 
 } // namespace pfx::viewer
