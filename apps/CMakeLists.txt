@@ -10,6 +10,11 @@ parkfx_precompile(parkfx_app)
 target_include_directories(parkfx_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_app PUBLIC parkfx_engine PRIVATE CLI11::CLI11 parkfx_warnings)
 
+if(EMSCRIPTEN) # the browser's page is the viewer alone
+    add_subdirectory(web)
+    return()
+endif()
+
 add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
 parkfx_precompile(parkfx_cli)
 target_link_libraries(parkfx_cli PUBLIC parkfx_app PRIVATE parkfx_warnings)

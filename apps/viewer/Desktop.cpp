@@ -3,12 +3,65 @@
 
 #include "viewer/Platform.h"
 
+#include "core/Error.h"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <iostream>
 
 namespace pfx::viewer {
 
-const char* imguiShaderVersion() { return "#version 330 core"; }
+GLFWwindow* openWindow(glm::ivec2 size, const std::string& title, bool debug) {
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
+        throw RuntimeError("cannot open the viewer: no display (DISPLAY is not set); run "
+                           "'parkfx render' or 'parkfx gallery' to render headless, or use "
+                           "xvfb-run");
+    }
+    if (glfwInit() != GLFW_TRUE) {
+        const char* why = nullptr;
+        glfwGetError(&why);
+        throw RuntimeError(std::string("cannot open the viewer: GLFW could not start (") +
+                           (why != nullptr ? why : "unknown GLFW error") +
+                           "); run 'parkfx render' or 'parkfx gallery' to render headless");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debug ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
+    return glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
+}
+
+const char* contextName() {
+    return "OpenGL 3.3 core";
+}
+
+std::string windowError() {
+    const char* text = nullptr;
+    glfwGetError(&text);
+    return text != nullptr ? text : "unknown GLFW error";
+}
+
+float windowContentScale(GLFWwindow* window) {
+    float x = 1.0f;
+    float y = 1.0f;
+    glfwGetWindowContentScale(window, &x, &y);
+    return std::max(x, y);
+}
+
+std::string uiFontPath() {
+    return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+}
+
+const char* imguiShaderVersion() {
+    return "#version 330 core";
+}
 
 std::string saveScreenshot(const Image& image) {
     const std::time_t t = std::time(nullptr);

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <vector>
@@ -28,7 +29,9 @@
 namespace pfx::viewer {
 namespace {
 
-/// ImGui's lifetime inside the window's context.
+/// ImGui's lifetime inside the window's context, and its scale: the panel's font and
+/// spacing follow the screen's pixels per point (2 on a 2x screen), so it reads the same
+/// everywhere.
 struct ImGuiScope {
     explicit ImGuiScope(GLFWwindow* window) {
         IMGUI_CHECKVERSION();
@@ -37,6 +40,7 @@ struct ImGuiScope {
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init(imguiShaderVersion());
+        setScale(1.0f);
     }
     ~ImGuiScope() {
         ImGui_ImplOpenGL3_Shutdown();
@@ -45,6 +49,38 @@ struct ImGuiScope {
     }
     ImGuiScope(const ImGuiScope&) = delete;
     ImGuiScope& operator=(const ImGuiScope&) = delete;
+
+    /// The font made again at `scale` times its size (sharp, not stretched) and the style's
+    /// sizes scaled with it.
+    void setScale(float scale) {
+        scale = std::clamp(scale, 0.5f, 4.0f);
+        if (scale == m_scale) {
+            return;
+        }
+        constexpr float kFontPixels = 15.0f;
+        ImGuiIO& io = ImGui::GetIO();
+        io.Fonts->Clear();
+        const std::string font = uiFontPath();
+        std::error_code ec;
+        if (!font.empty() && std::filesystem::is_regular_file(font, ec)) {
+            io.Fonts->AddFontFromFileTTF(font.c_str(), std::round(kFontPixels * scale));
+        } else { // ImGui's own 13-pixel font, scaled
+            ImFontConfig config;
+            config.SizePixels = std::round(13.0f * scale);
+            io.Fonts->AddFontDefault(&config);
+        }
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+        ImGuiStyle& style = ImGui::GetStyle();
+        style = ImGuiStyle();
+        ImGui::StyleColorsDark(&style);
+        style.ScaleAllSizes(scale);
+        m_scale = scale;
+    }
+    float scale() const { return m_scale; }
+
+private:
+    float m_scale = 0.0f;
 };
 
 /// Where hot reload reads shaders: --shaders DIR, else the source tree this
@@ -167,7 +203,7 @@ struct Session::State {
     /// The preset (with the command line's --set values after it) and its bookmark.
     void applyPreset(const Preset& p) {
         app::configure(*renderer, p, o.sets);
-        camera.setPose(presetCamera(p));
+        camera.setPose(o.camera && p.name == first.name ? *o.camera : presetCamera(p));
         preset = p;
         ui.presetName = p.name;
         ui.time = 0.0;
@@ -218,6 +254,9 @@ Camera& Session::camera() {
 }
 const Preset& Session::preset() const {
     return m->preset;
+}
+void Session::setUiScale(float scale) {
+    m->imgui.setScale(scale);
 }
 glm::ivec2 Session::framebufferSize() const {
     return m->window->framebufferSize();
@@ -287,10 +326,20 @@ bool Session::step() {
         s.last = std::chrono::steady_clock::now();
         return true;
     }
+    if (const float scale = windowContentScale(w); scale > 0.0f) {
+        s.imgui.setScale(scale); // the monitor's, followed when the window moves
+    }
     const auto now = std::chrono::steady_clock::now();
-    const float dt = std::min(std::chrono::duration<float>(now - s.last).count(), 0.1f);
+    // With --frames N: N frames at the fixed time step from 0 (as `parkfx render` makes
+    // them), then the last one held.
+    const bool fixedStep = s.o.frames.has_value();
+    const bool held = fixedStep && s.frame >= *s.o.frames;
+    const float dt = fixedStep ? s.o.timeStep
+                               : std::min(std::chrono::duration<float>(now - s.last).count(), 0.1f);
     s.last = now;
-    if (!s.ui.paused) {
+    if (fixedStep) {
+        s.ui.time = static_cast<double>(std::min(s.frame, *s.o.frames - 1)) * s.o.timeStep;
+    } else if (!s.ui.paused) {
         s.ui.time += static_cast<double>(dt * s.ui.timeScale);
     }
     s.keys();
@@ -310,10 +359,12 @@ bool Session::step() {
     const glm::vec2 scale = glm::vec2(in.size) / glm::vec2(glm::max(winSize, glm::ivec2(1)));
     in.cursor =
         glm::ivec2(static_cast<int>(cx * scale.x), in.size.y - 1 - static_cast<int>(cy * scale.y));
-    try {
-        s.renderer->render(in);
-    } catch (const UsageError& e) {
-        s.ui.lastError = e.what();
+    if (!held || in.size != s.renderer->size()) {
+        try {
+            s.renderer->render(in);
+        } catch (const UsageError& e) {
+            s.ui.lastError = e.what();
+        }
     }
     s.renderer->blitOutputToDefault(in.size);
 

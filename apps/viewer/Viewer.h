@@ -42,6 +42,8 @@ public:
     /// Applies `p` with the command line's --set values after it, and its camera bookmark.
     void applyPreset(const Preset& p);
     glm::ivec2 framebufferSize() const;
+    /// The panel's scale where the platform does not tell it (the browser's page does).
+    void setUiScale(float scale);
 
 private:
     struct State;

@@ -1,6 +1,7 @@
 #include "core/Camera.h"
 
 #include "core/Error.h"
+#include "core/Numbers.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -31,14 +32,14 @@ CameraPose parseCameraPose(std::string_view text) {
         if (end == std::string::npos) {
             end = t.size();
         }
-        float f = 0.0f;
         const char* b = t.data() + start;
         const char* e = t.data() + end;
         while (b < e && *b == ' ') {
             ++b;
         }
-        const auto r = std::from_chars(b, e, f);
-        if (b == e || r.ec != std::errc() || r.ptr != e || !std::isfinite(f)) {
+        const std::optional<double> parsed = parseNumber(std::string_view(b, e - b));
+        const auto f = static_cast<float>(parsed.value_or(0.0));
+        if (!parsed || !std::isfinite(f)) {
             throw UsageError("--camera '" + t +
                              "' is not five numbers x,y,z,yaw,pitch (metres and degrees)");
         }

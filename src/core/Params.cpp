@@ -1,6 +1,7 @@
 #include "core/Params.h"
 
 #include "core/Error.h"
+#include "core/Numbers.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,9 +15,7 @@ namespace pfx {
 namespace {
 
 std::string formatNumber(double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof(buf), static_cast<float>(v));
-    return std::string(buf, r.ptr);
+    return formatShortest(static_cast<float>(v));
 }
 
 std::string trim(std::string_view s) {
@@ -51,13 +50,11 @@ std::vector<std::string> split(std::string_view s, char sep) {
 }
 
 double parseFinite(const Param& p, const std::string& text, std::string_view original) {
-    double v = 0.0;
-    const char* first = text.data();
-    const char* last = text.data() + text.size();
-    const auto r = std::from_chars(first, last, v);
-    if (text.empty() || r.ec != std::errc() || r.ptr != last) {
+    const std::optional<double> parsed = parseNumber(text);
+    if (!parsed) {
         reject(p, original, "is not a number");
     }
+    const double v = *parsed;
     if (!std::isfinite(v)) {
         reject(p, original, "is not a finite number");
     }

@@ -15,6 +15,16 @@ GLuint createBuffer() {
 
 Buffer::Buffer(GLenum target, std::size_t bytes, const void* data, GLenum usage)
     : Object(createBuffer()), m_target(target), m_usage(usage), m_size(bytes) {
+    if (kBufferKindAtFirstBind && target == GL_ELEMENT_ARRAY_BUFFER) {
+        // Its first binding says it holds indices; no vertex array may record it.
+        GLint vertexArray = 0;
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray);
+        glBindVertexArray(0);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, id());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, usage);
+        glBindVertexArray(static_cast<GLuint>(vertexArray));
+        return;
+    }
     glBindBuffer(GL_COPY_WRITE_BUFFER, id());
     glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(bytes), data, usage);
 }

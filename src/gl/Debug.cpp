@@ -144,6 +144,14 @@ std::vector<std::string> driverNotes(const GlInfo& info) {
 }
 
 void requireGl33(const GlInfo& info, const std::string& contextKind) {
+    if (info.dialect == ShaderDialect::GlslEs300) {
+        if (info.major * 10 + info.minor < 30) {
+            throw RuntimeError(contextKind + " gives OpenGL ES " + std::to_string(info.major) +
+                               "." + std::to_string(info.minor) +
+                               "; parkfx needs OpenGL ES 3.0 (WebGL2)");
+        }
+        return;
+    }
     if (info.major * 10 + info.minor < 33) {
         throw RuntimeError(contextKind + " gives OpenGL " + std::to_string(info.major) + "." +
                            std::to_string(info.minor) + " (" + info.renderer +

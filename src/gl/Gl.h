@@ -12,12 +12,20 @@
 
 #if defined(__EMSCRIPTEN__)
 
-#include <GLES2/gl2ext.h>
 #include <GLES3/gl3.h>
+// (after gl3.h, whose types it uses; with the extensions' functions declared)
+#define GL_GLEXT_PROTOTYPES 1
+#include <GLES3/gl2ext.h>
+
+// WebGL2's getBufferSubData, which emscripten offers under OpenGL's name.
+extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
 
 // Names of desktop OpenGL that OpenGL ES 3.0 lacks (their desktop values); the calls that
 // take them are behind GlInfo's feature flags.
 #define GL_CLIP_DISTANCE0 0x3000
+#define GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER 0x8CDB
+#define GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER 0x8CDC
+#define GL_FRAMEBUFFER_INCOMPLETE_LAYER_TARGETS 0x8DA8
 #define GL_FRAMEBUFFER_SRGB 0x8DB9
 #define GL_TEXTURE_CUBE_MAP_SEAMLESS 0x884F
 #define GL_SAMPLES_PASSED 0x8914
@@ -82,8 +90,18 @@ inline void glDrawElementsInstancedBaseVertex(GLenum mode, GLsizei count, GLenum
     glDrawElementsInstanced(mode, count, type, indices, instances);
 }
 
+namespace pfx::gl {
+/// WebGL fixes a buffer's kind at its first binding: an index buffer must first be bound
+/// as one (gl/Buffer.cpp).
+inline constexpr bool kBufferKindAtFirstBind = true;
+} // namespace pfx::gl
+
 #else
 
 #include <epoxy/gl.h>
+
+namespace pfx::gl {
+inline constexpr bool kBufferKindAtFirstBind = false;
+} // namespace pfx::gl
 
 #endif

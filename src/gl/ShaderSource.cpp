@@ -54,7 +54,7 @@ long long DirectoryShaderFiles::stamp() const {
         std::error_code fileEc;
         const auto t = std::filesystem::last_write_time(it->path(), fileEc);
         if (!fileEc) {
-            newest = std::max<long long>(newest, t.time_since_epoch().count());
+            newest = std::max(newest, static_cast<long long>(t.time_since_epoch().count()));
         }
         ++count;
     }

@@ -85,6 +85,9 @@ glm::ivec2 Texture::levelSize(int level) const {
 
 void Texture::specifyLevels(const void* const* data) {
     const FormatInfo& f = info();
+    // Storage without data: a type OpenGL ES accepts for every format (ES takes DEPTH24 as
+    // unsigned ints only; desktop GL takes any, as no pixels are converted).
+    const GLenum allocation = f.internalFormat == GL_DEPTH_COMPONENT24 ? GL_UNSIGNED_INT : f.type;
     prepareUnpack();
     glActiveTexture(kEditUnit);
     glBindTexture(m_target, id());
@@ -94,18 +97,18 @@ void Texture::specifyLevels(const void* const* data) {
         switch (m_target) {
         case GL_TEXTURE_2D:
             glTexImage2D(GL_TEXTURE_2D, level, static_cast<GLint>(f.internalFormat), s.x, s.y, 0,
-                         f.format, f.type, pixels);
+                         f.format, pixels != nullptr ? f.type : allocation, pixels);
             break;
         case GL_TEXTURE_CUBE_MAP:
             for (int face = 0; face < 6; ++face) {
                 glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), level,
-                             static_cast<GLint>(f.internalFormat), s.x, s.y, 0, f.format, f.type,
-                             nullptr);
+                             static_cast<GLint>(f.internalFormat), s.x, s.y, 0, f.format,
+                             allocation, nullptr);
             }
             break;
         case GL_TEXTURE_2D_ARRAY:
             glTexImage3D(GL_TEXTURE_2D_ARRAY, level, static_cast<GLint>(f.internalFormat), s.x, s.y,
-                         m_layers, 0, f.format, f.type, nullptr);
+                         m_layers, 0, f.format, allocation, nullptr);
             break;
         default:
             throw RuntimeError("internal error: unsupported texture target");

@@ -1,6 +1,7 @@
 #include "render/GpuScene.h"
 
 #include "core/Error.h"
+#include "core/Tasks.h"
 #include "gl/Program.h"
 #include "render/GpuMesh.h"
 #include "render/Uniforms.h"
@@ -38,9 +39,8 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
     // started), and uploaded here on the GL thread in order.
     std::vector<std::future<Image>> made;
     for (int i = 0; i < kSurfaceCount; ++i) {
-        made.push_back(std::async(std::launch::async | std::launch::deferred, makeSurfaceTexture,
-                                  static_cast<Surface>(i), size,
-                                  kSurfaceSeed + static_cast<std::uint32_t>(i)));
+        made.push_back(startTask(makeSurfaceTexture, static_cast<Surface>(i), size,
+                                 kSurfaceSeed + static_cast<std::uint32_t>(i)));
     }
     gl::Texture2DArray tex({size, size}, kSurfaceCount, GL_SRGB8_ALPHA8, gl::kFullMipChain);
     for (int i = 0; i < kSurfaceCount; ++i) {

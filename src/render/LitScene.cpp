@@ -47,12 +47,12 @@ void SceneShading::define(std::string_view literal) {
 }
 
 std::size_t SceneShading::key() const {
-    std::size_t k = 0x9e3779b97f4a7c15ull;
+    std::uint64_t k = 0x9e3779b97f4a7c15ull;
     for (std::size_t i = 0; i < m_count; ++i) {
         k ^= std::hash<std::string_view>{}(m_defines[i]) + 0x9e3779b97f4a7c15ull + (k << 6) +
              (k >> 2);
     }
-    return k;
+    return static_cast<std::size_t>(k);
 }
 
 const std::vector<std::string>& LitScene::samplers() {
@@ -82,8 +82,10 @@ gl::TextureUnit LitScene::surfacesUnit() {
 }
 
 std::size_t LitScene::KeyHash::operator()(const Key& k) const {
-    return k.shading ^ (static_cast<std::size_t>(k.program) * 0x100000001b3ull) ^
-           (static_cast<std::size_t>(k.variant) << 48);
+    const std::uint64_t mixed = k.shading ^
+                                (static_cast<std::uint64_t>(k.program) * 0x100000001b3ull) ^
+                                (static_cast<std::uint64_t>(k.variant) << 48);
+    return static_cast<std::size_t>(mixed ^ (mixed >> 32));
 }
 
 LitScene::LitScene(gl::ShaderLibrary& shaders, ShadedProgram park, ShadedProgram sky)

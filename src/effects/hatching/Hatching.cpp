@@ -11,6 +11,7 @@
 // ink tinted by the material, and outlines from the G-buffer.
 
 #include "effects/hatching/Hatching.h"
+#include "core/Tasks.h"
 
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
@@ -127,8 +128,7 @@ void Hatching::startResources() {
         return;
     }
     m_startedSide = m_params.mapSide();
-    m_startedMap = std::async(std::launch::async | std::launch::deferred, makeTonalArtMap,
-                              m_startedSide, kMapSeed);
+    m_startedMap = startTask(makeTonalArtMap, m_startedSide, kMapSeed);
 }
 
 void Hatching::ensureMaps() {

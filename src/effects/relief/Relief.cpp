@@ -11,6 +11,7 @@
 // depth correction.
 
 #include "effects/relief/Relief.h"
+#include "core/Tasks.h"
 
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
@@ -117,8 +118,7 @@ void Relief::startResources() {
     m_startedSide = m_params.mapSide();
     for (int i = 0; i < 3; ++i) {
         m_startedMaps[static_cast<std::size_t>(i)] =
-            std::async(std::launch::async | std::launch::deferred, makeReliefMaps,
-                       static_cast<ReliefPattern>(i), m_startedSide, kMapSeed);
+            startTask(makeReliefMaps, static_cast<ReliefPattern>(i), m_startedSide, kMapSeed);
     }
 }
 

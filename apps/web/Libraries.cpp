@@ -1,0 +1,11 @@
+// The implementations of the header-only libraries the desktop build links from
+// Debian's shared libraries (libstb, libtinyobjloader): the browser has none to
+// link, so they are compiled here from the same headers.
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#define TINYOBJLOADER_IMPLEMENTATION
+#include <tiny_obj_loader.h>
