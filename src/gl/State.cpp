@@ -65,16 +65,11 @@ GLenum filterFor(const GlInfo& info, GLenum internalFormat, GLenum filter) {
     if (info.hasFloatLinear || !is32BitFloat(internalFormat)) {
         return filter;
     }
-    switch (filter) {
-    case GL_LINEAR:
-        return GL_NEAREST;
-    case GL_LINEAR_MIPMAP_LINEAR:
-    case GL_LINEAR_MIPMAP_NEAREST:
-    case GL_NEAREST_MIPMAP_LINEAR:
-        return GL_NEAREST_MIPMAP_NEAREST;
-    default:
-        return filter;
-    }
+    return GL_NEAREST; // with no mipmaps made, a mipmap filter would read empty levels
+}
+
+bool canMakeMipmaps(const GlInfo& info, GLenum internalFormat) {
+    return info.hasFloatLinear || !is32BitFloat(internalFormat);
 }
 
 } // namespace pfx::gl

@@ -25,7 +25,10 @@ void setSrgbWrites(const GlInfo& info, bool on);
 /// asked; ES 3.0 always filters across).
 void enableSeamlessCubeMaps(const GlInfo& info);
 /// `filter` as a texture of `internalFormat` may use it here: 32-bit float formats get
-/// the nearest form of it where the context cannot filter them linearly.
+/// GL_NEAREST where the context cannot filter them (nor make their mipmaps).
 GLenum filterFor(const GlInfo& info, GLenum internalFormat, GLenum filter);
+/// Whether glGenerateMipmap takes a texture of `internalFormat` here (ES 3.0: only
+/// formats it can filter).
+bool canMakeMipmaps(const GlInfo& info, GLenum internalFormat);
 
 } // namespace pfx::gl

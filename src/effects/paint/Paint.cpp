@@ -94,6 +94,7 @@ std::vector<gl::ProgramDesc> Paint::programs() {
 
 void Paint::init(EffectSetup& setup) {
     m_maxTextureSize = setup.glInfo().maxTextureSize;
+    m_mipmaps = gl::canMakeMipmaps(setup.glInfo(), GL_R32F);
     m_step = &setup.shaders().get(m_stepHandles.desc);
     // Nearest, and no paint outside: the step's shader reads 0 beyond the edges itself.
     m_nearest = gl::Sampler::create(GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE);
@@ -168,7 +169,9 @@ void Paint::reset() {
     // The original image copied into the input texture.
     gl::Texture2D& input = m_state[static_cast<std::size_t>(m_current)];
     input.upload(m_original.data(), 0, GL_RED, GL_FLOAT);
-    input.generateMipmaps();
+    if (m_mipmaps) {
+        input.generateMipmaps();
+    }
     m_steps = 0;
     m_time = 0.0;
     m_resetRequested = false;
@@ -206,7 +209,9 @@ void Paint::simulate(FrameContext& ctx) {
     ctx.drawQuad();
     m_stepTimer->end();
     gl::Sampler::unbind(h.previous);
-    m_state[static_cast<std::size_t>(next)].generateMipmaps(); // for the wall's trilinear view
+    if (m_mipmaps) {
+        m_state[static_cast<std::size_t>(next)].generateMipmaps(); // the wall's trilinear view
+    }
     m_current = next;
     m_time += dt;
     ++m_steps;

@@ -94,6 +94,7 @@ private:
     gl::Texture2D m_noise;
     gl::Sampler m_nearest;   ///< the step's input: nearest, no paint outside
     gl::Sampler m_trilinear; ///< the wall's view of the state
+    bool m_mipmaps = true;   ///< the state's mipmaps can be made (R32F: where it filters)
     std::string m_builtImage = "-";
     glm::ivec3 m_builtNoise{0}; ///< size, cells, octaves
     bool m_resetRequested = true;

@@ -13,6 +13,7 @@
 #include "effects/shadows/Shadows.h"
 
 #include "gl/ShaderLibrary.h"
+#include "gl/State.h"
 #include "render/FrameContext.h"
 #include "render/Settings.h"
 
@@ -114,6 +115,7 @@ std::vector<ShadingOption> Shadows::shadingOptions() {
 
 void Shadows::init(EffectSetup& setup) {
     m_settings = &setup.settings();
+    m_floatLinear = gl::canMakeMipmaps(setup.glInfo(), GL_RG32F);
     gl::ShaderLibrary& shaders = setup.shaders();
     m_depthProgram = &shaders.get(m_caster.desc);
     m_momentsRadialProgram = &shaders.get(
@@ -259,16 +261,15 @@ void Shadows::applyMomentFilter(gl::Texture& moments) {
     if (moments.id() == 0) {
         return;
     }
-    switch (m_params.vsmFilter) {
-    case kVsmNearest:
+    // The moments are 32-bit floats: where they cannot be filtered (WebGL2 without
+    // OES_texture_float_linear, which also makes no mipmaps of them) they are sampled
+    // nearest, as the driver notes say.
+    if (m_params.vsmFilter == kVsmNearest || !m_floatLinear) {
         moments.setFilter(GL_NEAREST, GL_NEAREST);
-        break;
-    case kVsmLinear:
+    } else if (m_params.vsmFilter == kVsmLinear) {
         moments.setFilter(GL_LINEAR, GL_LINEAR);
-        break;
-    default:
+    } else {
         moments.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-        break;
     }
 }
 
@@ -340,11 +341,13 @@ void Shadows::drawSpotMap(FrameContext& ctx, const glm::mat4& viewProj, bool mom
     ctx.drawScene(casters.within(selection));
     glDisable(GL_POLYGON_OFFSET_FILL);
     if (moments) {
+        // The filter first: the blur reads the moments through it (a filter the texture
+        // cannot take would read black in WebGL2).
+        syncMomentFilter();
         if (m_params.vsmBlur > 0) {
             blurMoments(ctx, m_spotMoments, 0, side);
         }
-        syncMomentFilter();
-        if (m_params.vsmFilter == kVsmMipmap) {
+        if (m_params.vsmFilter == kVsmMipmap && m_floatLinear) {
             m_spotMoments.generateMipmaps();
         }
     }
@@ -419,6 +422,7 @@ void Shadows::sunPass(FrameContext& ctx) {
         ctx.drawScene(casters.within(selection));
         glDisable(GL_POLYGON_OFFSET_FILL);
         if (moments && m_params.vsmBlur > 0) {
+            syncMomentFilter(); // before the blur reads them, as in the spot pass
             blurMoments(ctx, m_sunMoments, i, side);
         }
         m_block.sunMatrix[i] = c.viewProj;
@@ -429,7 +433,7 @@ void Shadows::sunPass(FrameContext& ctx) {
     }
     if (moments) {
         syncMomentFilter();
-        if (m_params.vsmFilter == kVsmMipmap) {
+        if (m_params.vsmFilter == kVsmMipmap && m_floatLinear) {
             m_sunMoments.generateMipmaps();
         }
     }

@@ -155,6 +155,7 @@ private:
     std::vector<shadow::Cascade> m_cascades;
     std::vector<float> m_splits;
     int m_filterApplied = -1;
+    bool m_floatLinear = true; ///< the moments (RG32F) can be filtered and mipmapped
 };
 
 } // namespace pfx
