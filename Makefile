@@ -7,7 +7,7 @@ BUILD := build/release
 WERROR ?= 0
 CMAKE_FLAGS := -DPARKFX_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF)
 
-.PHONY: all build demo test deps gallery sanitize fuzz format check-format clean
+.PHONY: all build demo test deps gallery sanitize fuzz format check-format web web-test web-bench clean
 
 all: build
 
@@ -26,6 +26,19 @@ gallery: build
 
 test: build
 	@ctest --preset release -j $(JOBS)
+
+# docs/web.md: the browser's page in build/web, and its tests in headless Chromium (the
+# native build renders the images they compare with).
+web:
+	@scripts/setup-deps web
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/web-build
+
+web-test: build web
+	@scripts/web-test
+
+# docs/web.md's figures: frame times per preset beside native llvmpipe, the start-up.
+web-bench: build web
+	@scripts/web-test --bench
 
 # docs/robustness.md: ASan + UBSan unit and GL tests (clang), and each fuzz target for
 # FUZZ_SECONDS.

@@ -107,7 +107,8 @@ int runList(const app::Options& o) {
     if (o.listJson) {
         nlohmann::json j;
         for (const Preset& p : builtinPresets()) {
-            j["presets"].push_back({{"name", p.name}, {"description", p.description}});
+            j["presets"].push_back(
+                {{"name", p.name}, {"description", p.description}, {"frames", p.frames}});
         }
         if (o.listParams) {
             for (const Param& p : settings.params().all()) {

@@ -59,6 +59,10 @@ std::string uiFontPath() {
     return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 }
 
+bool escapeQuits() {
+    return true;
+}
+
 const char* imguiShaderVersion() {
     return "#version 330 core";
 }

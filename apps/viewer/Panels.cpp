@@ -13,10 +13,19 @@
 #include <cstdio>
 
 namespace pfx::viewer {
+
+void UiState::recordItem(const std::string& name) {
+    if (recordItems) {
+        const ImVec2 lo = ImGui::GetItemRectMin();
+        const ImVec2 hi = ImGui::GetItemRectMax();
+        items[name] = {lo.x, lo.y, hi.x, hi.y};
+    }
+}
+
 namespace {
 
 /// One widget for one declared parameter; true when the value changed.
-bool paramWidget(const Param& p) {
+bool paramWidget(const Param& p, UiState& ui) {
     ImGui::PushID(p.key.c_str());
     bool changed = false;
     const char* label = p.name.c_str();
@@ -82,6 +91,7 @@ bool paramWidget(const Param& p) {
             ImGui::InputText(label, &p.as<std::string>(), ImGuiInputTextFlags_EnterReturnsTrue);
         break;
     }
+    ui.recordItem(p.key);
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("%s\n%s\nallowed: %s\ndefault: %s", p.key.c_str(), p.help.c_str(),
                           p.allowed().c_str(), p.defaultText.c_str());
@@ -115,17 +125,21 @@ void presetPanel(Camera& camera, UiState& ui) {
     if (ImGui::RadioButton("orbit (C)", &mode, 1)) {
         camera.setMode(Camera::Mode::Orbit);
     }
-    ImGui::SameLine();
     if (ImGui::Button("bookmark (B)")) {
         ui.requestBookmark = true;
     }
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot (F12)")) {
+        ui.requestScreenshot = true;
+    }
+    ui.recordItem("screenshot");
     const CameraPose& pose = camera.pose();
     ImGui::Text("--camera %.2f,%.2f,%.2f,%.1f,%.1f", pose.position.x, pose.position.y,
                 pose.position.z, pose.yaw, pose.pitch);
     ImGui::Text("speed %.1f m/s (scroll)", camera.speed());
     ImGui::Checkbox("pause time", &ui.paused);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(120);
+    ImGui::SetNextItemWidth(120 * ui.scale);
     ImGui::SliderFloat("time scale", &ui.timeScale, 0.0f, 4.0f, "%.2f");
     for (const EffectAction& a : ui.actions) {
         const std::string label =
@@ -139,7 +153,9 @@ void presetPanel(Camera& camera, UiState& ui) {
 void parameterPanel(Renderer& renderer, UiState& ui) {
     ParamSet& params = renderer.params();
     for (const std::string& group : params.groups()) {
-        if (!ImGui::CollapsingHeader(group.c_str())) {
+        const bool open = ImGui::CollapsingHeader(group.c_str());
+        ui.recordItem("group:" + group);
+        if (!open) {
             continue;
         }
         for (const Param& p : params.all()) {
@@ -147,7 +163,7 @@ void parameterPanel(Renderer& renderer, UiState& ui) {
                 continue;
             }
             const std::string before = p.toString();
-            if (paramWidget(p)) {
+            if (paramWidget(p, ui)) {
                 // Every value goes through the same checks as --set.
                 const std::string after = p.toString();
                 try {
@@ -212,11 +228,16 @@ void timingPanel(const Renderer& renderer) {
         ImGui::Text("%.3f", total);
         ImGui::EndTable();
     }
-    ImGui::TextDisabled("%s", renderer.context().info().summary().c_str());
-    // What this driver lacks (no timer queries: the table above stays "-").
+    // The renderer, and what this driver lacks (no timer queries: the table above stays
+    // "-"), wrapped to the panel's width.
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", renderer.context().info().summary().c_str());
+    ImGui::PopStyleColor();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
     for (const std::string& note : gl::driverNotes(renderer.context().info())) {
-        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "note: %s", note.c_str());
+        ImGui::TextWrapped("note: %s", note.c_str());
     }
+    ImGui::PopStyleColor();
 }
 
 void buffersPanel(Renderer& renderer, UiState& ui) {
@@ -292,8 +313,15 @@ void drawPanels(Renderer& renderer, Camera& camera, UiState& ui) {
     if (!ui.visible) {
         return;
     }
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(380, 640), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImVec2(10 * ui.scale, 10 * ui.scale), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380 * ui.scale, 640 * ui.scale), ImGuiCond_FirstUseEver);
+    // Never taller or wider than the window, so that the panel scrolls on a small screen
+    // (a laptop's browser) instead of hiding its lower part below the edge.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float margin = 20 * ui.scale;
+    ImGui::SetNextWindowSizeConstraints(
+        ImVec2(std::min(200 * ui.scale, display.x), std::min(100 * ui.scale, display.y)),
+        ImVec2(std::max(display.x - margin, 1.0f), std::max(display.y - margin, 1.0f)));
     ImGui::Begin("parkfx (Tab hides)");
     presetPanel(camera, ui);
     if (!ui.lastError.empty()) {
@@ -310,7 +338,9 @@ void drawPanels(Renderer& renderer, Camera& camera, UiState& ui) {
     if (ImGui::CollapsingHeader("timings", ImGuiTreeNodeFlags_DefaultOpen)) {
         timingPanel(renderer);
     }
-    if (ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool parameters = ImGui::CollapsingHeader("parameters", ImGuiTreeNodeFlags_DefaultOpen);
+    ui.recordItem("parameters");
+    if (parameters) {
         ImGui::Indent(6.0f);
         parameterPanel(renderer, ui);
         ImGui::Unindent(6.0f);

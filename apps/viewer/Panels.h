@@ -7,6 +7,8 @@
 #include "render/Presets.h"
 #include "render/Renderer.h"
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -31,12 +33,21 @@ struct UiState {
     gl::Texture2D targetView; ///< what the buffers panel shows
     float targetScale = 1.0f;
     std::vector<EffectAction> actions; ///< every effect's buttons and keys, gathered once
+    float scale = 1.0f;                ///< the panel's scale (pixels per point)
+    /// With recordItems: where each widget was drawn this frame (min x, min y, max x, max y
+    /// in window pixels, top left first), by parameter key, "group:NAME" for a group's
+    /// header, or the button's label: what the page's tests click.
+    bool recordItems = false;
+    std::map<std::string, std::array<float, 4>> items;
 
     // Requests from the panels, handled by the viewer loop.
     int requestPreset = -1;
     bool requestReload = false;
     bool requestScreenshot = false;
     bool requestBookmark = false;
+
+    /// Where the last widget was drawn, under `name` (when recordItems is on).
+    void recordItem(const std::string& name);
 };
 
 /// Draws every panel for this frame.

@@ -30,6 +30,8 @@ float windowContentScale(GLFWwindow* window);
 std::string uiFontPath();
 /// The #version line ImGui's OpenGL backend compiles its shaders with.
 const char* imguiShaderVersion();
+/// Whether Esc closes the viewer (a page has no window to close: Esc stays the browser's).
+bool escapeQuits();
 /// Saves `image` as the user's screenshot; returns where it went, for the panel.
 std::string saveScreenshot(const Image& image);
 

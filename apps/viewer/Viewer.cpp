@@ -102,6 +102,13 @@ struct Input {
     bool dragging = false;
     float scroll = 0.0f;
     std::vector<int> pressedKeys; ///< since the last frame: a slow frame must not miss a tap
+    /// Whether the cursor is over the window, and whether it has moved there since the
+    /// window opened: until it has, its position means nothing (a page's cursor reads
+    /// 0, 0 before the first move) and dof's mouse focus falls back as headless, on
+    /// dof.focus_px or dof.focus_distance.
+    bool inside = false;
+    bool seen = false;
+    glm::dvec2 cursor{0.0};
 };
 
 void scrollCallback(GLFWwindow* window, double dx, double dy) {
@@ -116,6 +123,18 @@ void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods
     if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureKeyboard) {
         static_cast<Input*>(glfwGetWindowUserPointer(window))->pressedKeys.push_back(key);
     }
+}
+
+void cursorEnterCallback(GLFWwindow* window, int entered) {
+    ImGui_ImplGlfw_CursorEnterCallback(window, entered);
+    Input& input = *static_cast<Input*>(glfwGetWindowUserPointer(window));
+    input.inside = entered == GLFW_TRUE;
+}
+
+void cursorPosCallback(GLFWwindow* window, double /*x*/, double /*y*/) {
+    Input& input = *static_cast<Input*>(glfwGetWindowUserPointer(window));
+    input.inside = true; // moves are reported over the window only
+    input.seen = true;
 }
 
 bool keyDown(GLFWwindow* w, int key) {
@@ -219,6 +238,8 @@ Session::Session(const app::Options& o) : m(std::make_unique<State>(o)) {
     glfwSetWindowUserPointer(w, &s.input);
     glfwSetScrollCallback(w, scrollCallback);
     glfwSetKeyCallback(w, keyCallback);
+    glfwSetCursorEnterCallback(w, cursorEnterCallback);
+    glfwSetCursorPosCallback(w, cursorPosCallback);
     // Start from the built-in shaders (or --shaders); reloads read the directory.
     const std::string reloadDir = reloadDirectory(o);
     if (!reloadDir.empty()) {
@@ -258,6 +279,10 @@ const Preset& Session::preset() const {
 void Session::setUiScale(float scale) {
     m->imgui.setScale(scale);
 }
+
+void Session::scroll(double dx, double dy) {
+    scrollCallback(m->window->window(), dx, dy);
+}
 glm::ivec2 Session::framebufferSize() const {
     return m->window->framebufferSize();
 }
@@ -267,7 +292,7 @@ void Session::applyPreset(const Preset& p) {
 }
 
 void Session::State::keys() {
-    if (pressed(GLFW_KEY_ESCAPE)) {
+    if (escapeQuits() && pressed(GLFW_KEY_ESCAPE)) {
         glfwSetWindowShouldClose(window->window(), GLFW_TRUE);
     }
     if (pressed(GLFW_KEY_TAB)) {
@@ -314,6 +339,10 @@ void Session::State::reloadShaders(std::chrono::steady_clock::time_point now) {
     ui.requestReload = false;
 }
 
+int Session::frames() const {
+    return m->frame;
+}
+
 bool Session::step() {
     State& s = *m;
     GLFWwindow* w = s.window->window();
@@ -351,14 +380,16 @@ bool Session::step() {
     in.camera = s.camera.pose();
     in.time = s.ui.time;
     in.dt = s.ui.paused ? 0.0f : dt * s.ui.timeScale;
-    double cx = 0.0;
-    double cy = 0.0;
-    glfwGetCursorPos(w, &cx, &cy);
-    glm::ivec2 winSize{1};
-    glfwGetWindowSize(w, &winSize.x, &winSize.y);
-    const glm::vec2 scale = glm::vec2(in.size) / glm::vec2(glm::max(winSize, glm::ivec2(1)));
-    in.cursor =
-        glm::ivec2(static_cast<int>(cx * scale.x), in.size.y - 1 - static_cast<int>(cy * scale.y));
+    if (s.input.inside) { // outside, the last position inside holds
+        glfwGetCursorPos(w, &s.input.cursor.x, &s.input.cursor.y);
+    }
+    if (s.input.seen) {
+        glm::ivec2 winSize{1};
+        glfwGetWindowSize(w, &winSize.x, &winSize.y);
+        const glm::dvec2 c =
+            s.input.cursor * glm::dvec2(in.size) / glm::dvec2(glm::max(winSize, glm::ivec2(1)));
+        in.cursor = glm::ivec2(static_cast<int>(c.x), in.size.y - 1 - static_cast<int>(c.y));
+    }
     if (!held || in.size != s.renderer->size()) {
         try {
             s.renderer->render(in);
@@ -371,6 +402,8 @@ bool Session::step() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    s.ui.scale = s.imgui.scale();
+    s.ui.items.clear();
     drawPanels(*s.renderer, s.camera, s.ui);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -42,8 +42,14 @@ public:
     /// Applies `p` with the command line's --set values after it, and its camera bookmark.
     void applyPreset(const Preset& p);
     glm::ivec2 framebufferSize() const;
+    /// Frames stepped so far.
+    int frames() const;
     /// The panel's scale where the platform does not tell it (the browser's page does).
     void setUiScale(float scale);
+    /// A wheel turned by (dx, dy) notches (up and right positive): what GLFW's scroll
+    /// callback reports, for a platform whose GLFW reports it otherwise (the page turns
+    /// the browser's wheel events into notches).
+    void scroll(double dx, double dy);
 
 private:
     struct State;

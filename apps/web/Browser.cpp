@@ -23,15 +23,29 @@ GLFWwindow* openWindow(glm::ivec2 size, const std::string& title, bool /*debug*/
     return glfwCreateWindow(size.x, size.y, title.c_str(), nullptr, nullptr);
 }
 
-const char* contextName() { return "WebGL2"; }
+const char* contextName() {
+    return "WebGL2";
+}
 
-std::string windowError() { return "the browser gave the canvas no WebGL2 context"; }
+std::string windowError() {
+    return "the browser gave the canvas no WebGL2 context";
+}
 
-float windowContentScale(GLFWwindow* /*window*/) { return 0.0f; } // the page sets it
+float windowContentScale(GLFWwindow* /*window*/) {
+    return 0.0f;
+} // the page sets it
 
-std::string uiFontPath() { return "/fonts/DejaVuSans.ttf"; }
+std::string uiFontPath() {
+    return "/fonts/DejaVuSans.ttf";
+}
 
-const char* imguiShaderVersion() { return "#version 300 es"; }
+bool escapeQuits() {
+    return false;
+}
+
+const char* imguiShaderVersion() {
+    return "#version 300 es";
+}
 
 std::string saveScreenshot(const Image& image) {
     const std::time_t t = std::time(nullptr);

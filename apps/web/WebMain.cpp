@@ -8,6 +8,8 @@
 #include "core/Camera.h"
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Params.h"
+#include "gl/Debug.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
 #include "render/Settings.h"
@@ -17,9 +19,12 @@
 #include <emscripten.h>
 #include <emscripten/bind.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +39,8 @@ std::string percentDecoded(std::string_view text) {
             out += ' ';
         } else if (text[i] == '%' && i + 2 < text.size()) {
             int value = 0;
-            const auto [end, ec] = std::from_chars(text.data() + i + 1, text.data() + i + 3, value, 16);
+            const auto [end, ec] =
+                std::from_chars(text.data() + i + 1, text.data() + i + 3, value, 16);
             if (ec == std::errc() && end == text.data() + i + 3) {
                 out += static_cast<char>(value);
                 i += 2;
@@ -104,6 +110,13 @@ public:
     }
 
     bool running() const { return m_session != nullptr; }
+    /// The URL's good size=WxH as "WxH" ("" for the full window) and render_scale.
+    std::string fixedSize() const {
+        return m_fixedSize
+                   ? std::to_string(m_fixedSize->width) + "x" + std::to_string(m_fixedSize->height)
+                   : "";
+    }
+    double renderScale() const { return m_renderScale; }
     /// Every message so far, one a line, and forgets them.
     std::string takeMessages() {
         std::string out;
@@ -129,6 +142,13 @@ public:
         }
     }
 
+    /// The wheel turned by (dx, dy) notches, up and right positive.
+    void scroll(double dx, double dy) {
+        if (m_session) {
+            m_session->scroll(dx, dy);
+        }
+    }
+
     /// A file the user opened (written to the page's file system at `path`): a PNG or JPEG
     /// goes on the paint wall, an OBJ into the glass, through the parameters the command
     /// line sets. Returns what went wrong, or "".
@@ -140,8 +160,8 @@ public:
         for (char& c : lower) {
             c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         }
-        const bool image = lower.ends_with(".png") || lower.ends_with(".jpg") ||
-                           lower.ends_with(".jpeg");
+        const bool image =
+            lower.ends_with(".png") || lower.ends_with(".jpg") || lower.ends_with(".jpeg");
         const bool model = lower.ends_with(".obj");
         if (!image && !model) {
             return "'" + path.substr(path.rfind('/') + 1) +
@@ -199,8 +219,76 @@ public:
         return path;
     }
 
+    /// What the panel notes of the browser's WebGL2 (the fallbacks in use), one a line.
+    std::string notes() {
+        std::string out;
+        if (m_session) {
+            for (const std::string& note :
+                 gl::driverNotes(m_session->renderer().context().info())) {
+                out += note + "\n";
+            }
+        }
+        return out;
+    }
+
     /// The last GL or parameter error the panel shows ("" for none).
     std::string lastError() { return m_session ? m_session->ui().lastError : ""; }
+
+    // What the page's tests read (tests/web): frames, figures, values and where the panel's
+    // widgets are, so that they click them as a user would.
+    int frames() const { return m_session ? m_session->frames() : 0; }
+    double stat(const std::string& name) {
+        if (m_session) {
+            for (const auto& [key, value] : m_session->renderer().stats()) {
+                if (key == name) {
+                    return value;
+                }
+            }
+        }
+        return -1.0;
+    }
+    /// The last frame's passes on the GPU (the sum of their timers; -1 without timers).
+    double gpuFrameMs() {
+        double sum = -1.0;
+        if (m_session) {
+            for (const PassStats& p : m_session->renderer().passStats()) {
+                if (p.ranLastFrame && p.gpuMs) {
+                    sum = std::max(sum, 0.0) + *p.gpuMs;
+                }
+            }
+        }
+        return sum;
+    }
+    /// The renderer's start: "shaders" (the wait for the compiler beyond the park) or "park".
+    double startupMs(const std::string& part) {
+        if (!m_session) {
+            return -1.0;
+        }
+        const StartUpTimes& t = m_session->renderer().startUpTimes();
+        return part == "park" ? t.parkMs : part == "shaders" ? t.programsMs - t.parkMs : -1.0;
+    }
+    std::string value(const std::string& key) {
+        const Param* p = m_session ? m_session->renderer().params().find(key) : nullptr;
+        return p != nullptr ? p->toString() : "";
+    }
+    void recordItems(bool on) {
+        if (m_session) {
+            m_session->ui().recordItems = on;
+        }
+    }
+    /// "x0,y0,x1,y1" in canvas pixels of the widget `name` drew last frame, or "".
+    std::string item(const std::string& name) {
+        if (!m_session) {
+            return "";
+        }
+        const auto& items = m_session->ui().items;
+        const auto it = items.find(name);
+        if (it == items.end()) {
+            return "";
+        }
+        const auto& r = it->second;
+        return number(r[0]) + "," + number(r[1]) + "," + number(r[2]) + "," + number(r[3]);
+    }
 
 private:
     static void frame(void* self) {
@@ -215,8 +303,9 @@ private:
         }
     }
 
-    /// One item of the fragment into `o`; throws UsageError naming what is allowed.
-    static void take(app::Options& o, const std::string& key, const std::string& value) {
+    /// One item of the fragment into `o` or the page's own (size, render_scale); throws
+    /// UsageError naming what is allowed.
+    void take(app::Options& o, const std::string& key, const std::string& value) {
         if (key == "preset") {
             findPreset(value); // a known one, or the message listing them
             o.preset = value;
@@ -224,14 +313,21 @@ private:
             o.camera = parseCameraPose(value);
         } else if (key == "frames") {
             int frames = 0;
-            const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), frames);
+            const auto [end, ec] =
+                std::from_chars(value.data(), value.data() + value.size(), frames);
             if (ec != std::errc() || end != value.data() + value.size() || frames < 1 ||
                 frames > 100000) {
                 throw UsageError("'" + value + "' is not a whole number in [1, 100000]");
             }
             o.frames = frames;
-        } else if (key == "size" || key == "render_scale") {
-            // The page's own (the canvas's size, the render scale).
+        } else if (key == "size") {
+            m_fixedSize = parseSize(value, "size", 8192);
+        } else if (key == "render_scale") {
+            constexpr const char* kScales[] = {"0.5", "0.75", "1"};
+            if (std::find(std::begin(kScales), std::end(kScales), value) == std::end(kScales)) {
+                throw UsageError("'" + value + "' is not one of 0.5, 0.75, 1");
+            }
+            m_renderScale = std::stod(value);
         } else {
             Settings check; // the parameter and its value as --set checks them
             check.params().set(key, value);
@@ -241,6 +337,8 @@ private:
 
     std::unique_ptr<viewer::Session> m_session;
     std::vector<std::string> m_messages;
+    std::optional<Size2> m_fixedSize; ///< the URL's size=WxH: the canvas's CSS pixels
+    double m_renderScale = 1.0;       ///< the URL's render_scale
 };
 
 } // namespace pfx::web
@@ -249,13 +347,26 @@ EMSCRIPTEN_BINDINGS(parkfx) {
     emscripten::class_<pfx::web::Page>("Page")
         .constructor<std::string>()
         .function("running", &pfx::web::Page::running)
+        .function("fixedSize", &pfx::web::Page::fixedSize)
+        .function("renderScale", &pfx::web::Page::renderScale)
         .function("takeMessages", &pfx::web::Page::takeMessages)
         .function("start", &pfx::web::Page::start)
         .function("setScale", &pfx::web::Page::setScale)
+        .function("scroll", &pfx::web::Page::scroll)
         .function("openFile", &pfx::web::Page::openFile)
         .function("fragment", &pfx::web::Page::fragment)
         .function("writeOutput", &pfx::web::Page::writeOutput)
-        .function("lastError", &pfx::web::Page::lastError);
+        .function("notes", &pfx::web::Page::notes)
+        .function("lastError", &pfx::web::Page::lastError)
+        .function("frames", &pfx::web::Page::frames)
+        .function("stat", &pfx::web::Page::stat)
+        .function("gpuFrameMs", &pfx::web::Page::gpuFrameMs)
+        .function("startupMs", &pfx::web::Page::startupMs)
+        .function("value", &pfx::web::Page::value)
+        .function("recordItems", &pfx::web::Page::recordItems)
+        .function("item", &pfx::web::Page::item);
 }
 
-int main() { return 0; } // the page's script makes the Page once the runtime is up
+int main() {
+    return 0;
+} // the page's script makes the Page once the runtime is up

@@ -2,7 +2,8 @@
 // with the view-space position, so the fisheye lens bends the whole scene
 // (park, sky, relief walls, paint wall, glass). Vertex shaders only: it
 // writes gl_ClipDistance[0] where the platform has it (PLATFORM_CLIP_DISTANCE,
-// gl/Platform.h); without it the lens's cut behind the eye is left out.
+// gl/Platform.h); without it the same distance goes to the fragment shader as
+// vLensCut, which cuts there (lens_cut.glsl).
 //
 // Fisheye (assignment, task 1): with v the view-space position, the viewing
 // direction -Z, theta the angle between v and -Z and r the distance of v from
@@ -14,15 +15,25 @@
 
 #include "common/lens.glsl"
 
+#ifndef PLATFORM_CLIP_DISTANCE
+out float vLensCut;
+#endif
+
+/// What is kept: clipDistance >= 0.
+void setLensCut(float clipDistance) {
+#ifdef PLATFORM_CLIP_DISTANCE
+    gl_ClipDistance[0] = clipDistance;
+#else
+    vLensCut = clipDistance;
+#endif
+}
+
 vec4 projectToClip(vec3 viewPos) {
     if (!fisheyeProjection()) {
-#ifdef PLATFORM_CLIP_DISTANCE
-        gl_ClipDistance[0] = 1.0;
-#endif
+        setLensCut(1.0);
         return uProj * vec4(viewPos, 1.0);
     }
     vec4 p = lensClip(viewPos);
-#ifdef PLATFORM_CLIP_DISTANCE
     // Triangles that reach round behind the camera would be smeared across the
     // image (their vertices land on opposite sides of the image circle): clip
     // what lies beyond the largest angle the viewport shows (and beyond 175 deg).
@@ -31,7 +42,6 @@ vec4 projectToClip(vec3 viewPos) {
     float shorter = min(uViewport.x, uViewport.y);
     float corner = length(uViewport.xy) / shorter;
     float thetaMax = min(2.0 * asin(min(1.0, corner / max(a, 1e-6))), radians(175.0));
-    gl_ClipDistance[0] = -viewPos.z / max(len, 1e-20) - cos(thetaMax);
-#endif
+    setLensCut(-viewPos.z / max(len, 1e-20) - cos(thetaMax));
     return p;
 }

@@ -3,6 +3,7 @@
 // (cleared to white = farthest). DOF_FLOAT: the distance itself, 32-bit float.
 
 #include "common/frame.glsl"
+#include "common/lens_cut.glsl"
 
 uniform vec2 uRange; // dmin, dmax (m)
 
@@ -10,6 +11,7 @@ in vec3 vViewPos;
 out vec4 fragDistance;
 
 void main() {
+    cutBehindLens();
     float d = length(vViewPos);
 #ifdef DOF_FLOAT
     fragDistance = vec4(d, 0.0, 0.0, 1.0);

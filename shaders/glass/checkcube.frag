@@ -4,6 +4,8 @@
 // without a seam (roughly what the cube's walls would reflect); a wrongly
 // oriented face shows as a jump at its edges.
 
+#include "common/lens_cut.glsl"
+
 uniform samplerCube uEnvironment;
 uniform vec3 uCenter;
 
@@ -18,5 +20,6 @@ in float vFresnel;
 out vec4 fragColor;
 
 void main() {
+    cutBehindLens();
     fragColor = vec4(texture(uEnvironment, vWorldPos - uCenter).rgb, 1.0);
 }

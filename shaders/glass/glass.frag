@@ -5,6 +5,7 @@
 // pixel with Schlick's Fresnel and physical indices (uEta = 1 / IOR per channel).
 
 #include "common/frame.glsl"
+#include "common/lens_cut.glsl"
 #include "glass/rays.glsl"
 
 uniform samplerCube uEnvironment;
@@ -22,6 +23,7 @@ in float vFresnel;
 out vec4 fragColor;
 
 void main() {
+    cutBehindLens();
 #ifdef GLASS_PER_PIXEL
     vec3 n = normalize(vNormal);
     vec3 v = normalize(uCameraPos.xyz - vWorldPos);

@@ -7,6 +7,7 @@
 // the light from the park's lights with their shadows (and the AO) instead of
 // the camera axis; the ink tinted by each material's colour.
 
+#include "common/lens_cut.glsl"
 #include "common/lighting.glsl"
 #include "common/material.glsl"
 #include "common/math.glsl"
@@ -50,6 +51,7 @@ float sceneLightAt(vec3 P, vec3 N) {
 #endif
 
 void main() {
+    cutBehindLens();
     vec3 N = normalize(vNormal);
     vec3 wA = vWeightsA;
     vec3 wB = vWeightsB;

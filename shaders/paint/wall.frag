@@ -6,6 +6,7 @@
 
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/lens_cut.glsl"
 #include "common/surface.glsl"
 
 uniform sampler2D uPaint;
@@ -25,6 +26,7 @@ out vec4 fragColor;
 #endif
 
 void main() {
+    cutBehindLens();
     vec3 N = normalize(vNormal);
     bool paintFace = dot(N, uPaintNormal) > 0.9;
     PhongMaterial m = parkMaterial(vUv);

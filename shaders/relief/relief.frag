@@ -13,6 +13,7 @@
 
 #include "common/gbuffer.glsl"
 #include "common/lens.glsl"
+#include "common/lens_cut.glsl"
 #include "common/lighting.glsl"
 #include "common/visibility.glsl"
 uniform sampler2DArray uReliefColor; // one texture set a layer (sRGB colour)
@@ -66,6 +67,7 @@ vec3 ownLight(vec3 P, out vec3 L) {
 }
 
 void main() {
+    cutBehindLens();
     vec3 N = normalize(vNormal);
     vec3 T = normalize(vTangent.xyz - N * dot(N, vTangent.xyz));
     vec3 B = cross(N, T) * vTangent.w;

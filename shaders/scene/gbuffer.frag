@@ -4,6 +4,7 @@
 
 #include "common/frame.glsl"
 #include "common/gbuffer.glsl"
+#include "common/lens_cut.glsl"
 #include "common/lighting.glsl"
 #include "common/material.glsl"
 
@@ -14,5 +15,6 @@ in vec4 vTangent;
 in vec2 vUv;
 
 void main() {
+    cutBehindLens();
     writeGBuffer(vViewPos, uMatDiffuse.rgb * materialTexel(vUv), vNormal, vTangent);
 }

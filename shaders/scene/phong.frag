@@ -5,6 +5,7 @@
 //   SHADOWS: the spot lamp's and the sun's shadow maps (common/shadow.glsl).
 
 #include "common/frame.glsl"
+#include "common/lens_cut.glsl"
 #include "common/math.glsl"
 #include "common/surface.glsl"
 
@@ -17,6 +18,7 @@ in vec2 vUv;
 out vec4 fragColor;
 
 void main() {
+    cutBehindLens();
     vec3 N = normalize(vNormal);
     vec3 V = normalize(uCameraPos.xyz - vWorldPos);
     int cascade = 0;

@@ -9,8 +9,7 @@
 
 namespace pfx {
 
-template <class F, class... Args>
-auto startTask(F&& f, Args&&... args) {
+template <class F, class... Args> auto startTask(F&& f, Args&&... args) {
 #if defined(__EMSCRIPTEN__) && !defined(__EMSCRIPTEN_PTHREADS__)
     constexpr auto policy = std::launch::deferred;
 #else

@@ -6,6 +6,10 @@
 #include <cstdio>
 #include <fstream>
 
+#if defined(__EMSCRIPTEN__)
+#include <emscripten/html5.h>
+#endif
+
 namespace pfx::gl {
 namespace {
 
@@ -103,6 +107,17 @@ GlInfo queryGlInfo() {
     info.hasSrgbSwitch = !es;
 #if defined(__EMSCRIPTEN__)
     info.webgl = true;
+    // GL_RENDERER says only "WebKit WebGL"; the GPU (or SwiftShader, a software
+    // rasteriser that wants the cheaper defaults) is behind the debug extension,
+    // where the browser offers it.
+    if (emscripten_webgl_enable_extension(emscripten_webgl_get_current_context(),
+                                          "WEBGL_debug_renderer_info")) {
+        constexpr GLenum kUnmaskedRenderer = 0x9246; // UNMASKED_RENDERER_WEBGL
+        const std::string unmasked = glString(kUnmaskedRenderer);
+        if (!unmasked.empty()) {
+            info.renderer = unmasked;
+        }
+    }
     info.hasTimerQuery = hasExtension("EXT_disjoint_timer_query_webgl2");
     info.hasAnisotropy = hasExtension("EXT_texture_filter_anisotropic");
     info.hasClipDistance = hasExtension("WEBGL_clip_cull_distance");
@@ -134,8 +149,13 @@ std::vector<std::string> driverNotes(const GlInfo& info) {
         notes.emplace_back("no polygon mode: render.wireframe draws filled triangles");
     }
     if (!info.hasClipDistance) {
-        notes.emplace_back("no clip distances: the fisheye lens does not cut what lies behind "
-                           "the eye");
+        notes.emplace_back("no clip distances: the fisheye lens cuts what lies behind the eye "
+                           "in the fragment shader (a discard: no early depth test there)");
+    }
+    if (!info.hasFloatLinear) {
+        notes.emplace_back("no linear filtering of 32-bit float textures: the variance shadow "
+                           "maps' moments and the paint's height map are sampled nearest "
+                           "(blockier soft shadow edges and drips)");
     }
     if (!info.hasTextureReadback) {
         notes.emplace_back("no texture read-back: targets are read through a framebuffer");

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -488,6 +490,54 @@ TEST_F(Cli, WithoutPolygonModeTheWireframeViewDrawsFilledTrianglesAndSaysSo) {
     };
     ASSERT_NE(load("wire.png"), load("filled.png")) << "the wireframe view shows nothing";
     EXPECT_EQ(load("emulated.png"), load("filled.png"));
+}
+
+/// Mean absolute difference per channel (0..255) of two RGBA images of one size.
+double meanDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+        if (i % 4 != 3) {
+            sum += std::abs(static_cast<int>(a[i]) - static_cast<int>(b[i]));
+        }
+    }
+    return sum / (0.75 * static_cast<double>(a.size()));
+}
+
+TEST_F(Cli, WithoutClipDistancesTheFisheyeCutsBehindTheEyeInTheFragmentShader) {
+    // Without the cut, triangles that reach round behind the eye smear across the image
+    // (a mean difference of tens of levels); the fragment shader's discard keeps what
+    // clipping keeps.
+    const auto render = [&](const char* name, const std::string& emulate) {
+        const RunResult r = runParkfx(
+            {"render", "--preset", "fisheye", "--size", "128x96", "-o", path(name)}, emulate);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        return std::make_pair(r, pfx::loadImage(path(name), 4, "render output").pixels);
+    };
+    const auto clipped = render("clipped.png", "");
+    const auto cut = render("cut.png", "no-clip-distance");
+    EXPECT_TRUE(mentions(cut.first, "note: no clip distances"));
+    EXPECT_LT(meanDifference(clipped.second, cut.second), 0.1);
+}
+
+TEST_F(Cli, WithoutFloatFilteringTheVsmMomentsAreSampledNearestAndItSaysSo) {
+    const auto render = [&](const char* name, const std::vector<std::string>& sets,
+                            const std::string& emulate) {
+        std::vector<std::string> args = {"render", "--preset", "shadows-vsm", "--size",
+                                         "128x96", "-o",       path(name)};
+        for (const std::string& s : sets) {
+            args.insert(args.end(), {"--set", s});
+        }
+        const RunResult r = runParkfx(args, emulate);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        return std::make_pair(r, pfx::loadImage(path(name), 4, "render output").pixels);
+    };
+    const auto filtered = render("filtered.png", {}, "");
+    const auto nearest = render("nearest.png", {"shadows.vsm_filter=nearest"}, "");
+    const auto emulated = render("emulated.png", {}, "no-float-linear");
+    EXPECT_TRUE(mentions(emulated.first, "note: no linear filtering of 32-bit float textures"));
+    ASSERT_NE(filtered.second, nearest.second) << "the moments' filter changes nothing";
+    EXPECT_EQ(emulated.second, nearest.second) << "the fallback is not nearest sampling";
 }
 
 TEST_F(Cli, WithoutTextureReadBackTheDumpReadsThroughAFramebufferWithTheSameValues) {

@@ -3,6 +3,8 @@
 # the layers docs/architecture.md draws, naming each file and line:
 #   - apps/viewer and apps/cli never include each other, and apps/common (below both)
 #     includes neither, nor the dispatcher in apps/parkfx;
+#   - the browser's page (apps/web) builds on the viewer, never on apps/cli, and nothing
+#     else of apps/ includes it;
 #   - nothing under src/ includes from apps/;
 #   - src/gl, src/core and src/scene include nothing of src/render or src/effects;
 #   - in apps/CMakeLists.txt parkfx_cli and parkfx_viewer do not link each other, and
@@ -43,8 +45,8 @@ check() {
     local root=$1
     local failed=0
     local dir
-    for dir in apps/common apps/cli apps/viewer apps/parkfx src/gl src/core src/scene \
-               src/render src/effects; do
+    for dir in apps/common apps/cli apps/viewer apps/parkfx apps/web src/gl src/core \
+               src/scene src/render src/effects; do
         if [ ! -d "$root/$dir" ]; then
             echo "check-layers: FAIL: $root/$dir is missing (update the rules with the layout)"
             failed=1
@@ -58,10 +60,11 @@ check() {
 
     # rule: folder, forbidden include folders, why
     local rules=(
-        "apps/viewer|cli|parkfx|the viewer includes the command-line front end"
-        "apps/cli|viewer|parkfx|the command-line front end includes the viewer"
-        "apps/common|cli|viewer|parkfx|apps/common, below both front ends, includes one"
-        "src|apps|cli|viewer|common|parkfx|the engine includes from apps/"
+        "apps/viewer|cli|parkfx|web|the viewer includes the command-line front end or the page"
+        "apps/cli|viewer|parkfx|web|the command-line front end includes the viewer or the page"
+        "apps/common|cli|viewer|parkfx|web|apps/common, below both front ends, includes one"
+        "apps/web|cli|parkfx|the browser's page includes the command-line front end"
+        "src|apps|cli|viewer|common|parkfx|web|the engine includes from apps/"
         "src/gl|render|effects|src/gl includes from src/render or src/effects"
         "src/core|render|effects|src/core includes from src/render or src/effects"
         "src/scene|render|effects|src/scene includes from src/render or src/effects"
@@ -100,8 +103,8 @@ check() {
 cleanTree() {
     local root=$1
     local dir
-    for dir in apps/common apps/cli apps/viewer apps/parkfx src/gl src/core src/scene \
-               src/render src/effects/glass; do
+    for dir in apps/common apps/cli apps/viewer apps/parkfx apps/web src/gl src/core \
+               src/scene src/render src/effects/glass; do
         mkdir -p "$root/$dir"
     done
     printf '#include "core/Params.h"\n' > "$root/apps/common/CommandLine.h"
@@ -110,6 +113,8 @@ cleanTree() {
     printf '#include "common/FrontEnd.h"\n' > "$root/apps/viewer/Viewer.cpp"
     printf '#include "cli/Commands.h"\n#include "viewer/Viewer.h"\n' \
         > "$root/apps/parkfx/main.cpp"
+    printf '#include "common/FrontEnd.h"\n#include "viewer/Viewer.h"\n' \
+        > "$root/apps/web/WebMain.cpp"
     printf '#include "gl/Object.h"\n/// reads `#include "common/x.glsl"`\n' \
         > "$root/src/gl/Shader.h"
     printf '#include "core/Error.h"\n' > "$root/src/core/Params.cpp"
@@ -142,6 +147,8 @@ selfTest() {
         'apps/viewer/Viewer.cpp|#include "cli/Commands.h"|the viewer includes'
         'apps/viewer/Viewer.cpp|  #  include <../cli/Commands.h>|the viewer includes'
         'apps/cli/Commands.cpp|#include "viewer/Viewer.h"|front end includes the viewer'
+        'apps/viewer/Viewer.cpp|#include "web/Page.h"|the viewer includes'
+        'apps/web/WebMain.cpp|#include "cli/Commands.h"|the browser'"'"'s page includes'
         'apps/common/CommandLine.h|#include "cli/Commands.h"|below both front ends'
         'src/render/Renderer.h|#include "common/CommandLine.h"|the engine includes'
         'src/gl/Shader.h|#include "render/Renderer.h"|src/gl includes'
