@@ -11,6 +11,7 @@
 
 #include "common/FrontEnd.h"
 #include "core/Error.h"
+#include "core/Image.h"
 #include "gl/Context.h"
 #include "gl/GpuTimer.h"
 #include "render/LimitReference.h"
@@ -563,12 +564,7 @@ int runBench(const app::Options& o) {
                 startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0),
                 startupMs.value("total_to_first_frame", 0.0));
     if (!o.benchJson.empty()) {
-        ensureParentDirectory(o.benchJson);
-        std::ofstream f(o.benchJson);
-        f << out.dump(2) << "\n";
-        if (!f) {
-            throw UsageError("cannot write '" + o.benchJson + "'");
-        }
+        writeFile(o.benchJson, out.dump(2) + "\n", "--json file");
         std::printf("wrote %s\n", o.benchJson.c_str());
     }
     return kExitOk;

@@ -54,6 +54,7 @@ int runRender(const app::Options& o) {
     const Preset preset = findPreset(o.preset);
     app::validateSettings(preset, o.sets);
     checkWritable(o.output, "output file");
+    checkPngName(o.output, "output file");
     auto files = app::shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
     app::printDriverNotes(*ctx);

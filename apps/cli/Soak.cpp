@@ -363,11 +363,7 @@ int runSoak(const app::Options& o) {
         for (const Checkpoint& c : checkpoints) {
             out["checkpoints"].push_back(toJson(c));
         }
-        std::ofstream f(o.benchJson);
-        f << out.dump(2) << "\n";
-        if (!f) {
-            throw UsageError("cannot write '" + o.benchJson + "'");
-        }
+        writeFile(o.benchJson, out.dump(2) + "\n", "--json file");
     }
     if (!failure.empty()) {
         throw RuntimeError("soak: something leaks, " + failure);

@@ -185,13 +185,23 @@ void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
     input.scroll = 0.0f;
 }
 
+/// What the command line asked that can be checked before a window opens: the --set
+/// values, and a --screenshot's name and folder.
+void checkOptions(const Preset& first, const app::Options& o) {
+    app::validateSettings(first, o.sets);
+    if (!o.screenshot.empty()) {
+        checkWritable(o.screenshot, "--screenshot file");
+        checkPngName(o.screenshot, "--screenshot file");
+    }
+}
+
 } // namespace
 
 /// Everything one viewer holds, in the order it is made (and the reverse it goes).
 struct Session::State {
     explicit State(const app::Options& options)
         : o(options), first(findPreset(o.preset)),
-          window((app::validateSettings(first, o.sets), // bad --set values before a window opens
+          window((checkOptions(first, o), // bad options before a window opens
                   WindowContext::create(windowSize(o), "parkfx", o.glDebug))),
           imgui(window->window()) {}
 

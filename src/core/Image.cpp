@@ -6,6 +6,8 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -146,36 +148,64 @@ void checkWritable(const std::filesystem::path& path, const std::string& what) {
     }
 }
 
-void savePng(const std::filesystem::path& path, const Image& image) {
+void writeFile(const std::filesystem::path& path, std::string_view bytes, const std::string& what) {
     ensureParentDirectory(path);
-    const int ok = stbi_write_png(path.string().c_str(), image.width, image.height, image.channels,
-                                  image.pixels.data(), image.width * image.channels);
-    if (ok == 0) {
-        throw UsageError("cannot write PNG '" + path.string() +
-                         "' (is the directory writable and the disk not full?)");
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        throw UsageError(what + " '" + path.string() +
+                         "' cannot be written: " + std::strerror(errno));
     }
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close(); // the last of the data reaches the disk here, or fails
+    if (out.fail()) {
+        const std::string reason = std::strerror(errno);
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(path, ec)) {
+            std::filesystem::remove(path, ec); // no file that looks complete
+        }
+        throw RuntimeError("writing " + what + " '" + path.string() + "' failed: " + reason + " (" +
+                           std::to_string(bytes.size()) +
+                           " bytes; is the disk full?); no file was left");
+    }
+}
+
+void checkPngName(const std::filesystem::path& path, const std::string& what) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".png") {
+        throw UsageError(what + " '" + path.string() +
+                         "': parkfx writes PNG images only; give the name the .png extension");
+    }
+}
+
+void savePng(const std::filesystem::path& path, const Image& image) {
+    std::string bytes;
+    const auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                                   static_cast<std::size_t>(size));
+    };
+    if (stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels,
+                               image.pixels.data(), image.width * image.channels) == 0) {
+        throw RuntimeError("cannot encode the PNG for '" + path.string() + "'");
+    }
+    writeFile(path, bytes, "PNG");
 }
 
 void savePfm(const std::filesystem::path& path, const ImageF& image) {
     if (image.channels != 1 && image.channels != 3) {
         throw RuntimeError("internal error: PFM needs 1 or 3 channels");
     }
-    ensureParentDirectory(path);
-    std::ofstream out(path, std::ios::binary);
-    if (!out) {
-        throw UsageError("cannot write '" + path.string() + "'");
-    }
-    out << (image.channels == 3 ? "PF" : "Pf") << "\n"
-        << image.width << " " << image.height << "\n-1.0\n"; // negative scale: little endian
-    // PFM stores the bottom row first.
+    // Negative scale: little endian. PFM stores the bottom row first.
+    std::string bytes = std::string(image.channels == 3 ? "PF" : "Pf") + "\n" +
+                        std::to_string(image.width) + " " + std::to_string(image.height) +
+                        "\n-1.0\n";
     const std::size_t row = std::size_t(image.width) * image.channels;
     for (int y = image.height - 1; y >= 0; --y) {
-        out.write(reinterpret_cast<const char*>(&image.pixels[std::size_t(y) * row]),
-                  static_cast<std::streamsize>(row * sizeof(float)));
+        bytes.append(reinterpret_cast<const char*>(&image.pixels[std::size_t(y) * row]),
+                     row * sizeof(float));
     }
-    if (!out) {
-        throw UsageError("cannot write '" + path.string() + "' (disk full?)");
-    }
+    writeFile(path, bytes, "PFM");
 }
 
 namespace {

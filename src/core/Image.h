@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pfx {
@@ -50,10 +51,17 @@ Image loadImage(const std::filesystem::path& path, int channels, const std::stri
 /// Decodes an image built into the program (bytes of a PNG); RuntimeError if it is broken.
 Image decodeImage(const std::string& bytes, int channels, const std::string& what);
 
-/// Writes a PNG; throws UsageError when the path cannot be written.
+/// Writes a PNG (writeFile: UsageError when the path cannot be opened, RuntimeError when
+/// the write fails part way).
 void savePng(const std::filesystem::path& path, const Image& image);
 /// Writes a PFM (portable float map, 1 or 3 channels, bottom row first as the format says).
 void savePfm(const std::filesystem::path& path, const ImageF& image);
+/// Writes `bytes` to `path` to their end: UsageError naming `what` when the file cannot be
+/// opened (a bad path), RuntimeError when a write or the close fails (a full disk), in which
+/// case no partial file is left behind.
+void writeFile(const std::filesystem::path& path, std::string_view bytes, const std::string& what);
+/// Refuses (UsageError) an output name that does not end in .png: parkfx writes PNG only.
+void checkPngName(const std::filesystem::path& path, const std::string& what);
 
 void flipRows(Image& image);
 void flipRows(ImageF& image);

@@ -238,6 +238,13 @@ void Param::set(std::string_view text) const {
         as<glm::vec3>() = parseVec3(*this, text);
         return;
     case ParamType::Text:
+        if (checkFile && !t.empty()) {
+            try {
+                checkFile(t);
+            } catch (const UsageError& e) {
+                throw UsageError(key + ": " + e.what());
+            }
+        }
         as<std::string>() = t;
         return;
     }
@@ -398,6 +405,13 @@ void ParamBuilder::color(std::string_view name, glm::vec3& value, std::string_vi
 
 void ParamBuilder::text(std::string_view name, std::string& value, std::string_view help) {
     add(name, ParamType::Text, &value, help).defaultText = value;
+}
+
+void ParamBuilder::file(std::string_view name, std::string& value, std::string_view help,
+                        std::function<void(const std::string&)> check) {
+    Param& p = add(name, ParamType::Text, &value, help);
+    p.defaultText = value;
+    p.checkFile = std::move(check);
 }
 
 void ParamSet::add(const std::string& group, const Describe& describe) {

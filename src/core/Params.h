@@ -41,6 +41,9 @@ struct Param {
     std::string unit;
     std::string help;
     std::string defaultText;
+    /// A file parameter's check (ParamBuilder::file): reads the file or directory a value
+    /// names, whether its technique is on or not, and throws UsageError for a bad one.
+    std::function<void(const std::string&)> checkFile;
 
     std::string toString() const;
     /// Parses and stores; throws UsageError naming the key and what it accepts.
@@ -79,6 +82,11 @@ public:
               std::string_view unit = "");
     void color(std::string_view name, glm::vec3& value, std::string_view help);
     void text(std::string_view name, std::string& value, std::string_view help);
+    /// A text naming a file or directory: `check` reads what a value names (not empty)
+    /// when it is set and throws UsageError for a bad one, so a value typed for a technique
+    /// that is off is checked too.
+    void file(std::string_view name, std::string& value, std::string_view help,
+              std::function<void(const std::string&)> check);
 
 private:
     Param& add(std::string_view name, ParamType type, void* target, std::string_view help);

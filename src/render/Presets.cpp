@@ -39,6 +39,10 @@ Preset parsePreset(const std::string& text, const std::string& where) {
         j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw UsageError(where + ": not valid JSON (" + std::string(e.what()) + ")");
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number beyond a double's range (1e999): the parser names it.
+        throw UsageError(where + ": a number is out of range, numbers must be finite (" +
+                         std::string(e.what()) + ")");
     }
     if (!j.is_object()) {
         throw UsageError(where + ": a preset must be a JSON object");

@@ -3,13 +3,13 @@
 #include "render/TargetInspector.h"
 
 #include "core/Error.h"
+#include "core/Image.h"
 #include "gl/Debug.h"
 #include "gl/ShaderLibrary.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <fstream>
 
 namespace pfx {
 namespace {
@@ -164,11 +164,7 @@ std::vector<std::filesystem::path> TargetInspector::dump(const std::filesystem::
         }
     }
     const auto indexPath = dir / "index.json";
-    std::ofstream out(indexPath);
-    out << index.dump(2) << "\n";
-    if (!out) {
-        throw UsageError("cannot write '" + indexPath.string() + "'");
-    }
+    writeFile(indexPath, index.dump(2) + "\n", "target index");
     written.push_back(indexPath);
     return written;
 }

@@ -148,6 +148,13 @@ MeshData loadObj(const std::filesystem::path& path) {
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const int positionCount = static_cast<int>(attrib.vertices.size() / 3);
+    for (std::size_t i = 0; i < attrib.vertices.size(); ++i) {
+        if (!std::isfinite(attrib.vertices[i])) {
+            throw UsageError(quoted(path) + ": vertex " + std::to_string(i / 3 + 1) +
+                             " (as faces number them) has a coordinate that is not a finite "
+                             "number; every coordinate must be a finite number");
+        }
+    }
     const int normalCount = static_cast<int>(attrib.normals.size() / 3);
     const int texcoordCount = static_cast<int>(attrib.texcoords.size() / 2);
 

@@ -117,6 +117,12 @@ void writeInputs(const fs::path& dir) {
     writeFile(dir / "preset-wrong-type.json",
               "{\"name\": \"x\", \"params\": {\"camera.fov\": \"wide\"}}\n");
     writeFile(dir / "preset-binary.json", std::string("\x00\xff\xfe{\x01", 5));
+    writeFile(dir / "preset-overflow.json",
+              "{\"name\": \"x\", \"params\": {\"camera.fov\": 1e999}}\n");
+
+    // An output on a full disk: Linux's /dev/full takes the open and fails every write.
+    std::error_code ec;
+    fs::create_symlink("/dev/full", dir / "full.png", ec);
 
     // OBJ files.
     const std::string tetra = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
@@ -126,6 +132,8 @@ void writeInputs(const fs::path& dir) {
     writeFile(dir / "malformed.obj", "v 1 2\nv a b c\nf 1 2 x\n");
     writeFile(dir / "out-of-range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     writeFile(dir / "no-faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    writeFile(dir / "not-finite.obj", "v 0 0 0\nv 1 0 0\nv 0 1e999 0\nv 0 0 1\n"
+                                      "f 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n");
     writeFile(dir / "no-normals-or-uvs.obj", tetra);
     writeFile(dir / "degenerate.obj", tetra + "f 1 1 2\nf 1 2 2\nv 2 0 0\nf 1 2 5\n");
     {
@@ -185,6 +193,7 @@ const std::vector<Row> kRows = {
     {"PresetHuge", {"render", "--preset", "{dir}/preset-huge.json"}, 2, {"{dir}/preset-huge.json", "larger than 1 MiB"}},
     {"PresetUnknownKey", {"render", "--preset", "{dir}/preset-unknown-key.json"}, 2, {"{dir}/preset-unknown-key.json", "'bogus'"}},
     {"PresetUnknownParameter", {"render", "--preset", "{dir}/preset-unknown-param.json"}, 2, {"{dir}/preset-unknown-param.json", "'nosuch.param'"}},
+    {"PresetNumberOverflow", {"render", "--preset", "{dir}/preset-overflow.json"}, 2, {"{dir}/preset-overflow.json", "out of range", "1e999"}},
     {"PresetWrongValueType", {"render", "--preset", "{dir}/preset-wrong-type.json"}, 2, {"{dir}/preset-wrong-type.json", "camera.fov", "not a number"}},
     // --- the paint image ---
     {"PaintImageMissing", {"render", "--preset", "paint", "--set", "paint.image={dir}/no-such.png"}, 2, {"paint.image", "{dir}/no-such.png", "does not exist"}},
@@ -213,6 +222,14 @@ const std::vector<Row> kRows = {
     {"ObjMalformed", {"render", "--preset", "glass", "--set", "glass.model={dir}/malformed.obj"}, 2, {"{dir}/malformed.obj", "cannot be parsed", "line 3"}},
     {"ObjIndexOutOfRange", {"render", "--preset", "glass", "--set", "glass.model={dir}/out-of-range.obj"}, 2, {"{dir}/out-of-range.obj"}},
     {"ObjWithoutFaces", {"render", "--preset", "glass", "--set", "glass.model={dir}/no-faces.obj"}, 2, {"{dir}/no-faces.obj", "no triangles"}},
+    {"ObjNotFinite", {"render", "--preset", "glass", "--set", "glass.model={dir}/not-finite.obj"}, 2, {"{dir}/not-finite.obj", "vertex 3", "not a finite number"}},
+    // --- a file typed for a technique that is off (the park preset has none on) ---
+    {"PaintImageMissingWhileOff", {"render", "--preset", "park", "--set", "paint.image={dir}/no-such.png"}, 2, {"paint.image", "{dir}/no-such.png", "does not exist"}},
+    {"PaintImageNotAnImageWhileOff", {"render", "--preset", "park", "--set", "paint.image={dir}/image-text.png"}, 2, {"paint.image", "{dir}/image-text.png", "not a readable image"}},
+    {"ReliefMapsMissingWhileOff", {"render", "--preset", "park", "--set", "relief.maps={dir}/no-such"}, 2, {"relief.maps", "{dir}/no-such", "does not exist"}},
+    {"TonesMissingWhileOff", {"view", "--preset", "park", "--set", "hatching.tones={dir}/no-such"}, 2, {"hatching.tones", "{dir}/no-such", "does not exist"}},
+    {"ObjMissingWhileOff", {"render", "--preset", "park", "--set", "glass.model={dir}/no-such.obj"}, 2, {"glass.model", "{dir}/no-such.obj", "does not exist"}},
+    {"ObjGarbageWhileOff", {"render", "--preset", "park", "--set", "glass.model={dir}/garbage.obj"}, 2, {"glass.model", "{dir}/garbage.obj", "no triangles"}},
     {"ObjWithoutNormalsOrUvsRenders", {"render", "--preset", "glass", "--set", "glass.model={dir}/no-normals-or-uvs.obj"}, 0, {"{dir}/out.png"}},
     {"ObjWithDegenerateTrianglesRenders", {"render", "--preset", "glass", "--set", "glass.model={dir}/degenerate.obj"}, 0, {"{dir}/out.png"}},
     {"ObjWithMillionsOfTriangles", {"render", "--preset", "glass", "--set", "glass.model={dir}/millions.obj"}, 2, {"{dir}/millions.obj", "more than 4000000 triangles"}},
@@ -224,6 +241,9 @@ const std::vector<Row> kRows = {
     {"OutputUnderProc", {"render", "-o", "/proc/parkfx/x.png"}, 2, {"/proc/parkfx"}},
     {"OutputUnderAFile", {"render", "-o", "{dir}/plain-file/x.png"}, 2, {"{dir}/plain-file"}},
     {"OutputIsADirectory", {"render", "-o", "{dir}"}, 2, {"'{dir}'", "is a directory"}},
+    {"OutputNotPng", {"render", "-o", "{dir}/out.jpg"}, 2, {"{dir}/out.jpg", "PNG images only", ".png"}},
+    {"OutputOnAFullDisk", {"render", "--size", "64x48", "-o", "{dir}/full.png"}, 1, {"{dir}/full.png", "failed", "No space left on device", "no file was left"}},
+    {"ScreenshotNotPng", {"view", "--screenshot", "{dir}/shot.bmp"}, 2, {"--screenshot file", "{dir}/shot.bmp", ".png"}},
     {"BenchJsonUnderAFile", {"bench", "--size", "64x48", "--frames", "1", "--json", "{dir}/plain-file/b.json"}, 2, {"{dir}/plain-file", "Not a directory"}},
     {"BenchCompareMissing", {"bench", "--compare", "{dir}/a.json", "{dir}/b.json"}, 2, {"{dir}/a.json"}},
 };

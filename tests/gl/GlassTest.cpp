@@ -336,8 +336,9 @@ TEST_F(GlassTest, UserModelLoadsAndABadFileKeepsTheLastGoodOne) {
     EXPECT_GT(differingFraction(knot, tetra, 16), 0.01) << "the model did not replace the knot";
 
     for (const std::string& path : {bad, (dir / "missing.obj").string()}) {
-        r->params().set("glass.model", path);
         try {
+            // A file parameter is read when it is set: refused there, or by the frame.
+            r->params().set("glass.model", path);
             renderImage(*r, {128, 96}, pose);
             FAIL() << path << " was accepted";
         } catch (const UsageError& e) {

@@ -266,8 +266,9 @@ TEST_F(HatchingTest, TheOutlineInksTheSilhouette) {
 TEST_F(HatchingTest, BadToneFilesAreRefusedAndTheLastGoodKept) {
     auto r = hatchingRenderer(tiltedQuad(0.0f));
     renderImage(*r, {64, 48}, lookAt({0, 0, 4}, {0, 0, 0}));
-    r->params().set("hatching.tones", "/no/such/tones");
     try {
+        // A file parameter is read when it is set: refused there, or by the frame.
+        r->params().set("hatching.tones", "/no/such/tones");
         renderImage(*r, {64, 48}, lookAt({0, 0, 4}, {0, 0, 0}));
         FAIL() << "a missing tones directory was accepted";
     } catch (const UsageError& e) {

@@ -204,8 +204,9 @@ TEST_F(PaintTest, BadImagesAreRefusedAndTheLastGoodKept) {
     std::ofstream{empty};
     for (const std::string& bad :
          {std::string("/no/such/paint.png"), notImage.string(), empty.string()}) {
-        r->params().set("paint.image", bad);
         try {
+            // A file parameter is read when it is set: refused there, or by the frame.
+            r->params().set("paint.image", bad);
             frame(*r);
             FAIL() << "accepted " << bad;
         } catch (const UsageError& e) {

@@ -272,8 +272,9 @@ TEST_F(ReliefTest, BadMapsAreRefusedAndTheLastGoodOnesKept) {
     r->setCustomScene(wallScene());
     r->params().set("relief.enabled", "true");
     renderImage(*r, {64, 48}, lookAt(kEye, {0, 0, 0}));
-    r->params().set("relief.maps", "/no/such/relief/dir");
     try {
+        // A file parameter is read when it is set: refused there, or by the frame.
+        r->params().set("relief.maps", "/no/such/relief/dir");
         renderImage(*r, {64, 48}, lookAt(kEye, {0, 0, 0}));
         FAIL() << "a missing maps directory was accepted";
     } catch (const UsageError& e) {

@@ -104,6 +104,32 @@ TEST_F(ParamsTest, RejectsBadValuesNamingWhatIsAllowed) {
     EXPECT_EQ(demo.count, 4);
 }
 
+TEST(ParamsFile, AFileValueIsCheckedWhenSetAndABadOneIsNotKept) {
+    std::string path = "good.png";
+    std::vector<std::string> checked;
+    ParamSet set;
+    set.add("demo", [&](ParamBuilder& b) {
+        b.file("image", path, "an image", [&](const std::string& p) {
+            checked.push_back(p);
+            if (p != "good.png") {
+                throw UsageError("image '" + p + "' does not exist");
+            }
+        });
+    });
+    std::string error;
+    try {
+        set.set("demo.image", "bad.png");
+    } catch (const UsageError& e) {
+        error = e.what();
+    }
+    EXPECT_EQ(error, "demo.image: image 'bad.png' does not exist");
+    EXPECT_EQ(path, "good.png") << "the bad value was kept";
+    set.set("demo.image", ""); // empty: the built-in, nothing to read
+    set.set("demo.image", "good.png");
+    EXPECT_EQ(checked, (std::vector<std::string>{"bad.png", "good.png"}));
+    EXPECT_EQ(path, "good.png");
+}
+
 TEST_F(ParamsTest, DecimalLimitsAreInclusive) {
     float v = 0.5f;
     ParamSet local;

@@ -41,7 +41,8 @@ void Glass::Params::describe(ParamBuilder& b) {
               "render the environment map every N frames (1: every frame, the assignment); a new "
               "size renders it at once",
               "frames");
-    b.text("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)");
+    b.file("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)",
+           [](const std::string& path) { loadObj(path); });
     b.flag("check_cube", checkCube,
            "the assignment's check: a cube textured with the environment map (looked up from its "
            "centre) instead of the glass; seamless when the faces are right");

@@ -35,9 +35,10 @@ constexpr std::uint32_t kMapSeed = 11u;
 void Hatching::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "pencil hatching of the whole park");
     b.size("map_size", mapSize, {"128", "256", "512"}, "size of the procedural tonal art maps");
-    b.text("tones", tones,
+    b.file("tones", tones,
            "a directory with tone1.png (lightest) .. tone6.png (darkest), all one size (empty: "
-           "the procedural tonal art maps)");
+           "the procedural tonal art maps)",
+           [](const std::string& dir) { loadTonalArtMap(dir); });
     b.number("scale", scale, 0.05f, 16.0f,
              "tonal art map repeats per unit of the meshes' texture coordinates");
     b.color("ink", ink, "the assignment's fixed material colour: the unlit colour (keep it dark)");

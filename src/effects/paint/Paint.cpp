@@ -13,6 +13,7 @@
 #include "effects/paint/Paint.h"
 
 #include "core/Error.h"
+#include "core/Image.h"
 #include "gl/Debug.h"
 #include "gl/ShaderLibrary.h"
 #include "gl/State.h"
@@ -46,9 +47,10 @@ std::vector<float> toState(const Image& grey) {
 
 void Paint::Params::describe(ParamBuilder& b) {
     b.flag("enabled", enabled, "dripping paint on the pavilion's back wall");
-    b.text("image", image,
+    b.file("image", image,
            "black-and-white PNG or JPEG, white = paint, any size (empty: the built-in "
-           "assets/paint/parkfx.png)");
+           "assets/paint/parkfx.png)",
+           [](const std::string& path) { loadImage(path, 1, "paint image"); });
     b.number("speed", speed, 0.0f, 10.0f,
              "simulation time per frame time (0: every step is an exact copy)");
     b.flag("paused", paused, "no steps: the paint stands still");

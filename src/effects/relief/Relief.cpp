@@ -61,9 +61,10 @@ void Relief::Params::describe(ParamBuilder& b) {
     b.flag("depth_correction", depthCorrection,
            "improved: write the hit point's depth (relief surfaces intersect correctly)");
     b.size("map_size", mapSize, {"128", "256", "512", "1024"}, "size of the procedural maps");
-    b.text("maps", maps,
+    b.file("maps", maps,
            "a directory with color.png and relief.png (normal in rgb, depth in alpha) for every "
-           "wall (empty: the procedural bricks, cobblestones and tiles)");
+           "wall (empty: the procedural bricks, cobblestones and tiles)",
+           [](const std::string& dir) { loadReliefMaps(dir); });
 }
 
 int Relief::Params::mapSide() const {
