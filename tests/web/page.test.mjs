@@ -212,7 +212,23 @@ await test("the URL follows the view so that it can be sent as a link", async ()
 
 // --- the screen ------------------------------------------------------------------------------
 
+/// The height in canvas pixels of the panel's "light" header, once drawn.
+async function rowHeight(page) {
+  await page.evaluate(() => Module.page.recordItems(true));
+  const handle = await page.waitForFunction(() => Module.page.item("group:light") || false,
+                                            {timeout: 60000, polling: 200});
+  const [, y0, , y1] = (await handle.jsonValue()).split(",").map(Number);
+  return y1 - y0;
+}
+
 await test("the canvas draws at the device's pixels times the render scale", async () => {
+  // The panel is scaled with the canvas: its rows are as tall in CSS pixels at every ratio.
+  const panelRows = [];
+  {
+    const {page} = await open("preset=park&size=320x240");
+    panelRows.push(["a pixel ratio of 1", await rowHeight(page)]);
+    await page.close();
+  }
   for (const [fragment, expected] of [["preset=park&size=320x240", 640],
                                       ["preset=park&size=320x240&render_scale=0.75", 480]]) {
     const {page, problems} = await open(fragment, {
@@ -220,12 +236,22 @@ await test("the canvas draws at the device's pixels times the render scale", asy
     await nextFrames(page, 1);
     const canvas = await page.$eval("#canvas", (c) => [c.width, c.height, c.clientWidth]);
     const img = await output(page);
+    panelRows.push([fragment, await rowHeight(page)]);
     await page.close();
     clean(problems, fragment);
     check(canvas[0] === expected && canvas[1] === expected * 3 / 4 && canvas[2] === 320,
           `${fragment} at a pixel ratio of 2: the canvas is ${canvas[0]}x${canvas[1]} pixels, ` +
           `${canvas[2]} CSS pixels wide (expected ${expected}x${expected * 3 / 4}, 320)`);
     check(img.width === expected, `the renderer drew ${img.width} pixels wide, not ${expected}`);
+  }
+  results.push(`      panel rows (canvas pixels): ${panelRows.map(([w, r]) => `${r} at ${w}`)
+                                                    .join(", ")}`);
+  const [[, one], ...others] = panelRows;
+  for (const [what, rows] of others) {
+    const ratio = rows / one * 320 / (what.includes("0.75") ? 480 : 640);
+    check(Math.abs(ratio - 1) < 0.15,
+          `the panel's rows are ${rows} pixels at ${what}, ${one} at a pixel ratio of 1: not ` +
+          `scaled with the canvas`);
   }
 });
 
