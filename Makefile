@@ -29,7 +29,7 @@ test: build
 
 # docs/web.md: the browser's page in build/web, and its tests in headless Chromium (the
 # native build renders the images they compare with).
-web:
+web: deps
 	@scripts/setup-deps web
 	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/web-build
 

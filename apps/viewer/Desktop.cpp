@@ -59,6 +59,10 @@ std::string uiFontPath() {
     return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 }
 
+const char* windowAdvice() {
+    return "update the GPU driver or Mesa, or render headless with 'parkfx render'";
+}
+
 bool escapeQuits() {
     return true;
 }

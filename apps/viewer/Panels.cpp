@@ -170,7 +170,13 @@ void parameterPanel(Renderer& renderer, UiState& ui) {
                     p.set(after);
                     params.touch();
                 } catch (const UsageError& e) {
-                    p.set(before);
+                    // Back to the value before the edit: a text as it was (its file is not
+                    // read again: it may have gone since), others through set().
+                    if (p.type == ParamType::Text) {
+                        p.as<std::string>() = before;
+                    } else {
+                        p.set(before);
+                    }
                     ui.lastError = e.what();
                 }
             }

@@ -22,6 +22,8 @@ GLFWwindow* openWindow(glm::ivec2 size, const std::string& title, bool debug);
 const char* contextName();
 /// Why the last window could not be made, for the message.
 std::string windowError();
+/// What the user can do when no window can be made.
+const char* windowAdvice();
 
 /// The window's content scale (pixels per point: 2 on a 2x screen); 0 where the platform
 /// does not say (the page sets it, Session::setUiScale).

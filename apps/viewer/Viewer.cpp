@@ -440,7 +440,8 @@ void Session::State::requests() {
     if (ui.requestScreenshot) {
         try {
             ui.lastScreenshot = saveScreenshot(renderer->readOutput());
-        } catch (const UsageError& e) {
+        } catch (const std::runtime_error& e) { // a bad folder, or a full disk
+
             ui.lastError = std::string("screenshot failed: ") + e.what();
         }
     }

@@ -14,8 +14,7 @@ std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std:
         const std::string why = windowError();
         glfwTerminate();
         throw RuntimeError(std::string("cannot open a window with ") + contextName() + " (" + why +
-                           "): update the GPU driver or Mesa, or render headless with "
-                           "'parkfx render'");
+                           "): " + windowAdvice());
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);

@@ -39,6 +39,11 @@ std::string uiFontPath() {
     return "/fonts/DejaVuSans.ttf";
 }
 
+const char* windowAdvice() {
+    return "turn on the browser's hardware acceleration, or try a current Firefox, Chrome, "
+           "Edge or Safari";
+}
+
 bool escapeQuits() {
     return false;
 }

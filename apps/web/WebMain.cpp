@@ -109,7 +109,8 @@ public:
         }
     }
 
-    bool running() const { return m_session != nullptr; }
+    /// Whether the viewer runs (it stops when a frame throws; the message says why).
+    bool running() const { return m_session != nullptr && !m_stopped; }
     /// The URL's good size=WxH as "WxH" ("" for the full window) and render_scale.
     std::string fixedSize() const {
         return m_fixedSize
@@ -169,12 +170,13 @@ public:
         }
         ParamSet& params = m_session->renderer().params();
         try {
+            // The file first: a refused one leaves its technique as it was.
             if (image) {
-                params.set("paint.enabled", "true");
                 params.set("paint.image", path);
+                params.set("paint.enabled", "true");
             } else {
-                params.set("glass.enabled", "true");
                 params.set("glass.model", path);
+                params.set("glass.enabled", "true");
             }
         } catch (const UsageError& e) {
             return e.what();
@@ -198,7 +200,9 @@ public:
         for (const Param& p : m_session->renderer().params().all()) {
             const Param* r = reference.params().find(p.key);
             const std::string value = p.toString();
-            if (r != nullptr && r->toString() != value) {
+            // A file the user opened lives in this page only: a link cannot carry it.
+            const bool upload = p.type == ParamType::Text && value.starts_with("/uploads/");
+            if (r != nullptr && r->toString() != value && !upload) {
                 out += "&" + percentEncoded(p.key) + "=" + percentEncoded(value);
             }
         }
@@ -295,10 +299,12 @@ private:
         auto* page = static_cast<Page*>(self);
         try {
             if (!page->m_session->step()) {
+                page->m_stopped = true;
                 emscripten_cancel_main_loop();
             }
         } catch (const std::exception& e) {
             page->m_messages.push_back(std::string("parkfx stopped: ") + e.what());
+            page->m_stopped = true;
             emscripten_cancel_main_loop();
         }
     }
@@ -336,6 +342,7 @@ private:
     }
 
     std::unique_ptr<viewer::Session> m_session;
+    bool m_stopped = false;
     std::vector<std::string> m_messages;
     std::optional<Size2> m_fixedSize; ///< the URL's size=WxH: the canvas's CSS pixels
     double m_renderScale = 1.0;       ///< the URL's render_scale

@@ -203,11 +203,15 @@ await test("a URL with bad values shows what is wrong and still renders the rest
 });
 
 await test("the URL follows the view so that it can be sent as a link", async () => {
-  const {page, problems} = await open(`preset=dof&size=${kSize.width}x${kSize.height}`);
-  await page.evaluate(() => Module.page.recordItems(true));
-  await page.waitForFunction(() => location.hash.includes("preset=dof"), {timeout: 20000});
+  // Opened with no preset and a changed parameter: the page writes the default preset, the
+  // camera and the change into the URL.
+  const {page, problems} = await open(`size=${kSize.width}x${kSize.height}&dof.s=0.003`);
+  const hash = await (await page.waitForFunction(
+      () => location.hash.includes("preset=park") && location.hash.includes("camera=") &&
+            location.hash, {timeout: 20000})).jsonValue();
   await page.close();
-  clean(problems, "dof");
+  clean(problems, "url");
+  check(hash.includes("dof.s=0.003"), `the URL lost the changed parameter: ${hash}`);
 });
 
 // --- the screen ------------------------------------------------------------------------------
