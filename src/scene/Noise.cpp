@@ -89,14 +89,18 @@ float hashToUnit(std::uint32_t h) {
 }
 
 float perlin(float x, float y, float z, int period, std::uint32_t seed) {
+    return perlin(x, y, z, period, period, seed);
+}
+
+float perlin(float x, float y, float z, int periodX, int periodY, std::uint32_t seed) {
     const int ix = fastFloor(x);
     const int iy = fastFloor(y);
     const int iz = fastFloor(z);
     const float fx = x - static_cast<float>(ix);
     const float fy = y - static_cast<float>(iy);
     const float fz = z - static_cast<float>(iz);
-    const Wrapped wx = wrapPair(ix, period);
-    const Wrapped wy = wrapPair(iy, period);
+    const Wrapped wx = wrapPair(ix, periodX);
+    const Wrapped wy = wrapPair(iy, periodY);
     const std::uint32_t key = seedKey(seed) + static_cast<std::uint32_t>(iz) * kLayer;
     const std::uint32_t r0 = key + (wy.i0 << 16);
     const std::uint32_t r1 = key + (wy.i1 << 16);
@@ -127,23 +131,29 @@ float perlin(float x, float y, float z, int period, std::uint32_t seed) {
 }
 
 float fbm(float x, float y, int octaves, int period, std::uint32_t seed, float gain) {
+    return fbm(x, y, octaves, period, period, seed, gain);
+}
+
+float fbm(float x, float y, int octaves, int periodX, int periodY, std::uint32_t seed, float gain) {
     float sum = 0.0f;
     float norm = 0.0f;
     float amplitude = 1.0f;
     float frequency = 1.0f;
-    int octavePeriod = period;
+    int octavePeriodX = periodX;
+    int octavePeriodY = periodY;
     for (int i = 0; i < octaves; ++i) {
         const std::uint32_t octaveSeed = lowbias32(seed + static_cast<std::uint32_t>(i) * kGolden);
         // A per-octave shift keeps the lattice points (where every octave is 0) apart; any shift
         // keeps the period.
         const float ox = static_cast<float>(octaveSeed & 0xffffu) * (64.0f / 65536.0f);
         const float oy = static_cast<float>(octaveSeed >> 16) * (64.0f / 65536.0f);
-        sum += amplitude *
-               perlin(x * frequency + ox, y * frequency + oy, 0.0f, octavePeriod, octaveSeed);
+        sum += amplitude * perlin(x * frequency + ox, y * frequency + oy, 0.0f, octavePeriodX,
+                                  octavePeriodY, octaveSeed);
         norm += amplitude;
         amplitude *= gain;
         frequency *= 2.0f;
-        octavePeriod = period > 0 ? octavePeriod * 2 : period;
+        octavePeriodX = periodX > 0 ? octavePeriodX * 2 : periodX;
+        octavePeriodY = periodY > 0 ? octavePeriodY * 2 : periodY;
     }
     return norm > 0.0f ? sum / norm : 0.0f;
 }

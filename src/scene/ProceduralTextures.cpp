@@ -554,13 +554,14 @@ Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed) {
                        std::to_string(static_cast<int>(surface)));
 }
 
-Image makeNoiseTexture(int size, int cells, int octaves, std::uint32_t seed) {
+Image makeNoiseTexture(int size, int cellsX, int cellsY, int octaves, std::uint32_t seed) {
     checkSize(size, "noise texture");
-    if (cells < 1 || (cells & (cells - 1)) != 0 || octaves < 1 || octaves > 9 ||
-        cells * (1 << (octaves - 1)) > 256) {
-        throw RuntimeError("internal error: noise texture of " + std::to_string(cells) +
-                           " cells and " + std::to_string(octaves) +
-                           " octaves (cells a power of two, cells * 2^(octaves-1) <= 256)");
+    const auto powerOfTwo = [](int n) { return n >= 1 && (n & (n - 1)) == 0; };
+    if (!powerOfTwo(cellsX) || !powerOfTwo(cellsY) || octaves < 1 || octaves > 9 ||
+        std::max(cellsX, cellsY) * (1 << (octaves - 1)) > 256) {
+        throw RuntimeError("internal error: noise texture of " + std::to_string(cellsX) + " x " +
+                           std::to_string(cellsY) + " cells and " + std::to_string(octaves) +
+                           " octaves (cells powers of two, cells * 2^(octaves-1) <= 256)");
     }
     std::vector<float> values(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
     float lo = 1e9f;
@@ -569,7 +570,9 @@ Image makeNoiseTexture(int size, int cells, int octaves, std::uint32_t seed) {
         for (int x = 0; x < size; ++x) {
             const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(size);
             const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(size);
-            const float n = fbmUv(u, v, octaves, cells, seed);
+            const float n =
+                noise::fbm(u * static_cast<float>(cellsX), v * static_cast<float>(cellsY), octaves,
+                           cellsX, cellsY, seed);
             values[static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
                    static_cast<std::size_t>(x)] = n;
             lo = std::min(lo, n);

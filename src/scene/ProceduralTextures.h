@@ -23,10 +23,11 @@ std::string_view surfaceName(Surface s);
 Image makeSurfaceTexture(Surface surface, int size, std::uint32_t seed);
 
 /// A `size` x `size` tileable grey image (1 channel) of `octaves` octaves of Perlin noise,
-/// `cells` cells across the lowest octave, each octave twice the frequency and half the
-/// amplitude, stretched so its darkest texel is 0 and its brightest 255. The paint
-/// simulation's noise texture. size as above; cells a power of two and
-/// cells * 2^(octaves - 1) at most 256 (RuntimeError otherwise).
-Image makeNoiseTexture(int size, int cells, int octaves, std::uint32_t seed);
+/// `cellsX` cells across and `cellsY` up the lowest octave (cells longer than wide when
+/// cellsY < cellsX), each octave twice the frequency and half the amplitude, stretched so
+/// its darkest texel is 0 and its brightest 255. The paint simulation's noise texture.
+/// size as above; cells powers of two and each * 2^(octaves - 1) at most 256
+/// (RuntimeError otherwise).
+Image makeNoiseTexture(int size, int cellsX, int cellsY, int octaves, std::uint32_t seed);
 
 } // namespace pfx

@@ -228,6 +228,25 @@ TEST(NoiseFbm, IsPeriodic) {
     }
 }
 
+TEST(NoiseFbm, PeriodsOfTheirOwnPerAxis) {
+    // x repeats every 8 and y every 2; x does not repeat every 2.
+    int differs = 0;
+    for (const Point& q : dyadicPoints(500, 16.0f, 21u)) {
+        const float v = fbm(q.x, q.y, 3, 8, 2, 5u);
+        ASSERT_NEAR(v, fbm(q.x + 8.0f, q.y, 3, 8, 2, 5u), 1e-4f);
+        ASSERT_NEAR(v, fbm(q.x, q.y + 2.0f, 3, 8, 2, 5u), 1e-4f);
+        if (std::fabs(v - fbm(q.x + 2.0f, q.y, 3, 8, 2, 5u)) > 1e-3f) {
+            ++differs;
+        }
+    }
+    EXPECT_GT(differs, 400);
+    // Equal periods are the one-period noise.
+    for (const Point& q : randomPoints(200, 16.0f, 22u)) {
+        ASSERT_EQ(fbm(q.x, q.y, 4, 4, 4, 9u), fbm(q.x, q.y, 4, 4, 9u));
+        ASSERT_EQ(perlin(q.x, q.y, q.z, 4, 4, 9u), perlin(q.x, q.y, q.z, 4, 9u));
+    }
+}
+
 TEST(NoiseFbm, RangeVarianceAndSeeds) {
     std::vector<float> values;
     int differing = 0;

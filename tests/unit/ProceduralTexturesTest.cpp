@@ -301,3 +301,45 @@ TEST(SurfaceNames, AreTheLowercaseNames) {
 }
 
 } // namespace
+
+namespace {
+
+/// Mean absolute difference between each texel and its neighbour `step` texels on (wrapping).
+double neighbourDifference(const Image& img, int dx, int dy) {
+    double sum = 0.0;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const int nx = (x + dx + img.width) % img.width;
+            const int ny = (y + dy + img.height) % img.height;
+            sum += std::abs(int(img.at(x, y)[0]) - int(img.at(nx, ny)[0]));
+        }
+    }
+    return sum / (static_cast<double>(img.width) * img.height);
+}
+
+} // namespace
+
+TEST(NoiseTexture, CellsPerAxisStretchTheNoise) {
+    // 64 cells across and 1 up: tall streaks, much closer to their vertical neighbours
+    // than to their horizontal ones; the square cells are the same both ways.
+    const Image tall = pfx::makeNoiseTexture(128, 64, 1, 3, 5u);
+    EXPECT_GT(neighbourDifference(tall, 1, 0), 4.0 * neighbourDifference(tall, 0, 1));
+    const Image square = pfx::makeNoiseTexture(128, 16, 16, 3, 5u);
+    const double ratio = neighbourDifference(square, 1, 0) / neighbourDifference(square, 0, 1);
+    EXPECT_GT(ratio, 0.7);
+    EXPECT_LT(ratio, 1.4);
+    // Tiles: across the seam (the last column to the first) neighbours are as close as
+    // anywhere else.
+    double seam = 0.0;
+    for (int y = 0; y < tall.height; ++y) {
+        seam += std::abs(int(tall.at(tall.width - 1, y)[0]) - int(tall.at(0, y)[0]));
+    }
+    EXPECT_LT(seam / tall.height, 2.0 * neighbourDifference(tall, 1, 0));
+}
+
+TEST(NoiseTexture, RefusesCellsItCannotTile) {
+    EXPECT_THROW((void)pfx::makeNoiseTexture(128, 3, 1, 1, 5u), pfx::RuntimeError);
+    EXPECT_THROW((void)pfx::makeNoiseTexture(128, 4, 0, 1, 5u), pfx::RuntimeError);
+    EXPECT_THROW((void)pfx::makeNoiseTexture(128, 64, 1, 4, 5u), pfx::RuntimeError);
+    EXPECT_NO_THROW((void)pfx::makeNoiseTexture(64, 64, 1, 3, 5u));
+}

@@ -21,6 +21,7 @@
 #include "render/FrameContext.h"
 #include "scene/ProceduralTextures.h"
 
+#include <algorithm>
 #include <array>
 
 namespace pfx {
@@ -60,6 +61,11 @@ void Paint::Params::describe(ParamBuilder& b) {
     b.choice("noise_cells", noiseCells, {"2", "4", "8", "16", "32", "64"},
              "noise cells across the image at the lowest octave (more: thinner drips)");
     b.rebuilds();
+    b.choice("noise_cells_y", noiseCellsY, {"1", "2", "4", "8", "16", "32", "64"},
+             "noise cells up the image at the lowest octave (fewer than across: cells taller "
+             "than wide, so each column keeps its rate down the wall and the paint runs in "
+             "drips)");
+    b.rebuilds();
     b.integer("noise_octaves", noiseOctaves, 1, 8,
               "octaves of Perlin noise summed (those finer than 256 cells across are left out)");
     b.rebuilds();
@@ -74,13 +80,14 @@ int Paint::Params::noiseSide() const {
     return kNoiseSides[static_cast<std::size_t>(noiseSize)];
 }
 
-int Paint::Params::cells() const {
-    return 2 << noiseCells;
+glm::ivec2 Paint::Params::cells() const {
+    return {2 << noiseCells, 1 << noiseCellsY};
 }
 
 int Paint::Params::octaves() const {
+    const int most = std::max(cells().x, cells().y);
     int n = 1;
-    while (n < noiseOctaves && cells() * (2 << (n - 1)) <= 256) {
+    while (n < noiseOctaves && most * (2 << (n - 1)) <= 256) {
         ++n;
     }
     return n;
@@ -157,9 +164,10 @@ void Paint::ensureResources() {
         m_builtImage = m_params.image;
         m_resetRequested = true;
     }
-    const glm::ivec3 noiseKey{m_params.noiseSide(), m_params.cells(), m_params.octaves()};
+    const glm::ivec4 noiseKey{m_params.noiseSide(), m_params.cells(), m_params.octaves()};
     if (noiseKey != m_builtNoise) {
-        const Image noise = makeNoiseTexture(noiseKey.x, noiseKey.y, noiseKey.z, kNoiseSeed);
+        const Image noise =
+            makeNoiseTexture(noiseKey.x, noiseKey.y, noiseKey.z, noiseKey.w, kNoiseSeed);
         m_noise = gl::Texture2D({noise.width, noise.height}, GL_R8, 1, noise.pixels.data());
         m_noise.setFilter(GL_LINEAR, GL_LINEAR);
         m_noise.setWrap(GL_REPEAT);

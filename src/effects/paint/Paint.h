@@ -22,18 +22,19 @@ public:
         std::string image;  ///< PNG/JPEG file (empty: the built-in assets/paint/parkfx.png)
         float speed = 1.0f; ///< simulation time per frame time
         bool paused = false;
-        int resetEvery = 0; ///< steps; 0 = never
-        int noiseSize = 2;  ///< index into {64, 128, 256, 512}
-        int noiseCells = 3; ///< index into {2, 4, 8, 16, 32, 64}
-        int noiseOctaves = 4;
+        int resetEvery = 0;  ///< steps; 0 = never
+        int noiseSize = 2;   ///< index into {64, 128, 256, 512}
+        int noiseCells = 5;  ///< index into {2, 4, 8, 16, 32, 64}: across
+        int noiseCellsY = 0; ///< index into {1, 2, 4, ..., 64}: up
+        int noiseOctaves = 3;
         glm::vec3 paintColor{0.60f, 0.04f, 0.03f};
         glm::vec3 wallColor{0.72f, 0.70f, 0.64f};
         bool lit = false;
 
         void describe(ParamBuilder& b);
         int noiseSide() const;
-        int cells() const;
-        /// noiseOctaves less those finer than 256 cells across.
+        glm::ivec2 cells() const; ///< across, up
+        /// noiseOctaves less those finer than 256 cells (across or up).
         int octaves() const;
     };
 
@@ -96,7 +97,7 @@ private:
     gl::Sampler m_trilinear; ///< the wall's view of the state
     bool m_mipmaps = true;   ///< the state's mipmaps can be made (R32F: where it filters)
     std::string m_builtImage = "-";
-    glm::ivec3 m_builtNoise{0}; ///< size, cells, octaves
+    glm::ivec4 m_builtNoise{0}; ///< size, cells across, cells up, octaves
     bool m_resetRequested = true;
     int m_steps = 0;
     double m_time = 0.0;                 ///< simulation time (s)
