@@ -6,7 +6,8 @@
 // - a far view keeps the mean tone of a near view, and keeps its strokes
 //   (the drawn mip levels) where mipmaps filtered from level 0 wash them out;
 // - the scene's lights darken the strokes when they go out;
-// - the outline draws ink along a silhouette.
+// - the outline draws ink along a silhouette;
+// - the improved mode's broken tiles do not repeat and keep the tone.
 
 #include "GlTestSupport.h"
 
@@ -219,6 +220,46 @@ TEST_F(HatchingTest, AFarViewKeepsTheToneAndTheStrokes) {
     EXPECT_GT(farSpread, filteredSpread * 1.25)
         << "drawn levels " << farSpread << ", filtered " << filteredSpread << " (mean "
         << filteredMean << "), near " << nearSpread;
+}
+
+TEST_F(HatchingTest, BrokenTilesDoNotRepeatAndKeepTheTone) {
+    // A face-on quad (the lightest tone), the map one tile per metre and the camera where a
+    // metre is exactly 64 pixels: without the improved mode the image repeats every 64
+    // pixels; with it, it does not, and its mean light stays.
+    const float distance =
+        static_cast<float>(kSize.y) * 0.5f / (64.0f * std::tan(glm::radians(30.0f)));
+    const auto render = [&](bool breakTiles) {
+        auto r = hatchingRenderer(tiltedQuad(0.0f));
+        r->params().set("hatching.scale", "1");
+        r->params().set("hatching.weights", "fragment");
+        r->params().set("hatching.break_tiles", breakTiles ? "true" : "false");
+        return renderImage(*r, kSize, lookAt({0.0f, 0.0f, distance}, {0, 0, 0}));
+    };
+    const auto repeatDifference = [](const Image& img) {
+        double sum = 0.0;
+        int n = 0;
+        for (int y = 32; y < 160; ++y) {
+            for (int x = 32; x < 160; ++x) {
+                sum += std::abs(luma(img, x, y) - luma(img, x + 64, y));
+                ++n;
+            }
+        }
+        return sum / n;
+    };
+    const Image tiled = render(false);
+    const Image broken = render(true);
+    const double tiledRepeat = repeatDifference(tiled);
+    const double brokenRepeat = repeatDifference(broken);
+    EXPECT_LT(tiledRepeat, 2.0) << "the plain map should repeat every tile";
+    EXPECT_GT(brokenRepeat, 5.0 * std::max(tiledRepeat, 1.0))
+        << "with hatching.break_tiles the tile still repeats: " << brokenRepeat << " against "
+        << tiledRepeat;
+    const double tiledLight = meanLight(tiled, {32, 32}, {224, 160});
+    const double brokenLight = meanLight(broken, {32, 32}, {224, 160});
+    EXPECT_NEAR(brokenLight, tiledLight, 0.03);
+    EXPECT_GT(lumaStdDevIn(broken, {32, 32}, {224, 160}),
+              0.9 * lumaStdDevIn(tiled, {32, 32}, {224, 160}))
+        << "the blend washed the strokes out; repeat " << tiledRepeat << ", " << brokenRepeat;
 }
 
 TEST_F(HatchingTest, TheScenesLightsSetTheToneInTheImprovedMode) {

@@ -8,7 +8,8 @@
 // The fragment shader sums dot(weights, rgb) of both textures and mixes the
 // dark material colour with white by it. The whole park is drawn this way.
 // Improved: weights per fragment, the park's lights and shadows as the light,
-// ink tinted by the material, and outlines from the G-buffer.
+// ink tinted by the material, outlines from the G-buffer, and the map's tiles
+// broken up.
 
 #include "effects/hatching/Hatching.h"
 #include "core/Tasks.h"
@@ -53,6 +54,9 @@ void Hatching::Params::describe(ParamBuilder& b) {
     b.number("scene_exponent", sceneExponent, 0.25f, 8.0f,
              "light = scene: i = 5 * light^k with this k");
     b.flag("tint", tint, "improved: the ink takes each material's colour instead of one colour");
+    b.flag("break_tiles", breakTiles,
+           "improved: the map shifted by a random offset per patch of about a tile, the "
+           "patches blended, so its repeat does not show as regular dashes (two lookups)");
     b.flag("outline", outline,
            "improved: ink outlines at silhouettes and creases (from the G-buffer)");
     b.integer("outline_width", outlineWidth, 1, 4, "outline width", "px");
@@ -195,6 +199,7 @@ void Hatching::useHatching(const gl::Program& p) {
     p.set(h.sceneExponent, m_params.sceneExponent);
     p.set(h.perFragment, m_params.weights == kPerFragment ? 1 : 0);
     p.set(h.tint, m_params.tint ? 1 : 0);
+    p.set(h.breakTiles, m_params.breakTiles ? 1 : 0);
     m_tonesA.bind(h.tonesA);
     m_tonesB.bind(h.tonesB);
 }

@@ -33,6 +33,7 @@ public:
         int light = kCameraAxis;
         float sceneExponent = 1.0f;
         bool tint = false;
+        bool breakTiles = false;
         bool outline = false;
         int outlineWidth = 1;
         float outlineDepth = 0.08f;
@@ -68,6 +69,7 @@ private:
         gl::Uniform<float> sceneExponent{desc, "uSceneExponent"};
         gl::Uniform<int> perFragment{desc, "uPerFragment"};
         gl::Uniform<int> tint{desc, "uTint"};
+        gl::Uniform<int> breakTiles{desc, "uBreakTiles"};
         explicit HatchingProgram(int light);
     };
     /// The sky dome as plain paper.
