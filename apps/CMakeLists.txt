@@ -15,7 +15,8 @@ if(EMSCRIPTEN) # the browser's page is the viewer alone
     return()
 endif()
 
-add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp)
+add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp cli/Record.cpp
+                              cli/VideoEncoder.cpp)
 parkfx_precompile(parkfx_cli)
 target_link_libraries(parkfx_cli PUBLIC parkfx_app PRIVATE parkfx_warnings)
 

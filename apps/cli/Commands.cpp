@@ -39,7 +39,8 @@ void renderFrames(Renderer& r, const app::Options& o, const Preset& preset, Size
     }
 }
 
-/// Refuses Mesa's no-op driver: it would write blank images.
+} // namespace
+
 void requireDrawingDriver(const gl::Context& ctx) {
     if (ctx.info().drawsNothing()) {
         throw UsageError("the GL driver is Mesa's no-op driver (GALLIUM_NOOP is set): it draws "
@@ -47,8 +48,6 @@ void requireDrawingDriver(const gl::Context& ctx) {
                          "bench measures CPU times with it)");
     }
 }
-
-} // namespace
 
 int runRender(const app::Options& o) {
     const Preset preset = findPreset(o.preset);

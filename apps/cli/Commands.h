@@ -4,6 +4,10 @@
 
 #include "common/CommandLine.h"
 
+namespace pfx::gl {
+class Context;
+}
+
 namespace pfx::cli {
 
 int runRender(const app::Options& o);
@@ -11,5 +15,9 @@ int runGallery(const app::Options& o);
 int runList(const app::Options& o);
 int runBench(const app::Options& o);
 int runSoak(const app::Options& o);
+int runRecord(const app::Options& o);
+
+/// Refuses Mesa's no-op driver (UsageError): it would write blank images.
+void requireDrawingDriver(const gl::Context& ctx);
 
 } // namespace pfx::cli

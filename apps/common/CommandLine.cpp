@@ -69,6 +69,8 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     CLI::App* soak = app.add_subcommand(
         "soak", "many frames with parameters changing and targets resized: fails if GL objects "
                 "or memory grow");
+    CLI::App* record = app.add_subcommand(
+        "record", "record a preset headless as an animated WebP, a GIF or an MP4 (through ffmpeg)");
 
     // The viewer's options are accepted with and without the `view` word.
     for (CLI::App* a : {&app, view}) {
@@ -122,6 +124,26 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         ->check(CLI::Range(200, 10000000));
     soak->add_option("--json", o.benchJson, "write the checkpoints as JSON");
 
+    record->add_option("--preset", o.preset, "preset name or .json file");
+    addCommon(*record, o, size, sets, "frame size WxH (default 640x360)");
+    record
+        ->add_option("--seconds", o.recordSeconds,
+                     "length of the clip (default: the camera path's, or 4 s)")
+        ->check(CLI::Range(0.0, 600.0));
+    record->add_option("--fps", o.recordFps, "frames per second (default 25)")
+        ->check(CLI::Range(1, 60));
+    record->add_option("--camera-path", o.cameraPath,
+                       "still, orbit (around the point the camera looks at), orbit:x,y,z, tour "
+                       "(the preset's), or a .json file of keys (default: the preset's tour, "
+                       "else still)");
+    record
+        ->add_option("--animate", o.animate,
+                     "a number moving through values over the clip: KEY=A:B[:C...] "
+                     "(repeatable), e.g. dof.focus_distance=4:30")
+        ->take_all();
+    record->add_option("-o,--output", o.output, "output file: .webp, .gif or .mp4")->required();
+    record->add_flag("!--no-gl-debug", o.glDebug, "do not install the GL debug callback");
+
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
         app.parse(reversed);
@@ -134,7 +156,7 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
     } catch (const CLI::ParseError& e) {
         std::string msg = e.what();
         CLI::App* failed = &app;
-        for (CLI::App* sub : {render, gallery, list, bench, soak, view}) {
+        for (CLI::App* sub : {render, gallery, list, bench, soak, record, view}) {
             if (sub->parsed()) {
                 failed = sub;
             }
@@ -158,6 +180,11 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
             if (!benchPreset.empty()) {
                 o.preset = benchPreset;
                 o.benchAllPresets = false;
+            }
+        } else if (record->parsed()) {
+            o.command = Command::Record;
+            if (record->count("--seconds") > 0 && !(o.recordSeconds > 0.0)) {
+                throw UsageError("--seconds must be more than 0 (at most 600)");
             }
         } else if (soak->parsed()) {
             o.command = Command::Soak;

@@ -12,6 +12,9 @@
 ///                [--json FILE] [--sweep KEY=V1,V2,...] [--no-limits]
 ///   parkfx bench --compare OLD.json NEW.json
 ///   parkfx soak [--preset NAME] [--size WxH] [--frames N] [--json FILE]
+///   parkfx record --preset NAME [--seconds S] [--fps F] [--size WxH] [--set key=value]...
+///                 [--camera-path still|orbit[:x,y,z]|tour|FILE.json] [--animate KEY=A:B...]
+///                 -o FILE.webp|.gif|.mp4
 
 #include "core/Camera.h"
 #include "core/Params.h"
@@ -23,7 +26,7 @@
 
 namespace pfx::app {
 
-enum class Command { View, Render, Gallery, List, Bench, Soak };
+enum class Command { View, Render, Gallery, List, Bench, Soak, Record };
 
 struct Options {
     Command command = Command::View;
@@ -48,6 +51,11 @@ struct Options {
     std::string benchJson; ///< bench and soak: write the results here
     std::vector<std::string> compare;
     std::string sweep; ///< "key[+key]=v1,v2,...": one run per value (scalar parameters)
+    // record
+    double recordSeconds = 0.0; ///< 0: the camera path's length, or 4 s
+    int recordFps = 25;
+    std::string cameraPath;           ///< empty: the preset's tour, or still
+    std::vector<std::string> animate; ///< KEY=V1:V2[:V3...]
     // view (testing aids)
     int viewFrames = 0;     ///< quit after this many frames (0 = run until closed)
     std::string screenshot; ///< write the last frame here on exit

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
             return cli::runBench(o);
         case app::Command::Soak:
             return cli::runSoak(o);
+        case app::Command::Record:
+            return cli::runRecord(o);
         case app::Command::View:
             return viewer::run(o);
         }

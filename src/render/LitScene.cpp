@@ -185,9 +185,15 @@ LitScene::Plan LitScene::plan(const SceneView& view, std::uint32_t enabled) {
         }
     }
     const bool replaced = m_parkShading && on(m_parkShadingOwner);
+    const std::uint32_t only = replaced && m_parkShading->only ? m_parkShading->only() : 0u;
+    const bool whole = replaced && only == 0;
     p.parkShading = replaced ? m_parkShading.get() : nullptr;
-    p.park = resolve(replaced ? m_parkShadingProgram : 0, p.shading);
-    p.sky = resolve(replaced && m_parkShadingSky >= 0 ? m_parkShadingSky : 1, p.shading);
+    p.park = resolve(whole ? m_parkShadingProgram : 0, p.shading);
+    p.sky = resolve(whole && m_parkShadingSky >= 0 ? m_parkShadingSky : 1, p.shading);
+    if (replaced && !whole) {
+        p.parkShaded = resolve(m_parkShadingProgram, p.shading);
+        p.parkShadedTags = only;
+    }
     p.exclude = view.exclude;
     for (std::size_t i = 0; i < m_objects.size(); ++i) {
         if (!on(m_objectOwners[i])) {
@@ -253,16 +259,27 @@ std::size_t LitScene::replacements(std::uint32_t enabled, std::span<MeshReplacem
 
 void LitScene::draw(FrameContext& ctx, const SceneView& view, const Plan& plan,
                     const GpuMesh& sky) {
+    const bool whole = plan.parkShaded == nullptr;
     plan.park->use();
-    if (plan.parkShading != nullptr && plan.parkShading->use) {
+    if (whole && plan.parkShading != nullptr && plan.parkShading->use) {
         plan.parkShading->use(*plan.park);
     }
     bindShading(plan);
     DrawFilter filter;
-    filter.exclude = plan.exclude;
+    filter.exclude = plan.exclude | plan.parkShadedTags;
     filter.fineMeshes = view.lens();
     const ViewSelection selection = ctx.viewSelection(view);
     ctx.drawScene(filter.within(selection));
+    if (!whole) {
+        plan.parkShaded->use();
+        if (plan.parkShading->use) {
+            plan.parkShading->use(*plan.parkShaded);
+        }
+        DrawFilter shaded = filter;
+        shaded.exclude = plan.exclude;
+        shaded.only = plan.parkShadedTags;
+        ctx.drawScene(shaded);
+    }
     for (std::size_t i = 0; i < m_objects.size(); ++i) {
         if (plan.objects[i] != nullptr) {
             plan.objects[i]->use();
@@ -271,7 +288,7 @@ void LitScene::draw(FrameContext& ctx, const SceneView& view, const Plan& plan,
     }
     gl::setWireframe(ctx.info, false);
     plan.sky->use();
-    if (plan.parkShading != nullptr && plan.parkShading->useSky) {
+    if (whole && plan.parkShading != nullptr && plan.parkShading->useSky) {
         plan.parkShading->useSky(*plan.sky);
     }
     glDepthFunc(GL_LEQUAL);

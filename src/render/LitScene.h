@@ -111,6 +111,9 @@ struct ParkShading {
     std::function<void(const gl::Program&)> use; ///< sets its uniforms and textures
     ShadedProgram sky = {};                      ///< empty: the sky's own program
     std::function<void(const gl::Program&)> useSky = {};
+    /// The tags of the batches it shades this frame: 0 (or empty) the whole park and the
+    /// sky; else only those batches, the rest and the sky drawn with the default programs.
+    std::function<std::uint32_t()> only = {};
 };
 
 /// The shading defines of one view, in the order of the shading parts.
@@ -162,6 +165,10 @@ public:
         std::uint32_t parts = 0; ///< bit i: shading part i applies
         const gl::Program* park = nullptr;
         const ParkShading* parkShading = nullptr; ///< null: the default programs
+        /// With a ParkShading for some tags only: its program, and those tags (which
+        /// `park` then leaves out).
+        const gl::Program* parkShaded = nullptr;
+        std::uint32_t parkShadedTags = 0;
         const gl::Program* sky = nullptr;
         std::array<const gl::Program*, kMaxObjects> objects{}; ///< null: not drawn
         std::uint32_t exclude = 0; ///< tags the park's batches leave out

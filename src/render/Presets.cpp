@@ -4,6 +4,7 @@
 #include "render/Embedded.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -17,14 +18,95 @@ constexpr const char* kOrder[] = {"park",     "dusk",  "fisheye",     "glass",  
                                   "hatching", "paint", "shadows-vsm", "shadows-pcf", "shadows-csm",
                                   "relief",   "ssao",  "all"};
 
-float number(const nlohmann::json& j, const char* key, const std::string& where) {
+float number(const nlohmann::json& j, const char* key, const std::string& where,
+             const std::string& what) {
     if (!j.contains(key) || !j[key].is_number()) {
-        throw UsageError(where + ": camera." + key + " must be a number");
+        throw UsageError(where + ": " + what + "." + key + " must be a number");
     }
-    return j[key].get<float>();
+    const double v = j[key].get<double>();
+    if (!std::isfinite(static_cast<float>(v))) {
+        throw UsageError(where + ": " + what + "." + key + " is " + j[key].dump() +
+                         ", beyond a float's range; give a finite number");
+    }
+    return static_cast<float>(v);
+}
+
+/// The text of a JSON file of at most 1 MiB; UsageError naming `where` if it cannot be had.
+std::string readJsonFile(const std::filesystem::path& path, const std::string& where) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        throw UsageError(where + " does not exist or is not a file");
+    }
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxPresetBytes) {
+        throw UsageError(where + " is larger than 1 MiB");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        throw UsageError(where + " cannot be read");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// {"position": [x, y, z], "yaw": deg, "pitch": deg} (and, for a key, "time": s).
+CameraPose pose(const nlohmann::json& c, const std::string& where, const std::string& what) {
+    if (!c.is_object() || !c.contains("position") || !c["position"].is_array() ||
+        c["position"].size() != 3 ||
+        !std::all_of(c["position"].begin(), c["position"].end(),
+                     [](const auto& v) { return v.is_number(); })) {
+        throw UsageError(where + ": " + what +
+                         " must be {\"position\": [x, y, z], \"yaw\": deg, \"pitch\": deg}");
+    }
+    CameraPose pose;
+    pose.position = {c["position"][0].get<float>(), c["position"][1].get<float>(),
+                     c["position"][2].get<float>()};
+    pose.yaw = number(c, "yaw", where, what);
+    pose.pitch = number(c, "pitch", where, what);
+    if (pose.pitch < -89.0f || pose.pitch > 89.0f) {
+        throw UsageError(where + ": " + what + ".pitch must be in [-89, 89] degrees");
+    }
+    return pose;
 }
 
 } // namespace
+
+std::vector<CameraKey> parseCameraKeys(const nlohmann::json& keys, const std::string& where) {
+    if (!keys.is_array()) {
+        throw UsageError(where + " must be an array of keys {\"time\": s, \"position\": [x, y, "
+                                 "z], \"yaw\": deg, \"pitch\": deg}");
+    }
+    std::vector<CameraKey> out;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const std::string what = "key " + std::to_string(i + 1);
+        CameraKey k;
+        k.pose = pose(keys[i], where, what);
+        k.time = number(keys[i], "time", where, what);
+        for (const auto& [name, value] : keys[i].items()) {
+            if (name != "time" && name != "position" && name != "yaw" && name != "pitch") {
+                throw UsageError(where + ": " + what + " has an unknown key '" + name +
+                                 "' (allowed: time, position, yaw, pitch)");
+            }
+        }
+        out.push_back(k);
+    }
+    (void)CameraPath::keys(out, where); // the same checks as the path's
+    return out;
+}
+
+CameraPath loadCameraPathFile(const std::filesystem::path& path) {
+    const std::string where = "camera path file '" + path.string() + "'";
+    const std::string text = readJsonFile(path, where);
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception& e) {
+        throw UsageError(where + ": not valid JSON with finite numbers (" + std::string(e.what()) +
+                         ")");
+    }
+    return CameraPath::keys(parseCameraKeys(j, where), where);
+}
 
 CameraPose presetCamera(const Preset& preset) {
     return preset.camera.value_or(CameraPose{{26.0f, 14.0f, 34.0f}, -38.0f, -20.0f});
@@ -47,11 +129,11 @@ Preset parsePreset(const std::string& text, const std::string& where) {
     if (!j.is_object()) {
         throw UsageError(where + ": a preset must be a JSON object");
     }
-    static const char* kKnown[] = {"name", "description", "camera", "frames", "params"};
+    static const char* kKnown[] = {"name", "description", "camera", "frames", "params", "tour"};
     for (const auto& [key, value] : j.items()) {
         if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
             throw UsageError(where + ": unknown key '" + key +
-                             "' (allowed: name, description, camera, frames, params)");
+                             "' (allowed: name, description, camera, frames, params, tour)");
         }
     }
     Preset p;
@@ -74,23 +156,13 @@ Preset parsePreset(const std::string& text, const std::string& where) {
         p.frames = j["frames"].get<int>();
     }
     if (j.contains("camera")) {
-        const auto& c = j["camera"];
-        if (!c.is_object() || !c.contains("position") || !c["position"].is_array() ||
-            c["position"].size() != 3 ||
-            !std::all_of(c["position"].begin(), c["position"].end(),
-                         [](const auto& v) { return v.is_number(); })) {
-            throw UsageError(where + ": \"camera\" must be {\"position\": [x, y, z], \"yaw\": deg, "
-                                     "\"pitch\": deg}");
+        p.camera = pose(j["camera"], where, "camera");
+    }
+    if (j.contains("tour")) {
+        p.tour = parseCameraKeys(j["tour"], where + ": \"tour\"");
+        if (!p.camera) {
+            p.camera = p.tour.front().pose;
         }
-        CameraPose pose;
-        pose.position = {c["position"][0].get<float>(), c["position"][1].get<float>(),
-                         c["position"][2].get<float>()};
-        pose.yaw = number(c, "yaw", where);
-        pose.pitch = number(c, "pitch", where);
-        if (pose.pitch < -89.0f || pose.pitch > 89.0f) {
-            throw UsageError(where + ": camera.pitch must be in [-89, 89] degrees");
-        }
-        p.camera = pose;
     }
     if (j.contains("params")) {
         if (!j["params"].is_object()) {
@@ -102,21 +174,8 @@ Preset parsePreset(const std::string& text, const std::string& where) {
 }
 
 Preset loadPresetFile(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-        throw UsageError("preset file '" + path.string() + "' does not exist or is not a file");
-    }
-    const auto bytes = std::filesystem::file_size(path, ec);
-    if (!ec && bytes > kMaxPresetBytes) {
-        throw UsageError("preset file '" + path.string() + "' is larger than 1 MiB");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw UsageError("preset file '" + path.string() + "' cannot be read");
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parsePreset(text.str(), "preset file '" + path.string() + "'");
+    const std::string where = "preset file '" + path.string() + "'";
+    return parsePreset(readJsonFile(path, where), where);
 }
 
 const std::vector<Preset>& builtinPresets() {

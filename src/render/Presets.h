@@ -5,9 +5,14 @@
 ///   { "name": "park", "description": "...",
 ///     "camera": {"position": [x, y, z], "yaw": deg, "pitch": deg},
 ///     "frames": 1,
-///     "params": {"light.sun": true, "dof.s": 0.02} }
+///     "params": {"light.sun": true, "dof.s": 0.02},
+///     "tour": [{"time": 0, "position": [x, y, z], "yaw": deg, "pitch": deg}, ...] }
+///
+/// "tour" (optional): camera keys the viewer flies through when the preset opens and
+/// `parkfx record --camera-path tour` records.
 
 #include "core/Camera.h"
+#include "core/CameraPath.h"
 
 #include <nlohmann/json.hpp>
 
@@ -24,11 +29,19 @@ struct Preset {
     std::optional<CameraPose> camera;
     int frames = 1; ///< frames rendered by `parkfx render`/`gallery` by default
     nlohmann::json params = nlohmann::json::object();
-    std::string source; ///< where it was read from, for messages ("preset file 'x.json'")
+    std::vector<CameraKey> tour; ///< empty: none
+    std::string source;          ///< where it was read from, for messages ("preset file 'x.json'")
 };
 
 /// The preset's camera bookmark, or the park overview for preset files without one.
 CameraPose presetCamera(const Preset& preset);
+
+/// Camera keys from a JSON array of {"time": s, "position": [x, y, z], "yaw": deg,
+/// "pitch": deg}, checked as CameraPath::keys() checks them; throws UsageError naming
+/// `where` and the key.
+std::vector<CameraKey> parseCameraKeys(const nlohmann::json& keys, const std::string& where);
+/// A camera path file: such an array (at most 1 MiB); throws UsageError naming the file.
+CameraPath loadCameraPathFile(const std::filesystem::path& path);
 
 /// Parses a preset; throws UsageError naming `where` and the problem.
 Preset parsePreset(const std::string& text, const std::string& where);

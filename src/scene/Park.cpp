@@ -372,15 +372,17 @@ Scene buildPark(const ParkOptions& options) {
         L.sculptures = {glm::vec3(-2.7f, 0.0f, 30.0f), glm::vec3(2.8f, 0.0f, 21.5f),
                         glm::vec3(-2.8f, 0.0f, 13.5f)};
         for (const glm::vec3& p : L.sculptures) {
-            s.add(plinth, m.stone, at(p + glm::vec3(0, 0.45f, 0)));
+            s.add(plinth, m.stone, at(p + glm::vec3(0, 0.45f, 0)), kTagSculpture);
             b.clear.discs.emplace_back(p.x, p.z, 1.6f, 0.0f);
         }
-        s.add(b.sphere, m.orange, at(L.sculptures[0] + glm::vec3(0, 1.35f, 0)) * scaled(0.45f));
-        s.add(column, m.red, at(L.sculptures[1] + glm::vec3(0, 0.9f, 0)));
+        s.add(b.sphere, m.orange, at(L.sculptures[0] + glm::vec3(0, 1.35f, 0)) * scaled(0.45f),
+              kTagSculpture);
+        s.add(column, m.red, at(L.sculptures[1] + glm::vec3(0, 0.9f, 0)), kTagSculpture);
         s.add(ringMesh, m.teal,
               at(L.sculptures[2] + glm::vec3(0, 1.55f, 0)) *
                   glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0)) *
-                  rotY(0.0f));
+                  rotY(0.0f),
+              kTagSculpture);
         L.dofViewpoint = {{0.6f, 1.5f, 35.5f}, -4.0f, -3.0f};
     }
 

@@ -37,7 +37,8 @@ enum Tag : std::uint32_t {
     kTagPaintWall = 1u << 3,
     kTagRelief = 1u << 4, ///< the three stone-wall pieces (Instance::index 0..2)
     kTagWater = 1u << 5,
-    kTagLamp = 1u << 6, ///< glowing lamp heads
+    kTagLamp = 1u << 6,      ///< glowing lamp heads
+    kTagSculpture = 1u << 7, ///< the south avenue's three sculptures and their plinths
     kTagAll = 0xffffffffu,
 };
 

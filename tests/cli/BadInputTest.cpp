@@ -150,6 +150,16 @@ void writeInputs(const fs::path& dir) {
         }
     }
     writeFile(dir / "plain-file", "not a directory\n");
+
+    // Camera path files (parkfx record --camera-path FILE).
+    const std::string key0 = R"({"time": 0, "position": [0, 2, 10], "yaw": 0, "pitch": 0})";
+    writeFile(dir / "path-backwards.json",
+              "[" + key0 + R"(, {"time": 2, "position": [1, 2, 10], "yaw": 0, "pitch": 0},
+                              {"time": 1, "position": [2, 2, 10], "yaw": 0, "pitch": 0}])");
+    writeFile(dir / "path-overflow.json",
+              "[" + key0 + R"(, {"time": 2, "position": [1, 2, 1e999], "yaw": 0, "pitch": 0}])");
+    writeFile(dir / "path-float-overflow.json",
+              "[" + key0 + R"(, {"time": 2, "position": [1, 2, 10], "yaw": 1e300, "pitch": 0}])");
     fs::create_directories(dir / "empty-shaders");
 }
 
@@ -246,6 +256,27 @@ const std::vector<Row> kRows = {
     {"ScreenshotNotPng", {"view", "--screenshot", "{dir}/shot.bmp"}, 2, {"--screenshot file", "{dir}/shot.bmp", ".png"}},
     {"BenchJsonUnderAFile", {"bench", "--size", "64x48", "--frames", "1", "--json", "{dir}/plain-file/b.json"}, 2, {"{dir}/plain-file", "Not a directory"}},
     {"BenchCompareMissing", {"bench", "--compare", "{dir}/a.json", "{dir}/b.json"}, 2, {"{dir}/a.json"}},
+    // --- record ---
+    {"RecordSecondsZero", {"record", "--seconds", "0", "-o", "{dir}/out.webp"}, 2, {"--seconds", "more than 0"}},
+    {"RecordSecondsNegative", {"record", "--seconds", "-1", "-o", "{dir}/out.webp"}, 2, {"--seconds", "-1", "0 to 600"}},
+    {"RecordSecondsText", {"record", "--seconds", "long", "-o", "{dir}/out.webp"}, 2, {"--seconds", "long"}},
+    {"RecordFpsZero", {"record", "--fps", "0", "-o", "{dir}/out.webp"}, 2, {"--fps", "1 to 60"}},
+    {"RecordFpsTooMany", {"record", "--fps", "240", "-o", "{dir}/out.webp"}, 2, {"--fps", "1 to 60"}},
+    {"RecordFpsFraction", {"record", "--fps", "2.5", "-o", "{dir}/out.webp"}, 2, {"--fps", "2.5"}},
+    {"RecordFormatUnknown", {"record", "-o", "{dir}/out.avi"}, 2, {"{dir}/out.avi", ".webp", ".gif", ".mp4"}},
+    {"RecordMp4OddSize", {"record", "--size", "65x48", "-o", "{dir}/out.mp4"}, 2, {"{dir}/out.mp4", "even width and height", "65x48"}},
+    {"RecordCameraPathUnknown", {"record", "--camera-path", "spiral", "-o", "{dir}/out.webp"}, 2, {"'spiral'", "still, orbit"}},
+    {"RecordCameraPathFileMissing", {"record", "--camera-path", "{dir}/no-such.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/no-such.json", "does not exist"}},
+    {"RecordCameraPathBackwards", {"record", "--camera-path", "{dir}/path-backwards.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-backwards.json", "key 3", "times must increase"}},
+    {"RecordCameraPathNumberOverflow", {"record", "--camera-path", "{dir}/path-overflow.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-overflow.json", "finite"}},
+    {"RecordCameraPathBeyondAFloat", {"record", "--camera-path", "{dir}/path-float-overflow.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-float-overflow.json", "key 2.yaw", "finite number"}},
+    {"RecordOrbitCentreNotThreeNumbers", {"record", "--camera-path", "orbit:1,2", "-o", "{dir}/out.webp"}, 2, {"orbit:x,y,z", "'1,2'", "three finite numbers"}},
+    {"RecordTourOfAPresetWithoutOne", {"record", "--preset", "park", "--camera-path", "tour", "-o", "{dir}/out.webp"}, 2, {"'park' has no tour"}},
+    {"RecordAnimateNotANumber", {"record", "--animate", "dof.enabled=0:1", "-o", "{dir}/out.webp"}, 2, {"dof.enabled", "only numbers"}},
+    {"RecordAnimateOutOfRange", {"record", "--animate", "dof.s=0:9", "-o", "{dir}/out.webp"}, 2, {"dof.s", "out of range", "[0, 0.2]"}},
+    {"RecordAnimateOneValue", {"record", "--animate", "dof.s=0.01", "-o", "{dir}/out.webp"}, 2, {"dof.s", "at least two values"}},
+    {"RecordAnimateUnknownKey", {"record", "--animate", "dof.focal=1:2", "-o", "{dir}/out.webp"}, 2, {"unknown parameter 'dof.focal'"}},
+    {"RecordAnimateSomethingRebuilt", {"record", "--animate", "paint.noise_octaves=1:4", "-o", "{dir}/out.webp"}, 2, {"paint.noise_octaves", "--set instead"}},
 };
 // clang-format on
 
@@ -301,8 +332,11 @@ TEST_P(BadInput, ExitsWithItsCodeAndNamesTheProblem) {
             << "the output does not mention \"" << expand(m, d) << "\":\n"
             << r;
     }
-    if (render && row.exitCode != 0) {
-        EXPECT_FALSE(fs::exists(dir / "out.png")) << "an image was written despite the error";
+    if (row.exitCode != 0) {
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u)
+                << "a file was written despite the error: " << entry.path();
+        }
     }
     if (render && row.exitCode == 0) {
         const pfx::Image out = pfx::loadImage(dir / "out.png", 4, "render output");

@@ -643,4 +643,111 @@ TEST_F(Cli, BenchWithoutTimerQueriesReportsCpuTimesAndNoGpuTimes) {
     EXPECT_TRUE(park["cpu_ms"]["median"].is_number()) << park.dump(2);
 }
 
+// --- record -----------------------------------------------------------------------------
+
+/// A tool of the encoder's packages (ffprobe, webpmux) by name, run through env's PATH.
+RunResult runTool(std::vector<std::string> args) {
+    args.insert(args.begin(), "/usr/bin/env");
+    return pfx::test::runProcess(args);
+}
+
+/// The lines of `text` that start with `prefix`, the prefix taken off.
+std::string lineAfter(const std::string& text, const std::string& prefix) {
+    std::istringstream lines(text);
+    std::string line;
+    while (std::getline(lines, line)) {
+        if (line.rfind(prefix, 0) == 0) {
+            return line.substr(prefix.size());
+        }
+    }
+    return "(no line '" + prefix + "')";
+}
+
+TEST_F(Cli, RecordWritesAnAnimatedWebpOfTheAskedFramesAndSize) {
+    const RunResult r =
+        runParkfx({"record", "--preset", "glass", "--size", "64x48", "--seconds", "1", "--fps", "6",
+                   "--camera-path", "orbit", "-o", path("orbit.webp")});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(mentions(r, "6 frames, 64x48, 6 fps"));
+    // libwebp's own tool reads it back.
+    const RunResult info = runTool({"webpmux", "-info", path("orbit.webp")});
+    ASSERT_EQ(info.exitCode, 0) << info;
+    EXPECT_EQ(lineAfter(info.output, "Canvas size: "), "64 x 48") << info;
+    EXPECT_EQ(lineAfter(info.output, "Number of frames: "), "6") << info;
+    EXPECT_FALSE(fs::exists(path("orbit.webp.part")));
+}
+
+TEST_F(Cli, RecordWritesAGifAndAnMp4ThatFfprobeReadsBack) {
+    for (const std::string name : {"clip.gif", "clip.mp4"}) {
+        const RunResult r = runParkfx({"record", "--preset", "paint", "--size", "48x32",
+                                       "--seconds", "0.8", "--fps", "5", "-o", path(name)});
+        ASSERT_EQ(r.exitCode, 0) << r;
+        const RunResult probe = runTool(
+            {"ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+             "stream=width,height,nb_read_frames", "-of", "csv=p=0", path(name)});
+        ASSERT_EQ(probe.exitCode, 0) << probe;
+        EXPECT_EQ(probe.output.substr(0, probe.output.find('\n')), "48,32,4") << name << probe;
+    }
+}
+
+TEST_F(Cli, RecordedFramesFollowTheAnimatedParameter) {
+    // The field of view from narrow to wide over the clip: the first and the last frame of
+    // the decoded video differ; without --animate they are the same view.
+    const auto frames = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> args = {"record", "--preset",  "park",         "--size",
+                                         "32x24",  "--seconds", "0.5",          "--fps",
+                                         "4",      "-o",        path("fov.gif")};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = runParkfx(args);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        const RunResult decode =
+            runTool({"ffmpeg", "-v", "error", "-y", "-i", path("fov.gif"), "-vsync", "0", "-f",
+                     "rawvideo", "-pix_fmt", "gray", path("fov.raw")});
+        EXPECT_EQ(decode.exitCode, 0) << decode;
+        return readFile(path("fov.raw"));
+    };
+    const auto difference = [](const std::string& raw) {
+        const std::size_t frame = 32 * 24;
+        double sum = 0.0;
+        for (std::size_t i = 0; i < frame; ++i) {
+            sum += std::abs(static_cast<unsigned char>(raw[i]) -
+                            static_cast<unsigned char>(raw[raw.size() - frame + i]));
+        }
+        return sum / static_cast<double>(frame);
+    };
+    const std::string moving = frames({"--animate", "camera.fov=20:120"});
+    const std::string still = frames({});
+    ASSERT_EQ(moving.size(), 2u * 32 * 24) << "two frames expected";
+    ASSERT_EQ(still.size(), moving.size());
+    EXPECT_GT(difference(moving), 10.0);
+    EXPECT_LT(difference(still), 2.0);
+}
+
+TEST_F(Cli, RecordWithoutFfmpegSaysHowToGetIt) {
+    fs::create_directories(path("no-tools"));
+    const RunResult r =
+        pfx::test::runProcess({"/usr/bin/env", "PATH=" + path("no-tools"), PARKFX_BINARY, "record",
+                               "--size", "32x24", "-o", path("out.webp")});
+    EXPECT_EQ(r.exitCode, 1) << r;
+    EXPECT_TRUE(mentions(r, "no ffmpeg on PATH"));
+    EXPECT_TRUE(mentions(r, "apt-get install ffmpeg"));
+    EXPECT_FALSE(fs::exists(path("out.webp")));
+}
+
+TEST_F(Cli, RecordWhenFfmpegFailsLeavesNoFile) {
+    // An ffmpeg that refuses at once: parkfx reports its message, exit 1, nothing left.
+    fs::create_directories(path("tools"));
+    writeFile(path("tools/ffmpeg"), "#!/bin/sh\necho 'encoder refused the frames' >&2\nexit 1\n");
+    fs::permissions(path("tools/ffmpeg"), fs::perms::owner_all);
+    const RunResult r = pfx::test::runProcess(
+        {"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin", PARKFX_BINARY, "record",
+         "--size", "32x24", "--seconds", "2", "--fps", "10", "-o", path("out.gif")});
+    EXPECT_EQ(r.exitCode, 1) << r;
+    EXPECT_TRUE(mentions(r, "encoder refused the frames"));
+    EXPECT_TRUE(mentions(r, path("out.gif")));
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u) << entry.path();
+    }
+}
+
 } // namespace

@@ -57,6 +57,10 @@ void Hatching::Params::describe(ParamBuilder& b) {
     b.flag("break_tiles", breakTiles,
            "improved: the map shifted by a random offset per patch of about a tile, the "
            "patches blended, so its repeat does not show as regular dashes (two lookups)");
+    b.choice("objects", objects, {"park", "sculptures"},
+             "what is hatched: the whole park and the sky (the assignment) or only the south "
+             "avenue's three sculptures, the rest shaded as usual (to show it beside the other "
+             "techniques)");
     b.flag("outline", outline,
            "improved: ink outlines at silhouettes and creases (from the G-buffer)");
     b.integer("outline_width", outlineWidth, 1, 4, "outline width", "px");
@@ -104,12 +108,13 @@ void Hatching::init(EffectSetup& setup) {
                    {},
                    false,
                    [] { return true; }});
-    // The whole park, and the sky as paper, in every lit view.
+    // The whole park, and the sky as paper (or only the sculptures), in every lit view.
     setup.replaceParkShading(
         {{[](int light) { return HatchingProgram(light).desc; }, [this] { return m_params.light; }},
          [this](const gl::Program& p) { useHatching(p); },
          {[](int) { return PaperProgram{}.desc; }},
-         [this](const gl::Program& p) { p.set(m_paperHandles.paper, m_params.paper); }});
+         [this](const gl::Program& p) { p.set(m_paperHandles.paper, m_params.paper); },
+         [this] { return m_params.objects == kSculptures ? std::uint32_t{kTagSculpture} : 0u; }});
     setup.addTarget({"hatching.tones_light",
                      [this] { return &m_tonesA; },
                      {0.0f, 1.0f},

@@ -20,6 +20,7 @@ class Hatching : public Effect {
 public:
     enum Weights { kPerVertex, kPerFragment };
     enum Light { kCameraAxis, kSceneLights };
+    enum Objects { kWholePark, kSculptures };
 
     struct Params {
         bool enabled = false;
@@ -34,6 +35,7 @@ public:
         float sceneExponent = 1.0f;
         bool tint = false;
         bool breakTiles = false;
+        int objects = kWholePark;
         bool outline = false;
         int outlineWidth = 1;
         float outlineDepth = 0.08f;

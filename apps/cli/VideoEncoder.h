@@ -1,0 +1,52 @@
+#pragma once
+/// Moving pictures through ffmpeg, run as a child process that reads raw RGBA frames on
+/// its standard input: an animated WebP (.webp), a GIF (.gif) or an H.264 video (.mp4),
+/// chosen by the file name. Nothing is written under the name until ffmpeg has finished
+/// without an error: it writes to "NAME.part", renamed at the end, removed on a failure.
+
+#include "core/Image.h"
+#include "core/Params.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pfx::cli {
+
+/// The formats by extension, for messages: ".webp (animated WebP), .gif, .mp4 (H.264)".
+std::string videoFormats();
+/// Throws UsageError (exit 2) unless `path` names one of them; for .mp4 the size must be
+/// even in both sides (H.264's 4:2:0 colour).
+void checkVideoName(const std::filesystem::path& path, Size2 size, const std::string& what);
+
+/// ffmpeg's path on PATH; throws RuntimeError (exit 1) saying how to install it.
+std::string findFfmpeg();
+
+class VideoEncoder {
+public:
+    /// Starts ffmpeg for `path` (checked by checkVideoName) at `size` and `fps`.
+    VideoEncoder(const std::filesystem::path& path, Size2 size, int fps);
+    ~VideoEncoder();
+    VideoEncoder(const VideoEncoder&) = delete;
+    VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+    /// One frame: RGBA, `size`, top row first (as Renderer::readOutput gives it).
+    void write(const Image& frame);
+    /// Ends the input, waits for ffmpeg, and puts the file under its name; throws
+    /// RuntimeError with ffmpeg's own message when it failed.
+    void finish();
+
+private:
+    /// ffmpeg's messages so far (its standard error went to a file).
+    std::string messages() const;
+    void stop();
+
+    std::filesystem::path m_path;
+    std::filesystem::path m_part;
+    std::filesystem::path m_log;
+    Size2 m_size;
+    int m_pid = -1;
+    int m_input = -1;
+};
+
+} // namespace pfx::cli
