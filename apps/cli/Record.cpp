@@ -203,8 +203,9 @@ int runRecord(const app::Options& o) {
     checkWritable(o.output, "output file");
     const CameraPose start = o.camera ? *o.camera : presetCamera(preset);
     const CameraPath path = cameraPathFor(o.cameraPath, preset, start, o.recordSeconds);
-    const double seconds =
-        o.recordSeconds > 0.0 ? o.recordSeconds : (path.moves() ? path.duration() : kDefaultSeconds);
+    const double seconds = o.recordSeconds > 0.0
+                               ? o.recordSeconds
+                               : (path.moves() ? path.duration() : kDefaultSeconds);
     const int frames = std::max(1, static_cast<int>(std::lround(seconds * o.recordFps)));
     const std::vector<Animation> animations = parseAnimations(o.animate, preset, o.sets);
     (void)findFfmpeg(); // before any work: exit 1 with how to install it

@@ -30,8 +30,7 @@ const std::vector<Format>& formats() {
     static const std::vector<Format> f = {
         {".webp",
          {"-c:v", "libwebp_anim", "-pix_fmt", "yuv420p", "-lossless", "0", "-quality", "70",
-          "-compression_level", "5",
-          "-loop", "0", "-f", "webp"}},
+          "-compression_level", "5", "-loop", "0", "-f", "webp"}},
         {".gif",
          {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer",
           "-loop", "0", "-f", "gif"}},
@@ -64,12 +63,14 @@ std::string videoFormats() {
 void checkVideoName(const std::filesystem::path& path, Size2 size, const std::string& what) {
     const Format* f = formatOf(path);
     if (f == nullptr) {
-        throw UsageError(what + " '" + path.string() + "' does not end in a format record writes; " +
+        throw UsageError(what + " '" + path.string() +
+                         "' does not end in a format record writes; " +
                          "allowed: " + videoFormats());
     }
     if (std::string(f->extension) == ".mp4" && (size.width % 2 != 0 || size.height % 2 != 0)) {
-        throw UsageError(what + " '" + path.string() + "': an .mp4 needs an even width and height, " +
-                         "got " + std::to_string(size.width) + "x" + std::to_string(size.height));
+        throw UsageError(what + " '" + path.string() +
+                         "': an .mp4 needs an even width and height, " + "got " +
+                         std::to_string(size.width) + "x" + std::to_string(size.height));
     }
 }
 
@@ -95,15 +96,15 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, Size2 size, int fp
         throw RuntimeError("internal error: no video format for '" + path.string() + "'");
     }
     const std::string ffmpeg = findFfmpeg();
-    std::vector<std::string> args = {ffmpeg,      "-hide_banner",
-                                     "-loglevel", "error",
-                                     "-nostdin",  "-y",
-                                     "-f",        "rawvideo",
-                                     "-pix_fmt",  "rgba",
-                                     "-s",        std::to_string(size.width) + "x" +
-                                                      std::to_string(size.height),
-                                     "-r",        std::to_string(fps),
-                                     "-i",        "pipe:0"};
+    std::vector<std::string> args = {
+        ffmpeg,      "-hide_banner",
+        "-loglevel", "error",
+        "-nostdin",  "-y",
+        "-f",        "rawvideo",
+        "-pix_fmt",  "rgba",
+        "-s",        std::to_string(size.width) + "x" + std::to_string(size.height),
+        "-r",        std::to_string(fps),
+        "-i",        "pipe:0"};
     args.insert(args.end(), format->args.begin(), format->args.end());
     args.push_back(m_part.string());
 

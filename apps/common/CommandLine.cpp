@@ -191,6 +191,10 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
             o.preset = soakPreset;
         } else {
             o.command = Command::View;
+            // The viewer opens at the first impression unless a preset is named.
+            if (app.count("--preset") == 0 && view->count("--preset") == 0) {
+                o.preset = "showcase";
+            }
         }
         if (!size.empty() && o.command == Command::Bench) {
             o.benchSizes = parseSizeList(size, "--size");

@@ -3,7 +3,7 @@
 /// struct so the parser is unit-tested without running anything. Both front
 /// ends (the viewer and the headless subcommands) take their options from it.
 ///
-///   parkfx [view] [--preset NAME] [--size WxH] [--set key=value]...
+///   parkfx [view] [--preset NAME (default showcase)] [--size WxH] [--set key=value]...
 ///   parkfx render --preset NAME [--size WxH] [--set key=value]... [--frames N]
 ///                 [--camera x,y,z,yaw,pitch] [--dump-targets DIR] -o FILE.png
 ///   parkfx gallery [--size WxH] -o DIR
@@ -30,7 +30,7 @@ enum class Command { View, Render, Gallery, List, Bench, Soak, Record };
 
 struct Options {
     Command command = Command::View;
-    std::string preset = "park";
+    std::string preset = "park";   ///< the viewer's default is "showcase"
     std::optional<Size2> size;     ///< bench: the first of benchSizes
     std::vector<std::string> sets; ///< key=value, in order
     std::optional<int> frames;

@@ -128,6 +128,17 @@ void presetPanel(Camera& camera, UiState& ui) {
     if (ImGui::Button("bookmark (B)")) {
         ui.requestBookmark = true;
     }
+    if (ui.tourAvailable) {
+        ImGui::SameLine();
+        bool touring = ui.touring;
+        if (ImGui::Checkbox("tour (T)", &touring)) {
+            ui.touring = false;
+            ui.requestTour = touring;
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("the camera flies the preset's tour; moving it takes over");
+        }
+    }
     ImGui::SameLine();
     if (ImGui::Button("screenshot (F12)")) {
         ui.requestScreenshot = true;

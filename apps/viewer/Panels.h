@@ -45,6 +45,9 @@ struct UiState {
     bool requestReload = false;
     bool requestScreenshot = false;
     bool requestBookmark = false;
+    bool requestTour = false; ///< (re)start the preset's tour from its beginning
+    bool tourAvailable = false;
+    bool touring = false; ///< the camera follows the preset's tour
 
     /// Where the last widget was drawn, under `name` (when recordItems is on).
     void recordItem(const std::string& name);

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 namespace pfx::viewer {
@@ -220,6 +221,8 @@ struct Session::State {
     std::unique_ptr<Renderer> renderer;
     Camera camera;
     Preset preset;
+    std::optional<CameraPath> tour; ///< the preset's, if it has one
+    double tourStart = 0.0;         ///< ui.time when it last started
     long long shaderStamp = 0;
     std::chrono::steady_clock::time_point lastStampCheck;
     std::chrono::steady_clock::time_point last;
@@ -232,10 +235,39 @@ struct Session::State {
     /// The preset (with the command line's --set values after it) and its bookmark.
     void applyPreset(const Preset& p) {
         app::configure(*renderer, p, o.sets);
-        camera.setPose(o.camera && p.name == first.name ? *o.camera : presetCamera(p));
+        const bool ownCamera = o.camera && p.name == first.name;
+        camera.setPose(ownCamera ? *o.camera : presetCamera(p));
         preset = p;
         ui.presetName = p.name;
         ui.time = 0.0;
+        // A preset's tour plays from the start (unless --camera put the camera elsewhere).
+        tour.reset();
+        if (!p.tour.empty()) {
+            tour = CameraPath::keys(p.tour, p.source);
+        }
+        ui.tourAvailable = tour.has_value();
+        ui.touring = tour.has_value() && !ownCamera;
+        tourStart = 0.0;
+    }
+    /// On the tour: the camera where the tour is now (it loops); a camera the user moved
+    /// since ends it.
+    void followTour(GLFWwindow* w, float dt) {
+        if (ui.requestTour && tour) {
+            ui.touring = true;
+            tourStart = ui.time;
+        }
+        ui.requestTour = false;
+        if (!ui.touring || !tour) {
+            moveCamera(w, camera, input, dt);
+            return;
+        }
+        const double t = std::fmod(std::max(ui.time - tourStart, 0.0), tour->duration());
+        camera.setPose(tour->at(t));
+        const CameraPose onTour = camera.pose();
+        moveCamera(w, camera, input, dt);
+        if (!(camera.pose() == onTour)) {
+            ui.touring = false; // the user took the camera
+        }
     }
     void keys();
     void reloadShaders(std::chrono::steady_clock::time_point now);
@@ -315,6 +347,13 @@ void Session::State::keys() {
     if (pressed(GLFW_KEY_B)) {
         ui.requestBookmark = true;
     }
+    if (pressed(GLFW_KEY_T)) {
+        if (ui.touring) {
+            ui.touring = false;
+        } else {
+            ui.requestTour = true;
+        }
+    }
     if (pressed(GLFW_KEY_F5)) {
         ui.requestReload = true;
     }
@@ -382,7 +421,7 @@ bool Session::step() {
         s.ui.time += static_cast<double>(dt * s.ui.timeScale);
     }
     s.keys();
-    moveCamera(w, s.camera, s.input, dt);
+    s.followTour(w, dt);
     s.reloadShaders(now);
 
     FrameInput in;
@@ -435,6 +474,7 @@ void Session::State::requests() {
     }
     if (ui.requestBookmark) {
         camera.setPose(presetCamera(preset));
+        ui.touring = false;
     }
     ui.requestBookmark = false;
     if (ui.requestScreenshot) {

@@ -13,10 +13,11 @@ namespace {
 
 constexpr std::size_t kMaxPresetBytes = 1 << 20;
 
-/// Built-in presets in the order the gallery shows them (the assignment's task order).
-constexpr const char* kOrder[] = {"park",     "dusk",  "fisheye",     "glass",       "dof",
-                                  "hatching", "paint", "shadows-vsm", "shadows-pcf", "shadows-csm",
-                                  "relief",   "ssao",  "all"};
+/// Built-in presets in the order the gallery shows them: the showcase, then the
+/// assignment's task order.
+constexpr const char* kOrder[] = {"showcase",    "park",     "dusk",  "fisheye",     "glass",
+                                  "dof",         "hatching", "paint", "shadows-vsm", "shadows-pcf",
+                                  "shadows-csm", "relief",   "ssao",  "all"};
 
 float number(const nlohmann::json& j, const char* key, const std::string& where,
              const std::string& what) {

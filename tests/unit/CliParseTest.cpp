@@ -34,6 +34,27 @@ TEST(CliParseTest, NoSubcommandIsTheViewer) {
     EXPECT_EQ(o.preset, "dof");
     ASSERT_EQ(o.sets.size(), 1u);
     EXPECT_EQ(ok({"view", "--frames", "5", "--screenshot", "s.png"}).viewFrames, 5);
+    // The viewer opens at the showcase unless a preset is named; render's default stays.
+    EXPECT_EQ(ok({}).preset, "showcase");
+    EXPECT_EQ(ok({"view"}).preset, "showcase");
+    EXPECT_EQ(ok({"view", "--preset", "park"}).preset, "park");
+    EXPECT_EQ(ok({"render", "-o", "x.png"}).preset, "park");
+}
+
+TEST(CliParseTest, RecordTakesItsFlags) {
+    const Options o = ok({"record", "--preset", "glass", "--seconds", "2.5", "--fps", "12",
+                          "--camera-path", "orbit:1,2,3", "--animate", "dof.s=0:0.01", "--animate",
+                          "camera.fov=40:80", "-o", "x.webp"});
+    EXPECT_EQ(o.command, Command::Record);
+    EXPECT_EQ(o.preset, "glass");
+    EXPECT_DOUBLE_EQ(o.recordSeconds, 2.5);
+    EXPECT_EQ(o.recordFps, 12);
+    EXPECT_EQ(o.cameraPath, "orbit:1,2,3");
+    ASSERT_EQ(o.animate.size(), 2u);
+    EXPECT_EQ(o.animate[1], "camera.fov=40:80");
+    EXPECT_EQ(fails({"record", "--seconds", "0", "-o", "x.webp"}).code, kExitUsage);
+    EXPECT_EQ(fails({"record", "--fps", "0", "-o", "x.webp"}).code, kExitUsage);
+    EXPECT_EQ(fails({"record"}).code, kExitUsage); // no -o
 }
 
 TEST(CliParseTest, RenderTakesTheContractsFlags) {

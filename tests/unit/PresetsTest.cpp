@@ -22,7 +22,7 @@ std::string errorOf(const std::string& text) {
 TEST(PresetsTest, BuiltinPresetsApplyCleanly) {
     const auto& presets = builtinPresets();
     ASSERT_FALSE(presets.empty());
-    EXPECT_EQ(presets.front().name, "park");
+    EXPECT_EQ(presets.front().name, "showcase"); // the viewer's default, the gallery's first
     Settings settings;
     for (const Preset& p : presets) {
         EXPECT_FALSE(p.description.empty()) << p.name;
