@@ -64,6 +64,11 @@ if(PARKFX_BUILD_VIEWER)
                 "$<TARGET_FILE:parkfx_image_check>" "${CMAKE_CURRENT_BINARY_DIR}/viewer-smoke.png"
                 "${XVFB_RUN}")
     set_tests_properties(viewer-smoke PROPERTIES LABELS smoke TIMEOUT 180)
+    # The panel at the monitor's content scale (Xft.dpi under Xvfb) and at --ui-scale.
+    add_test(NAME viewer-ui-scale
+        COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke/viewer-ui-scale.sh" "$<TARGET_FILE:parkfx>"
+                "${XVFB_RUN}")
+    set_tests_properties(viewer-ui-scale PROPERTIES LABELS smoke TIMEOUT 300)
 endif()
 
 # The real parkfx binary run with good and bad command lines.

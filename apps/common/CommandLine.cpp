@@ -79,6 +79,10 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         a->add_option("--frames", o.viewFrames, "quit after N frames (for tests)")
             ->check(CLI::Range(1, 1000000));
         a->add_option("--screenshot", o.screenshot, "write the last frame to this PNG on exit");
+        a->add_option("--ui-scale", o.uiScale,
+                      "scale of the panel's text and spacing (default: the monitor's content "
+                      "scale, followed when the window moves)")
+            ->check(CLI::Range(0.5f, 4.0f));
         a->add_flag("!--no-gl-debug", o.glDebug,
                     "no GL debug context (a debug context slows some drivers' timings)");
     }

@@ -58,6 +58,7 @@ struct Options {
     std::vector<std::string> animate; ///< KEY=V1:V2[:V3...]
     // view (testing aids)
     int viewFrames = 0;     ///< quit after this many frames (0 = run until closed)
+    float uiScale = 0.0f;   ///< the panel's scale (0 = the monitor's content scale)
     std::string screenshot; ///< write the last frame here on exit
 };
 

@@ -298,6 +298,7 @@ Session::Session(const app::Options& o) : m(std::make_unique<State>(o)) {
         *s.window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
         [&](Settings& settings) { app::configure(settings, s.first, o.sets); });
     s.ui.actions = s.renderer->actions();
+    s.ui.recordItems = o.viewFrames > 0; // finish() reports the panel's size
     applyPreset(s.first);
     s.shaderStamp = s.reloadFiles ? s.reloadFiles->stamp() : 0;
     s.lastStampCheck = std::chrono::steady_clock::now();
@@ -404,8 +405,10 @@ bool Session::step() {
         s.last = std::chrono::steady_clock::now();
         return true;
     }
-    if (const float scale = windowContentScale(w); scale > 0.0f) {
-        s.imgui.setScale(scale); // the monitor's, followed when the window moves
+    // --ui-scale, else the monitor's content scale (followed when the window moves).
+    if (const float scale = s.o.uiScale > 0.0f ? s.o.uiScale : windowContentScale(w);
+        scale > 0.0f) {
+        s.imgui.setScale(scale);
     }
     const auto now = std::chrono::steady_clock::now();
     // With --frames N: N frames at the fixed time step from 0 (as `parkfx render` makes
@@ -493,6 +496,15 @@ int Session::finish() {
     if (!s.o.screenshot.empty() && s.frame > 0) {
         savePng(s.o.screenshot, s.renderer->readOutput());
         std::cout << s.o.screenshot << "\n";
+    }
+    // With --frames (a test's run): how large the panel came out.
+    if (s.o.viewFrames > 0) {
+        const auto it = s.ui.items.find("screenshot");
+        if (it != s.ui.items.end()) {
+            const auto& [x0, y0, x1, y1] = it->second;
+            std::cout << "panel: scale " << s.imgui.scale() << ", the screenshot button "
+                      << std::lround(x1 - x0) << "x" << std::lround(y1 - y0) << " px\n";
+        }
     }
     s.window->debug().checkErrors();
     if (s.window->debug().errorCount() > 0) {

@@ -33,8 +33,8 @@ TEST_F(ShowcaseTest, EveryTechniqueOfTheAssignmentIsOnAndShows) {
     // 320x180: about three times as much; the relief walls and the paint wall are small,
     // far away).
     const std::vector<std::pair<std::string, double>> techniques = {
-        {"fisheye", 0.25},   {"glass", 0.0008},  {"dof", 0.02},       {"hatching", 0.004},
-        {"paint", 0.0008},   {"shadows", 0.007}, {"relief", 0.0008},  {"ssao", 0.025},
+        {"fisheye", 0.25}, {"glass", 0.0008},  {"dof", 0.02},      {"hatching", 0.004},
+        {"paint", 0.0008}, {"shadows", 0.007}, {"relief", 0.0008}, {"ssao", 0.025},
     };
     for (const auto& [name, least] : techniques) {
         const std::string key = name + ".enabled";
