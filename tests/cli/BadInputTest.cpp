@@ -253,7 +253,7 @@ const std::vector<Row> kRows = {
     {"OutputIsADirectory", {"render", "-o", "{dir}"}, 2, {"'{dir}'", "is a directory"}},
     {"OutputNotPng", {"render", "-o", "{dir}/out.jpg"}, 2, {"{dir}/out.jpg", "PNG images only", ".png"}},
     {"OutputOnAFullDisk", {"render", "--size", "64x48", "-o", "{dir}/full.png"}, 1, {"{dir}/full.png", "failed", "No space left on device", "no file was left"}},
-    {"ViewUiScaleOutOfRange", {"view", "--ui-scale", "9"}, 2, {"--ui-scale", "0.5 to 4"}},
+    {"ViewUiScaleOutOfRange", {"view", "--ui-scale", "9"}, 2, {"--ui-scale", "9", "not in range"}},
     {"ScreenshotNotPng", {"view", "--screenshot", "{dir}/shot.bmp"}, 2, {"--screenshot file", "{dir}/shot.bmp", ".png"}},
     {"BenchJsonUnderAFile", {"bench", "--size", "64x48", "--frames", "1", "--json", "{dir}/plain-file/b.json"}, 2, {"{dir}/plain-file", "Not a directory"}},
     {"BenchCompareMissing", {"bench", "--compare", "{dir}/a.json", "{dir}/b.json"}, 2, {"{dir}/a.json"}},
