@@ -202,7 +202,9 @@ int runRecord(const app::Options& o) {
     checkVideoName(o.output, size, "output file");
     checkWritable(o.output, "output file");
     const CameraPose start = o.camera ? *o.camera : presetCamera(preset);
-    const CameraPath path = cameraPathFor(o.cameraPath, preset, start, o.recordSeconds);
+    // --camera alone means a still camera there, not the preset's tour.
+    const std::string spec = o.cameraPath.empty() && o.camera ? "still" : o.cameraPath;
+    const CameraPath path = cameraPathFor(spec, preset, start, o.recordSeconds);
     const double seconds = o.recordSeconds > 0.0
                                ? o.recordSeconds
                                : (path.moves() ? path.duration() : kDefaultSeconds);

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+
 namespace pfx::app {
 namespace {
 
@@ -136,6 +138,9 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
         ->check(CLI::Range(0.0, 600.0));
     record->add_option("--fps", o.recordFps, "frames per second (default 25)")
         ->check(CLI::Range(1, 60));
+    record->add_option("--camera", camera,
+                       "camera x,y,z,yaw,pitch (metres, degrees): the still camera and the "
+                       "orbit's start");
     record->add_option("--camera-path", o.cameraPath,
                        "still, orbit (around the point the camera looks at), orbit:x,y,z, tour "
                        "(the preset's), or a .json file of keys (default: the preset's tour, "
@@ -199,6 +204,13 @@ std::variant<Options, Exit> parse(const std::vector<std::string>& args) {
             if (app.count("--preset") == 0 && view->count("--preset") == 0) {
                 o.preset = "showcase";
             }
+        }
+        // CLI11's range checks let "nan" through (every comparison with it is false).
+        if (!std::isfinite(o.timeStep)) {
+            throw UsageError("--time-step must be a finite number of seconds in [0, 1]");
+        }
+        if (o.uiScale != 0.0f && !(o.uiScale >= 0.5f && o.uiScale <= 4.0f)) {
+            throw UsageError("--ui-scale must be a number from 0.5 to 4");
         }
         if (!size.empty() && o.command == Command::Bench) {
             o.benchSizes = parseSizeList(size, "--size");

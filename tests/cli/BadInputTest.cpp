@@ -181,6 +181,7 @@ const std::vector<Row> kRows = {
     {"NotANumber", {"render", "--set", "camera.fov=nan"}, 2, {"camera.fov", "'nan'"}},
     {"Infinity", {"render", "--set", "camera.fov=inf"}, 2, {"camera.fov", "'inf'", "finite"}},
     {"BadFrameCount", {"render", "--frames", "-3"}, 2, {"--frames"}},
+    {"TimeStepNotANumber", {"render", "--time-step", "nan"}, 2, {"--time-step", "finite"}},
     {"BadCamera", {"render", "--camera", "1,2"}, 2, {"--camera"}},
     {"BadDriverEmulation", {"render"}, 2, {"PARKFX_GL_EMULATE", "'bogus'", "no-timer"}, "bogus"},
     // --- sizes ---
@@ -254,6 +255,7 @@ const std::vector<Row> kRows = {
     {"OutputNotPng", {"render", "-o", "{dir}/out.jpg"}, 2, {"{dir}/out.jpg", "PNG images only", ".png"}},
     {"OutputOnAFullDisk", {"render", "--size", "64x48", "-o", "{dir}/full.png"}, 1, {"{dir}/full.png", "failed", "No space left on device", "no file was left"}},
     {"ViewUiScaleOutOfRange", {"view", "--ui-scale", "9"}, 2, {"--ui-scale", "9", "not in range"}},
+    {"ViewUiScaleNotANumber", {"view", "--ui-scale", "nan"}, 2, {"--ui-scale", "0.5 to 4"}},
     {"ScreenshotNotPng", {"view", "--screenshot", "{dir}/shot.bmp"}, 2, {"--screenshot file", "{dir}/shot.bmp", ".png"}},
     {"BenchJsonUnderAFile", {"bench", "--size", "64x48", "--frames", "1", "--json", "{dir}/plain-file/b.json"}, 2, {"{dir}/plain-file", "Not a directory"}},
     {"BenchCompareMissing", {"bench", "--compare", "{dir}/a.json", "{dir}/b.json"}, 2, {"{dir}/a.json"}},
