@@ -240,13 +240,14 @@ struct Session::State {
         preset = p;
         ui.presetName = p.name;
         ui.time = 0.0;
-        // A preset's tour plays from the start (unless --camera put the camera elsewhere).
+        // A preset's tour plays from the start, unless --camera put the camera elsewhere or
+        // the frames are fixed steps made as `parkfx render` makes them (its still camera).
         tour.reset();
         if (!p.tour.empty()) {
             tour = CameraPath::keys(p.tour, p.source);
         }
         ui.tourAvailable = tour.has_value();
-        ui.touring = tour.has_value() && !ownCamera;
+        ui.touring = tour.has_value() && !ownCamera && !o.frames;
         tourStart = 0.0;
     }
     /// On the tour: the camera where the tour is now (it loops); a camera the user moved
