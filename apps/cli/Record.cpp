@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -162,6 +163,33 @@ std::vector<Animation> parseAnimations(const std::vector<std::string>& specs, co
     return out;
 }
 
+/// Ctrl-C or a TERM signal while recording: noted, so that the loop ends and the encoder's
+/// destructor stops ffmpeg and removes what it had written (the signals' own ending would
+/// leave it). The one piece of process-wide state here, as signals are process-wide.
+volatile std::sig_atomic_t g_interrupted = 0;
+
+class Interrupts {
+public:
+    Interrupts() {
+        g_interrupted = 0;
+        m_int = std::signal(SIGINT, note);
+        m_term = std::signal(SIGTERM, note);
+    }
+    ~Interrupts() {
+        std::signal(SIGINT, m_int);
+        std::signal(SIGTERM, m_term);
+    }
+    Interrupts(const Interrupts&) = delete;
+    Interrupts& operator=(const Interrupts&) = delete;
+    bool happened() const { return g_interrupted != 0; }
+
+private:
+    static void note(int) { g_interrupted = 1; }
+    using Handler = void (*)(int);
+    Handler m_int;
+    Handler m_term;
+};
+
 /// A bar on a terminal ("record [#####-----] 12/48 frames, 3 s left"), nothing otherwise.
 class Progress {
 public:
@@ -200,7 +228,6 @@ int runRecord(const app::Options& o) {
     app::validateSettings(preset, o.sets);
     const Size2 size = o.size.value_or(kDefaultSize);
     checkVideoName(o.output, size, "output file");
-    checkWritable(o.output, "output file");
     const CameraPose start = o.camera ? *o.camera : presetCamera(preset);
     // --camera alone means a still camera there, not the preset's tour.
     const std::string spec = o.cameraPath.empty() && o.camera ? "still" : o.cameraPath;
@@ -209,8 +236,10 @@ int runRecord(const app::Options& o) {
                                ? o.recordSeconds
                                : (path.moves() ? path.duration() : kDefaultSeconds);
     const int frames = std::max(1, static_cast<int>(std::lround(seconds * o.recordFps)));
+    checkVideoLength(o.output, size, frames);
     const std::vector<Animation> animations = parseAnimations(o.animate, preset, o.sets);
     (void)findFfmpeg(); // before any work: exit 1 with how to install it
+    checkWritable(o.output, "output file");
 
     auto files = app::shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create({o.glDebug});
@@ -221,6 +250,7 @@ int runRecord(const app::Options& o) {
                [&](Settings& s) { app::configure(s, preset, o.sets); });
 
     VideoEncoder encoder(o.output, size, o.recordFps);
+    const Interrupts interrupts;
     const Progress progress(frames);
     FrameInput in;
     in.size = {size.width, size.height};
@@ -236,6 +266,11 @@ int runRecord(const app::Options& o) {
         r.render(in);
         encoder.write(r.readOutput());
         progress.show(i + 1);
+        if (interrupts.happened()) {
+            // The encoder's destructor stops ffmpeg and removes its unfinished file.
+            throw RuntimeError("record was interrupted after " + std::to_string(i + 1) + " of " +
+                               std::to_string(frames) + " frames; nothing was written");
+        }
     }
     encoder.finish();
     app::reportGlErrors(*ctx);

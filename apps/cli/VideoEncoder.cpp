@@ -13,6 +13,7 @@
 #include <fstream>
 #include <spawn.h>
 #include <sstream>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -74,13 +75,30 @@ void checkVideoName(const std::filesystem::path& path, Size2 size, const std::st
     }
 }
 
+void checkVideoLength(const std::filesystem::path& path, Size2 size, int frames) {
+    constexpr double kMaxGifBytes = 512.0 * 1024.0 * 1024.0;
+    const Format* f = formatOf(path);
+    const double bytes = 4.0 * size.width * size.height * frames;
+    if (f != nullptr && std::string(f->extension) == ".gif" && bytes > kMaxGifBytes) {
+        throw UsageError("a .gif's palette is made from the whole clip, so ffmpeg holds every "
+                         "frame until the end: " +
+                         std::to_string(frames) + " frames of " + std::to_string(size.width) + "x" +
+                         std::to_string(size.height) + " take " +
+                         std::to_string(static_cast<long long>(bytes / (1024.0 * 1024.0))) +
+                         " MiB, more than 512 MiB; record fewer or smaller frames, or write "
+                         ".webp or .mp4");
+    }
+}
+
 std::string findFfmpeg() {
     const char* path = std::getenv("PATH");
     std::istringstream dirs(path != nullptr ? path : "");
     std::string dir;
     while (std::getline(dirs, dir, ':')) {
         const std::string candidate = (dir.empty() ? std::string(".") : dir) + "/ffmpeg";
-        if (::access(candidate.c_str(), X_OK) == 0) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec) &&
+            ::access(candidate.c_str(), X_OK) == 0) {
             return candidate;
         }
     }
@@ -89,13 +107,69 @@ std::string findFfmpeg() {
                        "ffmpeg) or render stills with 'parkfx render'");
 }
 
+namespace {
+
+/// `fd` moved above the standard descriptors (a parent started with one of them closed
+/// gets it back from mkstemp or pipe), close-on-exec; -1 stays -1.
+int aboveStandard(int fd) {
+    if (fd < 0 || fd > 2) {
+        return fd;
+    }
+    const int moved = ::fcntl(fd, F_DUPFD_CLOEXEC, 3);
+    ::close(fd);
+    return moved;
+}
+
+void waitFor(int pid, int& status) {
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+}
+
+} // namespace
+
 VideoEncoder::VideoEncoder(const std::filesystem::path& path, Size2 size, int fps)
-    : m_path(path), m_part(path.string() + ".part"), m_log(path.string() + ".log"), m_size(size) {
+    : m_path(path), m_size(size) {
     const Format* format = formatOf(path);
     if (format == nullptr) {
         throw RuntimeError("internal error: no video format for '" + path.string() + "'");
     }
     const std::string ffmpeg = findFfmpeg();
+    // The clip goes to a new file beside its name (renamed at the end), ffmpeg's messages to
+    // a file in the temporary directory: no file of the user's is touched on the way.
+    std::string part = path.string() + ".part-XXXXXX";
+    const int partFd = ::mkstemp(part.data());
+    if (partFd < 0) {
+        throw RuntimeError("cannot make a file beside '" + path.string() +
+                           "': " + std::strerror(errno));
+    }
+    // mkstemp makes it 0600; the finished clip gets the usual 0666 less the umask.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(partFd, 0666 & ~mask);
+    ::close(partFd);
+    m_part = part;
+    std::string log = (std::filesystem::temp_directory_path() / "parkfx-ffmpeg-XXXXXX").string();
+    const int logFd = aboveStandard(::mkstemp(log.data()));
+    int fds[2] = {-1, -1};
+    const bool piped = ::pipe(fds) == 0;
+    fds[0] = aboveStandard(fds[0]);
+    fds[1] = aboveStandard(fds[1]);
+    if (logFd < 0 || !piped || fds[0] < 0 || fds[1] < 0) {
+        const int error = errno;
+        for (int fd : {logFd, fds[0], fds[1]}) {
+            if (fd >= 0) {
+                ::close(fd);
+            }
+        }
+        std::error_code ec;
+        std::filesystem::remove(m_part, ec);
+        if (logFd >= 0) {
+            std::filesystem::remove(log, ec);
+        }
+        throw RuntimeError(std::string("cannot set up ffmpeg's input and messages: ") +
+                           std::strerror(error));
+    }
+    m_log = log;
     std::vector<std::string> args = {
         ffmpeg,      "-hide_banner",
         "-loglevel", "error",
@@ -106,30 +180,39 @@ VideoEncoder::VideoEncoder(const std::filesystem::path& path, Size2 size, int fp
         "-r",        std::to_string(fps),
         "-i",        "pipe:0"};
     args.insert(args.end(), format->args.begin(), format->args.end());
-    args.push_back(m_part.string());
+    // "file:" so that a colon in the name is not read as a protocol, a '-' not as an option.
+    args.push_back("file:" + m_part.string());
 
-    int fds[2];
-    if (::pipe(fds) != 0) {
-        throw RuntimeError(std::string("cannot make a pipe to ffmpeg: ") + std::strerror(errno));
-    }
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-    posix_spawn_file_actions_addclose(&actions, fds[1]);
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, m_log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                     0644);
+    posix_spawn_file_actions_adddup2(&actions, logFd, 2);
+    for (int fd : {fds[0], fds[1], logFd}) {
+        posix_spawn_file_actions_addclose(&actions, fd);
+    }
+    // A process group of its own: Ctrl-C reaches parkfx, which stops ffmpeg and cleans up,
+    // rather than ffmpeg finishing a file nobody asked for.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
     std::vector<char*> argv;
     for (std::string& a : args) {
         argv.push_back(a.data());
     }
     argv.push_back(nullptr);
     pid_t pid = -1;
-    const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+    const int rc = posix_spawn(&pid, ffmpeg.c_str(), &actions, &attributes, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
     ::close(fds[0]);
+    ::close(logFd);
     if (rc != 0) {
         ::close(fds[1]);
+        std::error_code ec;
+        std::filesystem::remove(m_log, ec);
+        std::filesystem::remove(m_part, ec);
         throw RuntimeError("cannot start '" + ffmpeg + "': " + std::strerror(rc));
     }
     m_pid = pid;
@@ -143,9 +226,13 @@ VideoEncoder::~VideoEncoder() {
         ::kill(m_pid, SIGTERM);
         stop();
         int status = 0;
-        ::waitpid(m_pid, &status, 0);
-        std::error_code ec;
+        waitFor(m_pid, status);
+    }
+    std::error_code ec;
+    if (!m_finished) {
         std::filesystem::remove(m_part, ec);
+    }
+    if (!m_log.empty()) {
         std::filesystem::remove(m_log, ec);
     }
 }
@@ -185,14 +272,10 @@ void VideoEncoder::write(const Image& frame) {
         if (n <= 0) {
             stop();
             int status = 0;
-            ::waitpid(m_pid, &status, 0);
+            waitFor(m_pid, status);
             m_pid = -1;
-            const std::string why = messages();
-            std::error_code ec;
-            std::filesystem::remove(m_part, ec);
-            std::filesystem::remove(m_log, ec);
             throw RuntimeError("ffmpeg stopped reading frames for '" + m_path.string() +
-                               "': " + why);
+                               "': " + messages());
         }
         bytes += n;
         left -= static_cast<std::size_t>(n);
@@ -202,22 +285,18 @@ void VideoEncoder::write(const Image& frame) {
 void VideoEncoder::finish() {
     stop();
     int status = 0;
-    while (::waitpid(m_pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    waitFor(m_pid, status);
     m_pid = -1;
-    const std::string why = messages();
-    std::error_code ec;
-    std::filesystem::remove(m_log, ec);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::filesystem::remove(m_part, ec);
-        throw RuntimeError("ffmpeg could not write '" + m_path.string() + "': " + why);
+        throw RuntimeError("ffmpeg could not write '" + m_path.string() + "': " + messages());
     }
+    std::error_code ec;
     std::filesystem::rename(m_part, m_path, ec);
     if (ec) {
-        std::filesystem::remove(m_part, ec);
         throw RuntimeError("cannot move the finished video to '" + m_path.string() +
                            "': " + ec.message());
     }
+    m_finished = true;
 }
 
 } // namespace pfx::cli

@@ -2,7 +2,8 @@
 /// Moving pictures through ffmpeg, run as a child process that reads raw RGBA frames on
 /// its standard input: an animated WebP (.webp), a GIF (.gif) or an H.264 video (.mp4),
 /// chosen by the file name. Nothing is written under the name until ffmpeg has finished
-/// without an error: it writes to "NAME.part", renamed at the end, removed on a failure.
+/// without an error: it writes to a new "NAME.part-XXXXXX", renamed at the end, removed
+/// on a failure (and by the destructor, which also stops ffmpeg).
 
 #include "core/Image.h"
 #include "core/Params.h"
@@ -18,6 +19,10 @@ std::string videoFormats();
 /// Throws UsageError (exit 2) unless `path` names one of them; for .mp4 the size must be
 /// even in both sides (H.264's 4:2:0 colour).
 void checkVideoName(const std::filesystem::path& path, Size2 size, const std::string& what);
+
+/// A GIF's palette is made from the whole clip, so ffmpeg holds every frame until the end:
+/// throws UsageError for a .gif whose frames take more than 512 MiB.
+void checkVideoLength(const std::filesystem::path& path, Size2 size, int frames);
 
 /// ffmpeg's path on PATH; throws RuntimeError (exit 1) saying how to install it.
 std::string findFfmpeg();
@@ -37,7 +42,7 @@ public:
     void finish();
 
 private:
-    /// ffmpeg's messages so far (its standard error went to a file).
+    /// ffmpeg's messages so far (its standard error went to a temporary file).
     std::string messages() const;
     void stop();
 
@@ -47,6 +52,7 @@ private:
     Size2 m_size;
     int m_pid = -1;
     int m_input = -1;
+    bool m_finished = false;
 };
 
 } // namespace pfx::cli

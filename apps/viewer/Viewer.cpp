@@ -15,6 +15,7 @@
 #include "viewer/Window.h"
 
 #include <GLFW/glfw3.h>
+#include <glm/geometric.hpp>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -266,8 +267,13 @@ struct Session::State {
         camera.setPose(tour->at(t));
         const CameraPose onTour = camera.pose();
         moveCamera(w, camera, input, dt);
-        if (!(camera.pose() == onTour)) {
-            ui.touring = false; // the user took the camera
+        // The user took the camera. (The orbit mode recomputes the pose from its target
+        // each frame: rounding is not a move.)
+        const CameraPose now = camera.pose();
+        if (glm::length(now.position - onTour.position) > 1e-3f ||
+            std::abs(std::remainder(now.yaw - onTour.yaw, 360.0f)) > 0.01f ||
+            std::abs(now.pitch - onTour.pitch) > 0.01f) {
+            ui.touring = false;
         }
     }
     void keys();

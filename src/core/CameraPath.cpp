@@ -6,6 +6,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -25,12 +26,11 @@ CameraPose looking(glm::vec3 position, glm::vec3 target) {
     return p;
 }
 
-/// Catmull-Rom through b (u = 0) and c (u = 1), a before and d after.
-float catmullRom(float a, float b, float c, float d, float u) {
-    const float u2 = u * u;
-    const float u3 = u2 * u;
-    return 0.5f * ((2.0f * b) + (-a + c) * u + (2.0f * a - 5.0f * b + 4.0f * c - d) * u2 +
-                   (-a + 3.0f * b - 3.0f * c + d) * u3);
+/// A pose as five numbers: x, y, z, yaw, pitch.
+using Values = std::array<float, 5>;
+
+Values valuesOf(const CameraPose& p) {
+    return {p.position.x, p.position.y, p.position.z, p.yaw, p.pitch};
 }
 
 bool finite(const CameraPose& p) {
@@ -55,8 +55,9 @@ CameraPath CameraPath::still(const CameraPose& pose) {
 }
 
 CameraPath CameraPath::orbit(const CameraPose& start, glm::vec3 centre, double seconds) {
-    if (!(seconds > 0.0) || !std::isfinite(seconds)) {
-        throw UsageError("an orbit needs a positive, finite duration");
+    if (!(seconds > 0.0) || !(seconds <= kMaxSeconds)) {
+        throw UsageError("an orbit needs a duration of more than 0 and at most " +
+                         std::to_string(static_cast<int>(kMaxSeconds)) + " s");
     }
     const glm::vec3 d = start.position - centre;
     if (std::sqrt(d.x * d.x + d.z * d.z) < 0.01f) {
@@ -89,6 +90,11 @@ CameraPath CameraPath::keys(std::vector<CameraKey> keys, const std::string& wher
                              std::to_string(keys[i - 1].time) + " then " +
                              std::to_string(keys[i].time) + ")");
         }
+        if (keys[i].time > kMaxSeconds) {
+            throw UsageError(key + ": time " + std::to_string(keys[i].time) +
+                             " s is beyond the longest path, " +
+                             std::to_string(static_cast<int>(kMaxSeconds)) + " s");
+        }
         if (keys[i].pose.pitch < -89.0f || keys[i].pose.pitch > 89.0f) {
             throw UsageError(key + ": pitch must be in [-89, 89] degrees");
         }
@@ -99,11 +105,47 @@ CameraPath CameraPath::keys(std::vector<CameraKey> keys, const std::string& wher
             yaw = prev + std::remainder(yaw - prev, 360.0f);
         }
     }
+    // Each key's rate of change: the difference of its neighbours over the time between them
+    // (a Catmull-Rom spline that knows the keys' times, so the speed does not jump at a key
+    // where the gaps differ). A path that ends where it starts is joined round its end.
+    const std::size_t n = keys.size();
+    const CameraPose& first = keys.front().pose;
+    const CameraPose& last = keys.back().pose;
+    const bool loops = glm::length(first.position - last.position) < 1e-3f &&
+                       std::abs(std::remainder(first.yaw - last.yaw, 360.0f)) < 1e-3f &&
+                       std::abs(first.pitch - last.pitch) < 1e-3f && n > 2;
+    const double total = keys.back().time;
+    const float turns = last.yaw - first.yaw; // the yaw the loop gains, a multiple of 360
+    std::vector<Values> tangents(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Values before = valuesOf(keys[i == 0 ? 0 : i - 1].pose);
+        Values after = valuesOf(keys[i + 1 == n ? n - 1 : i + 1].pose);
+        double tBefore = keys[i == 0 ? 0 : i - 1].time;
+        double tAfter = keys[i + 1 == n ? n - 1 : i + 1].time;
+        if (loops && (i == 0 || i + 1 == n)) {
+            before = valuesOf(keys[n - 2].pose);
+            after = valuesOf(keys[1].pose);
+            tBefore = keys[n - 2].time - total;
+            tAfter = keys[1].time;
+            before[3] -= turns;
+            if (i + 1 == n) { // the same tangent at both ends, seen from the end
+                before[3] += turns;
+                after[3] += turns;
+                tBefore += total;
+                tAfter += total;
+            }
+        }
+        const auto dt = static_cast<float>(tAfter - tBefore);
+        for (std::size_t k = 0; k < tangents[i].size(); ++k) {
+            tangents[i][k] = (after[k] - before[k]) / dt;
+        }
+    }
     CameraPath p;
     p.m_kind = Kind::Keys;
-    p.m_start = keys.front().pose;
-    p.m_duration = keys.back().time;
+    p.m_start = first;
+    p.m_duration = total;
     p.m_keys = std::move(keys);
+    p.m_tangents = std::move(tangents);
     return p;
 }
 
@@ -133,18 +175,26 @@ CameraPose CameraPath::at(double t) const {
     while (m_keys[i + 1].time <= t) {
         ++i;
     }
-    const std::size_t last = m_keys.size() - 1;
-    const CameraPose& a = m_keys[i == 0 ? 0 : i - 1].pose;
-    const CameraPose& b = m_keys[i].pose;
-    const CameraPose& c = m_keys[i + 1].pose;
-    const CameraPose& d = m_keys[std::min(i + 2, last)].pose;
-    const auto u = static_cast<float>((t - m_keys[i].time) / (m_keys[i + 1].time - m_keys[i].time));
-    CameraPose p;
-    for (int k = 0; k < 3; ++k) {
-        p.position[k] = catmullRom(a.position[k], b.position[k], c.position[k], d.position[k], u);
+    // Cubic Hermite on the segment, its tangents scaled by the segment's length in time.
+    const double span = m_keys[i + 1].time - m_keys[i].time;
+    const auto u = static_cast<float>((t - m_keys[i].time) / span);
+    const float u2 = u * u;
+    const float u3 = u2 * u;
+    const float h00 = 2.0f * u3 - 3.0f * u2 + 1.0f;
+    const float h10 = u3 - 2.0f * u2 + u;
+    const float h01 = -2.0f * u3 + 3.0f * u2;
+    const float h11 = u3 - u2;
+    const Values a = valuesOf(m_keys[i].pose);
+    const Values b = valuesOf(m_keys[i + 1].pose);
+    Values v{};
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        v[k] = h00 * a[k] + h01 * b[k] +
+               static_cast<float>(span) * (h10 * m_tangents[i][k] + h11 * m_tangents[i + 1][k]);
     }
-    p.yaw = catmullRom(a.yaw, b.yaw, c.yaw, d.yaw, u);
-    p.pitch = std::clamp(catmullRom(a.pitch, b.pitch, c.pitch, d.pitch, u), -89.0f, 89.0f);
+    CameraPose p;
+    p.position = {v[0], v[1], v[2]};
+    p.yaw = v[3];
+    p.pitch = std::clamp(v[4], -89.0f, 89.0f);
     return p;
 }
 

@@ -61,8 +61,15 @@ CameraPose pose(const nlohmann::json& c, const std::string& where, const std::st
                          " must be {\"position\": [x, y, z], \"yaw\": deg, \"pitch\": deg}");
     }
     CameraPose pose;
-    pose.position = {c["position"][0].get<float>(), c["position"][1].get<float>(),
-                     c["position"][2].get<float>()};
+    for (int i = 0; i < 3; ++i) {
+        const double v = c["position"][static_cast<std::size_t>(i)].get<double>();
+        if (!std::isfinite(static_cast<float>(v))) {
+            throw UsageError(where + ": " + what + ".position[" + std::to_string(i) + "] is " +
+                             c["position"][static_cast<std::size_t>(i)].dump() +
+                             ", beyond a float's range; give a finite number");
+        }
+        pose.position[i] = static_cast<float>(v);
+    }
     pose.yaw = number(c, "yaw", where, what);
     pose.pitch = number(c, "pitch", where, what);
     if (pose.pitch < -89.0f || pose.pitch > 89.0f) {

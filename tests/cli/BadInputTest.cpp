@@ -158,6 +158,10 @@ void writeInputs(const fs::path& dir) {
                               {"time": 1, "position": [2, 2, 10], "yaw": 0, "pitch": 0}])");
     writeFile(dir / "path-overflow.json",
               "[" + key0 + R"(, {"time": 2, "position": [1, 2, 1e999], "yaw": 0, "pitch": 0}])");
+    writeFile(dir / "path-too-long.json",
+              "[" + key0 + R"(, {"time": 3600, "position": [1, 2, 10], "yaw": 0, "pitch": 0}])");
+    writeFile(dir / "preset-position-overflow.json",
+              R"({"name": "x", "camera": {"position": [1e300, 2, 3], "yaw": 0, "pitch": 0}})");
     writeFile(dir / "path-float-overflow.json",
               "[" + key0 + R"(, {"time": 2, "position": [1, 2, 10], "yaw": 1e300, "pitch": 0}])");
     fs::create_directories(dir / "empty-shaders");
@@ -205,6 +209,7 @@ const std::vector<Row> kRows = {
     {"PresetUnknownKey", {"render", "--preset", "{dir}/preset-unknown-key.json"}, 2, {"{dir}/preset-unknown-key.json", "'bogus'"}},
     {"PresetUnknownParameter", {"render", "--preset", "{dir}/preset-unknown-param.json"}, 2, {"{dir}/preset-unknown-param.json", "'nosuch.param'"}},
     {"PresetNumberOverflow", {"render", "--preset", "{dir}/preset-overflow.json"}, 2, {"{dir}/preset-overflow.json", "out of range", "1e999"}},
+    {"PresetCameraBeyondAFloat", {"render", "--preset", "{dir}/preset-position-overflow.json"}, 2, {"{dir}/preset-position-overflow.json", "camera.position[0]", "finite number"}},
     {"PresetWrongValueType", {"render", "--preset", "{dir}/preset-wrong-type.json"}, 2, {"{dir}/preset-wrong-type.json", "camera.fov", "not a number"}},
     // --- the paint image ---
     {"PaintImageMissing", {"render", "--preset", "paint", "--set", "paint.image={dir}/no-such.png"}, 2, {"paint.image", "{dir}/no-such.png", "does not exist"}},
@@ -273,6 +278,8 @@ const std::vector<Row> kRows = {
     {"RecordCameraPathBackwards", {"record", "--camera-path", "{dir}/path-backwards.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-backwards.json", "key 3", "times must increase"}},
     {"RecordCameraPathNumberOverflow", {"record", "--camera-path", "{dir}/path-overflow.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-overflow.json", "finite"}},
     {"RecordCameraPathBeyondAFloat", {"record", "--camera-path", "{dir}/path-float-overflow.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-float-overflow.json", "key 2.yaw", "finite number"}},
+    {"RecordCameraPathTooLong", {"record", "--camera-path", "{dir}/path-too-long.json", "-o", "{dir}/out.webp"}, 2, {"{dir}/path-too-long.json", "key 2", "600 s"}},
+    {"RecordGifTooLong", {"record", "--preset", "showcase", "-o", "{dir}/out.gif"}, 2, {".gif", "1050 frames of 640x360", "512 MiB", ".webp"}},
     {"RecordOrbitCentreNotThreeNumbers", {"record", "--camera-path", "orbit:1,2", "-o", "{dir}/out.webp"}, 2, {"orbit:x,y,z", "'1,2'", "three finite numbers"}},
     {"RecordTourOfAPresetWithoutOne", {"record", "--preset", "park", "--camera-path", "tour", "-o", "{dir}/out.webp"}, 2, {"'park' has no tour"}},
     {"RecordAnimateNotANumber", {"record", "--animate", "dof.enabled=0:1", "-o", "{dir}/out.webp"}, 2, {"dof.enabled", "only numbers"}},

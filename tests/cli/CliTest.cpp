@@ -25,6 +25,8 @@
 #include <utility>
 #include <vector>
 
+#include <sys/stat.h>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -674,7 +676,14 @@ TEST_F(Cli, RecordWritesAnAnimatedWebpOfTheAskedFramesAndSize) {
     ASSERT_EQ(info.exitCode, 0) << info;
     EXPECT_EQ(lineAfter(info.output, "Canvas size: "), "64 x 48") << info;
     EXPECT_EQ(lineAfter(info.output, "Number of frames: "), "6") << info;
-    EXPECT_FALSE(fs::exists(path("orbit.webp.part")));
+    // A file as any other the user makes: 0666 less the umask (not the 0600 of a temp file).
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    EXPECT_EQ(static_cast<unsigned>(fs::status(path("orbit.webp")).permissions()),
+              static_cast<unsigned>(0666 & ~mask));
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_EQ(entry.path().filename().string(), "orbit.webp") << "left beside it";
+    }
 }
 
 TEST_F(Cli, RecordWritesAGifAndAnMp4ThatFfprobeReadsBack) {
@@ -701,8 +710,8 @@ TEST_F(Cli, RecordedFramesFollowTheAnimatedParameter) {
         const RunResult r = runParkfx(args);
         EXPECT_EQ(r.exitCode, 0) << r;
         const RunResult decode =
-            runTool({"ffmpeg", "-v", "error", "-y", "-i", path("fov.gif"), "-vsync", "0", "-f",
-                     "rawvideo", "-pix_fmt", "gray", path("fov.raw")});
+            runTool({"ffmpeg", "-v", "error", "-y", "-i", path("fov.gif"), "-fps_mode",
+                     "passthrough", "-f", "rawvideo", "-pix_fmt", "gray", path("fov.raw")});
         EXPECT_EQ(decode.exitCode, 0) << decode;
         return readFile(path("fov.raw"));
     };
@@ -734,20 +743,49 @@ TEST_F(Cli, RecordWithoutFfmpegSaysHowToGetIt) {
     EXPECT_FALSE(fs::exists(path("out.webp")));
 }
 
+TEST_F(Cli, RecordTakesANameWithAColonAndASpace) {
+    // ffmpeg would read "a:" as a protocol; parkfx hands it the name as a file.
+    const RunResult r = runParkfx({"record", "--preset", "park", "--size", "32x24", "--seconds",
+                                   "0.4", "--fps", "5", "-o", path("a:b c.webp")});
+    ASSERT_EQ(r.exitCode, 0) << r;
+    EXPECT_TRUE(fs::exists(path("a:b c.webp")));
+}
+
+TEST_F(Cli, RecordInterruptedStopsFfmpegAndLeavesNoFile) {
+    // An ffmpeg that, once started, interrupts parkfx (as Ctrl-C would) and reads on.
+    fs::create_directories(path("tools"));
+    fs::create_directories(path("tmp"));
+    writeFile(path("tools/ffmpeg"), "#!/bin/sh\nkill -INT $PPID\nexec cat > /dev/null\n");
+    fs::permissions(path("tools/ffmpeg"), fs::perms::owner_all);
+    const RunResult r =
+        pfx::test::runProcess({"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin",
+                               "TMPDIR=" + path("tmp"), PARKFX_BINARY, "record", "--size", "32x24",
+                               "--seconds", "20", "--fps", "10", "-o", path("out.webp")});
+    EXPECT_EQ(r.exitCode, 1) << r;
+    EXPECT_TRUE(mentions(r, "interrupted"));
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u) << entry.path();
+    }
+    EXPECT_TRUE(fs::is_empty(path("tmp"))) << "ffmpeg's message file was left";
+}
+
 TEST_F(Cli, RecordWhenFfmpegFailsLeavesNoFile) {
     // An ffmpeg that refuses at once: parkfx reports its message, exit 1, nothing left.
     fs::create_directories(path("tools"));
     writeFile(path("tools/ffmpeg"), "#!/bin/sh\necho 'encoder refused the frames' >&2\nexit 1\n");
     fs::permissions(path("tools/ffmpeg"), fs::perms::owner_all);
-    const RunResult r = pfx::test::runProcess(
-        {"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin", PARKFX_BINARY, "record",
-         "--size", "32x24", "--seconds", "2", "--fps", "10", "-o", path("out.gif")});
+    fs::create_directories(path("tmp"));
+    const RunResult r =
+        pfx::test::runProcess({"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin",
+                               "TMPDIR=" + path("tmp"), PARKFX_BINARY, "record", "--size", "32x24",
+                               "--seconds", "2", "--fps", "10", "-o", path("out.gif")});
     EXPECT_EQ(r.exitCode, 1) << r;
     EXPECT_TRUE(mentions(r, "encoder refused the frames"));
     EXPECT_TRUE(mentions(r, path("out.gif")));
     for (const auto& entry : fs::directory_iterator(dir)) {
         EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u) << entry.path();
     }
+    EXPECT_TRUE(fs::is_empty(path("tmp"))) << "ffmpeg's message file was left";
 }
 
 } // namespace

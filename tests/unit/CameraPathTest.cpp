@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -71,6 +72,50 @@ TEST(CameraPath, KeysArePassedThroughAndJoinedSmoothly) {
     }
 }
 
+/// The camera's velocity (position and yaw per second) just before or after `t`.
+std::array<float, 4> velocity(const CameraPath& p, double t, double h) {
+    const CameraPose a = p.at(t);
+    const CameraPose b = p.at(t + h);
+    const float s = static_cast<float>(1.0 / h);
+    return {(b.position.x - a.position.x) * s, (b.position.y - a.position.y) * s,
+            (b.position.z - a.position.z) * s, (b.yaw - a.yaw) * s};
+}
+
+TEST(CameraPath, TheSpeedDoesNotJumpAtAKeyBetweenUnevenGaps) {
+    // Keys 1 s and then 4 s apart: a spline that ignored the times would pass the middle
+    // key at two speeds.
+    const CameraPath p = CameraPath::keys({{0.0, pose(0, 1, 0, 0, 0)},
+                                           {1.0, pose(4, 1, 0, 20, 0)},
+                                           {5.0, pose(12, 1, 6, 60, 0)},
+                                           {8.0, pose(14, 1, 12, 90, 0)}},
+                                          "test");
+    for (const double key : {1.0, 5.0}) {
+        const auto before = velocity(p, key - 1e-3, 1e-3);
+        const auto after = velocity(p, key, 1e-3);
+        for (std::size_t k = 0; k < before.size(); ++k) {
+            EXPECT_NEAR(before[k], after[k], 0.02f * (1.0f + std::abs(before[k])))
+                << "component " << k << " at " << key << " s";
+        }
+    }
+}
+
+TEST(CameraPath, APathThatEndsWhereItStartsLoopsSmoothly) {
+    // A square, ending at its start with a full turn of yaw: the motion going into the end
+    // is the motion coming out of the start.
+    const CameraPath p = CameraPath::keys({{0.0, pose(0, 2, 0, 0, -5)},
+                                           {2.0, pose(10, 2, 0, 90, -5)},
+                                           {5.0, pose(10, 2, 10, 180, -5)},
+                                           {7.0, pose(0, 2, 10, 270, -5)},
+                                           {10.0, pose(0, 2, 0, 360, -5)}},
+                                          "test");
+    const auto end = velocity(p, 10.0 - 1e-3, 1e-3);
+    const auto start = velocity(p, 0.0, 1e-3);
+    for (std::size_t k = 0; k < end.size(); ++k) {
+        EXPECT_NEAR(end[k], start[k], 0.02f * (1.0f + std::abs(end[k]))) << "component " << k;
+    }
+    EXPECT_GT(std::abs(start[2]) + std::abs(start[0]), 1.0f) << "it moves at the seam";
+}
+
 TEST(CameraPath, YawTurnsTheShorterWay) {
     const CameraPath p =
         CameraPath::keys({{0.0, pose(0, 1, 0, 170, 0)}, {1.0, pose(0, 1, 0, -170, 0)}}, "test");
@@ -95,6 +140,8 @@ TEST(CameraPath, BadKeysAreRefusedByName) {
     EXPECT_NE(message({{0.0, {}}, {1.0, pose(NAN, 0, 0, 0, 0)}}).find("key 2 has a number"),
               std::string::npos);
     EXPECT_NE(message({{0.0, {}}, {1.0, pose(0, 0, 0, 0, 95)}}).find("pitch must be in"),
+              std::string::npos);
+    EXPECT_NE(message({{0.0, {}}, {1e9, {}}}).find("beyond the longest path, 600 s"),
               std::string::npos);
 }
 
