@@ -751,41 +751,45 @@ TEST_F(Cli, RecordTakesANameWithAColonAndASpace) {
     EXPECT_TRUE(fs::exists(path("a:b c.webp")));
 }
 
-TEST_F(Cli, RecordInterruptedStopsFfmpegAndLeavesNoFile) {
-    // An ffmpeg that, once started, interrupts parkfx (as Ctrl-C would) and reads on.
-    fs::create_directories(path("tools"));
-    fs::create_directories(path("tmp"));
-    writeFile(path("tools/ffmpeg"), "#!/bin/sh\nkill -INT $PPID\nexec cat > /dev/null\n");
-    fs::permissions(path("tools/ffmpeg"), fs::perms::owner_all);
-    const RunResult r =
-        pfx::test::runProcess({"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin",
-                               "TMPDIR=" + path("tmp"), PARKFX_BINARY, "record", "--size", "32x24",
-                               "--seconds", "20", "--fps", "10", "-o", path("out.webp")});
-    EXPECT_EQ(r.exitCode, 1) << r;
-    EXPECT_TRUE(mentions(r, "interrupted"));
+/// parkfx record with `script` as the ffmpeg on PATH, writing `output` in the test's
+/// directory; its temporary directory is the test's tmp/, to see what is left there.
+RunResult recordWithFakeFfmpeg(const fs::path& dir, const std::string& script,
+                               const std::string& output) {
+    fs::create_directories(dir / "tools");
+    fs::create_directories(dir / "tmp");
+    writeFile(dir / "tools" / "ffmpeg", script);
+    fs::permissions(dir / "tools" / "ffmpeg", fs::perms::owner_all);
+    return pfx::test::runProcess(
+        {"/usr/bin/env", "PATH=" + (dir / "tools").string() + ":/usr/bin:/bin",
+         "TMPDIR=" + (dir / "tmp").string(), PARKFX_BINARY, "record", "--size", "32x24",
+         "--seconds", "20", "--fps", "10", "-o", (dir / output).string()});
+}
+
+/// Nothing named out.* beside the clip, nothing in the test's tmp/.
+void expectNothingLeft(const fs::path& dir) {
     for (const auto& entry : fs::directory_iterator(dir)) {
         EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u) << entry.path();
     }
-    EXPECT_TRUE(fs::is_empty(path("tmp"))) << "ffmpeg's message file was left";
+    EXPECT_TRUE(fs::is_empty(dir / "tmp")) << "ffmpeg's message file was left";
+}
+
+TEST_F(Cli, RecordInterruptedStopsFfmpegAndLeavesNoFile) {
+    // An ffmpeg that, once started, interrupts parkfx (as Ctrl-C would) and reads on.
+    const RunResult r =
+        recordWithFakeFfmpeg(dir, "#!/bin/sh\nkill -INT $PPID\nexec cat > /dev/null\n", "out.webp");
+    EXPECT_EQ(r.exitCode, 1) << r;
+    EXPECT_TRUE(mentions(r, "interrupted"));
+    expectNothingLeft(dir);
 }
 
 TEST_F(Cli, RecordWhenFfmpegFailsLeavesNoFile) {
     // An ffmpeg that refuses at once: parkfx reports its message, exit 1, nothing left.
-    fs::create_directories(path("tools"));
-    writeFile(path("tools/ffmpeg"), "#!/bin/sh\necho 'encoder refused the frames' >&2\nexit 1\n");
-    fs::permissions(path("tools/ffmpeg"), fs::perms::owner_all);
-    fs::create_directories(path("tmp"));
-    const RunResult r =
-        pfx::test::runProcess({"/usr/bin/env", "PATH=" + path("tools") + ":/usr/bin:/bin",
-                               "TMPDIR=" + path("tmp"), PARKFX_BINARY, "record", "--size", "32x24",
-                               "--seconds", "2", "--fps", "10", "-o", path("out.gif")});
+    const RunResult r = recordWithFakeFfmpeg(
+        dir, "#!/bin/sh\necho 'encoder refused the frames' >&2\nexit 1\n", "out.gif");
     EXPECT_EQ(r.exitCode, 1) << r;
     EXPECT_TRUE(mentions(r, "encoder refused the frames"));
     EXPECT_TRUE(mentions(r, path("out.gif")));
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        EXPECT_NE(entry.path().filename().string().rfind("out.", 0), 0u) << entry.path();
-    }
-    EXPECT_TRUE(fs::is_empty(path("tmp"))) << "ffmpeg's message file was left";
+    expectNothingLeft(dir);
 }
 
 } // namespace
