@@ -69,6 +69,8 @@ if(PARKFX_BUILD_VIEWER)
         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke/viewer-ui-scale.sh" "$<TARGET_FILE:parkfx>"
                 "${XVFB_RUN}")
     set_tests_properties(viewer-ui-scale PROPERTIES LABELS smoke TIMEOUT 300)
+    set_tests_properties(viewer-smoke viewer-ui-scale PROPERTIES
+        ENVIRONMENT "PARKFX_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/parkfx-cache")
 endif()
 
 # The real parkfx binary run with good and bad command lines.
@@ -77,15 +79,18 @@ parkfx_precompile(parkfx_cli_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_cli_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_cli_tests PRIVATE PARKFX_BINARY="$<TARGET_FILE:parkfx>")
 add_dependencies(parkfx_cli_tests parkfx)
+# The program cache of every parkfx the tests run is the build's, not the user's.
 gtest_discover_tests(parkfx_cli_tests DISCOVERY_TIMEOUT 60
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    PROPERTIES LABELS cli TIMEOUT 120)
+    PROPERTIES LABELS cli TIMEOUT 120
+               ENVIRONMENT "PARKFX_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/parkfx-cache")
 
 # The soak run, short (a warm-up and two laps of 100 frames of the `all` preset at 64x48): no GL
 # object may be left over (the 10,000-frame run is `parkfx soak`, docs/robustness.md).
 add_test(NAME soak COMMAND parkfx soak --frames 200 --size 64x48)
 # The longest test: started first (COST), so the others run beside it.
-set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300 COST 10000)
+set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 300 COST 10000
+    ENVIRONMENT "PARKFX_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/parkfx-cache")
 
 # Fuzz targets (tests/fuzz). In every build each one's replay runs its corpus, in which every
 # input a fuzzing run found to fail is kept as a regression (a plain test, label unit, so the

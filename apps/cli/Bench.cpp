@@ -491,7 +491,7 @@ int runBench(const app::Options& o) {
     const int frames = o.frames.value_or(120);
 
     const auto t0 = Clock::now();
-    auto ctx = gl::HeadlessContext::create({false});
+    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, false));
     const double contextMs = msSince(t0);
     for (const Size2 size : sizes) {
         gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
@@ -556,6 +556,7 @@ int runBench(const app::Options& o) {
         }
     }
     out["startup_ms"] = startup.ms;
+    out["program_cache"] = app::programCacheSummary(*ctx, o);
     const nlohmann::json& startupMs = startup.ms;
     std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "
                 "%.1f ms (made while the shaders compiled), first frame %.1f ms; %.1f ms to the "
@@ -563,6 +564,8 @@ int runBench(const app::Options& o) {
                 startupMs["context"].get<double>(), startupMs["shaders"].get<double>(),
                 startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0),
                 startupMs.value("total_to_first_frame", 0.0));
+    std::printf("program cache: %s\n", out["program_cache"].get<std::string>().c_str());
+    app::printProgramCacheProblem(*ctx);
     if (!o.benchJson.empty()) {
         writeFile(o.benchJson, out.dump(2) + "\n", "--json file");
         std::printf("wrote %s\n", o.benchJson.c_str());

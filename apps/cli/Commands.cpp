@@ -55,7 +55,7 @@ int runRender(const app::Options& o) {
     checkWritable(o.output, "output file");
     checkPngName(o.output, "output file");
     auto files = app::shaderFiles(o.shaderDir);
-    auto ctx = gl::HeadlessContext::create({o.glDebug});
+    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, o.glDebug));
     app::printDriverNotes(*ctx);
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
@@ -71,6 +71,7 @@ int runRender(const app::Options& o) {
             std::cout << p.string() << "\n";
         }
     }
+    app::printProgramCacheProblem(*ctx);
     app::reportGlErrors(*ctx);
     return kExitOk;
 }
@@ -81,7 +82,7 @@ int runGallery(const app::Options& o) {
         app::validateSettings(p, o.sets);
     }
     auto files = app::shaderFiles(o.shaderDir);
-    auto ctx = gl::HeadlessContext::create({true});
+    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, true));
     app::printDriverNotes(*ctx);
     requireDrawingDriver(*ctx);
     const Size2 size = o.size.value_or(kDefaultSize);
@@ -98,6 +99,7 @@ int runGallery(const app::Options& o) {
         savePng(file, r.readOutput());
         std::cout << "  " << file.string() << "\n";
     }
+    app::printProgramCacheProblem(*ctx);
     app::reportGlErrors(*ctx);
     return kExitOk;
 }

@@ -242,7 +242,7 @@ int runRecord(const app::Options& o) {
     checkWritable(o.output, "output file");
 
     auto files = app::shaderFiles(o.shaderDir);
-    auto ctx = gl::HeadlessContext::create({o.glDebug});
+    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, o.glDebug));
     app::printDriverNotes(*ctx);
     requireDrawingDriver(*ctx);
     gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
@@ -273,6 +273,7 @@ int runRecord(const app::Options& o) {
         }
     }
     encoder.finish();
+    app::printProgramCacheProblem(*ctx);
     app::reportGlErrors(*ctx);
     std::cout << o.output << " (" << frames << " frames, " << size.width << "x" << size.height
               << ", " << o.recordFps << " fps)\n";

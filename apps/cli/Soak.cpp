@@ -193,7 +193,7 @@ int runSoak(const app::Options& o) {
                                               {0, 0},
                                               {1, 1}};
 
-    auto ctx = gl::HeadlessContext::create({true});
+    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, true));
     app::printDriverNotes(*ctx);
     for (const glm::ivec2 s : lapSizes) {
         gl::checkTargetSize(ctx->info(), s, "soak size");

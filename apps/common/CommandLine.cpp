@@ -18,6 +18,9 @@ void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::st
     app.add_option("--set", sets, "set a parameter: --set key=value (repeatable)")->take_all();
     app.add_option("--shaders", o.shaderDir,
                    "load shaders from this directory instead of the built-in copy");
+    app.add_flag("!--no-program-cache", o.programCache,
+                 "compile every program at start: neither read nor write parkfx's program "
+                 "cache (under the user's cache folder)");
 }
 
 } // namespace

@@ -40,6 +40,7 @@ struct Options {
     std::string dumpTargets; ///< render: directory
     std::string shaderDir;   ///< load shaders from here instead of the embedded copy
     bool glDebug = true;
+    bool programCache = true; ///< --no-program-cache: compile every program at start
     // list
     bool listParams = false;
     bool listJson = false;

@@ -3,6 +3,7 @@
 
 #include "common/FrontEnd.h"
 
+#include "common/CommandLine.h"
 #include "core/Error.h"
 #include "gl/Context.h"
 #include "render/Embedded.h"
@@ -10,6 +11,7 @@
 #include "render/Renderer.h"
 #include "render/Settings.h"
 
+#include <cstdlib>
 #include <iostream>
 
 namespace pfx::app {
@@ -45,6 +47,49 @@ void reportGlErrors(gl::Context& ctx) {
 void validateSettings(const Preset& preset, const std::vector<std::string>& sets) {
     Settings settings;
     configure(settings, preset, sets);
+}
+
+gl::ContextOptions contextOptions(const Options& o, bool debug) {
+    gl::ContextOptions options;
+    options.debug = debug;
+    if (o.programCache) {
+        options.programCache = programCacheDir();
+    }
+    return options;
+}
+
+std::filesystem::path programCacheDir() {
+    if (const char* dir = std::getenv("PARKFX_CACHE_DIR"); dir != nullptr && *dir != '\0') {
+        return std::filesystem::path(dir) / "programs";
+    }
+    if (const char* dir = std::getenv("XDG_CACHE_HOME"); dir != nullptr && *dir != '\0') {
+        return std::filesystem::path(dir) / "parkfx" / "programs";
+    }
+    if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+        return std::filesystem::path(home) / ".cache" / "parkfx" / "programs";
+    }
+    return {};
+}
+
+std::string programCacheSummary(const gl::Context& ctx, const Options& o) {
+    if (const auto& cache = ctx.programCache()) {
+        return cache->summary() + " in " + cache->dir().string();
+    }
+    if (!o.programCache) {
+        return "off (--no-program-cache)";
+    }
+    if (!ctx.info().hasProgramBinary) {
+        return "off: this driver offers no program binary format";
+    }
+    return "off: neither PARKFX_CACHE_DIR, XDG_CACHE_HOME nor HOME is set";
+}
+
+void printProgramCacheProblem(const gl::Context& ctx) {
+    if (const auto& cache = ctx.programCache(); cache && !cache->problem().empty()) {
+        std::cerr << "parkfx: note: the program cache could not be written (" << cache->problem()
+                  << "); programs are compiled at every start (--no-program-cache turns the "
+                     "cache off)\n";
+    }
 }
 
 std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {

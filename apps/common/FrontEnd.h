@@ -3,8 +3,10 @@
 /// (checked before a context opens), the shader sources, and what the context reports
 /// (its driver's notes, its GL errors).
 
+#include "gl/Context.h"
 #include "gl/ShaderSource.h"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,8 +15,8 @@ namespace pfx {
 struct Preset;
 class Renderer;
 class Settings;
-namespace gl {
-class Context;
+namespace app {
+struct Options;
 }
 } // namespace pfx
 
@@ -34,6 +36,17 @@ void reportGlErrors(gl::Context& ctx);
 
 /// What this driver lacks (gl::driverNotes), on stderr.
 void printDriverNotes(const gl::Context& ctx);
+
+/// The context's options for a front end: a debug context or not, and parkfx's program
+/// cache in programCacheDir() unless --no-program-cache was given.
+gl::ContextOptions contextOptions(const Options& o, bool debug);
+/// Where programs are cached: $PARKFX_CACHE_DIR/programs, $XDG_CACHE_HOME/parkfx/programs or
+/// ~/.cache/parkfx/programs, the first whose variable is set; empty when none is.
+std::filesystem::path programCacheDir();
+/// "12 loaded, 3 compiled (3 new)", or why there is no cache.
+std::string programCacheSummary(const gl::Context& ctx, const Options& o);
+/// A note when the program cache could not be written (the programs are compiled each start).
+void printProgramCacheProblem(const gl::Context& ctx);
 
 /// The built-in shaders, or those of `dir` when it is not empty.
 std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir);

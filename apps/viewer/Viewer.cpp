@@ -203,8 +203,9 @@ void checkOptions(const Preset& first, const app::Options& o) {
 struct Session::State {
     explicit State(const app::Options& options)
         : o(options), first(findPreset(o.preset)),
-          window((checkOptions(first, o), // bad options before a window opens
-                  WindowContext::create(windowSize(o), "parkfx", o.glDebug))),
+          window(
+              (checkOptions(first, o), // bad options before a window opens
+               WindowContext::create(windowSize(o), "parkfx", app::contextOptions(o, o.glDebug)))),
           imgui(window->window()) {}
 
     static glm::ivec2 windowSize(const app::Options& o) {
@@ -304,6 +305,7 @@ Session::Session(const app::Options& o) : m(std::make_unique<State>(o)) {
     s.renderer = std::make_unique<Renderer>(
         *s.window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
         [&](Settings& settings) { app::configure(settings, s.first, o.sets); });
+    app::printProgramCacheProblem(*s.window);
     s.ui.actions = s.renderer->actions();
     s.ui.recordItems = o.viewFrames > 0; // finish() reports the panel's size
     applyPreset(s.first);

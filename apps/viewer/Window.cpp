@@ -8,8 +8,8 @@
 namespace pfx::viewer {
 
 std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std::string& title,
-                                                     bool debug) {
-    GLFWwindow* window = openWindow(size, title, debug);
+                                                     const gl::ContextOptions& options) {
+    GLFWwindow* window = openWindow(size, title, options.debug);
     if (window == nullptr) {
         const std::string why = windowError();
         glfwTerminate();
@@ -20,7 +20,7 @@ std::unique_ptr<WindowContext> WindowContext::create(glm::ivec2 size, const std:
     glfwSwapInterval(1);
     std::unique_ptr<WindowContext> ctx(new WindowContext());
     ctx->m_window = window;
-    ctx->initialiseGl("GLFW window", gl::ContextOptions{debug});
+    ctx->initialiseGl("GLFW window", options);
     return ctx;
 }
 

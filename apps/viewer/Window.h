@@ -17,7 +17,7 @@ class WindowContext : public gl::Context {
 public:
     /// Throws RuntimeError with a one-line reason (no display, no OpenGL 3.3).
     static std::unique_ptr<WindowContext> create(glm::ivec2 size, const std::string& title,
-                                                 bool debug);
+                                                 const gl::ContextOptions& options);
     ~WindowContext() override;
 
     GLFWwindow* window() const { return m_window; }

@@ -11,7 +11,8 @@ namespace {
 
 constexpr const char* kEmulationAllowed =
     "allowed: no-debug, no-timer, no-anisotropy, no-polygon-mode, no-clip-distance, "
-    "no-float-linear, no-readback, max-size=N (1..65536), memory=N (MiB, 1..16777216)";
+    "no-float-linear, no-readback, no-program-binary, max-size=N (1..65536), memory=N (MiB, "
+    "1..16777216)";
 
 long long emulationNumber(std::string_view item, std::string_view value, long long max) {
     long long n = 0;
@@ -53,6 +54,8 @@ DriverEmulation parseDriverEmulation(std::string_view text) {
             e.noFloatLinear = true;
         } else if (item == "no-readback") {
             e.noTextureReadback = true;
+        } else if (item == "no-program-binary") {
+            e.noProgramBinary = true;
         } else if (name == "max-size" && eq != std::string_view::npos) {
             e.maxTargetSize = static_cast<int>(emulationNumber(item, value, 65536));
         } else if (name == "memory" && eq != std::string_view::npos) {
@@ -73,6 +76,7 @@ void applyEmulation(GlInfo& info, const DriverEmulation& e) {
     info.hasClipDistance = info.hasClipDistance && !e.noClipDistance;
     info.hasFloatLinear = info.hasFloatLinear && !e.noFloatLinear;
     info.hasTextureReadback = info.hasTextureReadback && !e.noTextureReadback;
+    info.hasProgramBinary = info.hasProgramBinary && !e.noProgramBinary;
     if (e.maxTargetSize > 0) {
         info.maxTextureSize = std::min(info.maxTextureSize, e.maxTargetSize);
         info.maxRenderbufferSize = std::min(info.maxRenderbufferSize, e.maxTargetSize);
@@ -94,6 +98,10 @@ void Context::initialiseGl(std::string kind, const ContextOptions& options) {
     }
     if (options.debug) {
         m_debug.install(m_info);
+    }
+    if (!options.programCache.empty() && m_info.hasProgramBinary) {
+        m_programCache =
+            std::make_shared<ProgramCache>(options.programCache, driverIdentity(m_info));
     }
 }
 

@@ -4,7 +4,9 @@
 /// The context is created before and destroyed after every GL object.
 
 #include "gl/Debug.h"
+#include "gl/ProgramCache.h"
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -24,8 +26,9 @@ struct DriverEmulation {
     bool noClipDistance = false;
     bool noFloatLinear = false;
     bool noTextureReadback = false;
-    int maxTargetSize = 0;   ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
-    long long memoryMiB = 0; ///< "memory=N": N MiB of GPU memory
+    bool noProgramBinary = false; ///< "no-program-binary": as if no program binary format
+    int maxTargetSize = 0;        ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
+    long long memoryMiB = 0;      ///< "memory=N": N MiB of GPU memory
 };
 /// Parses the comma-separated list; throws UsageError naming the bad item and what is allowed.
 DriverEmulation parseDriverEmulation(std::string_view text);
@@ -36,6 +39,9 @@ struct ContextOptions {
     bool debug = true; ///< ask for a debug context and install the message callback
     /// Read PARKFX_GL_EMULATE from the environment (a bad value is a UsageError).
     bool readEnvironment = true;
+    /// parkfx's program binary cache (gl/ProgramCache.h) in this folder; none when empty or
+    /// where the driver offers no program binary format.
+    std::filesystem::path programCache;
 };
 
 class Context {
@@ -48,6 +54,10 @@ public:
     DebugOutput& debug() { return m_debug; }
     /// "headless EGL (device)", "headless EGL (surfaceless)", "GLFW window".
     const std::string& kind() const { return m_kind; }
+    /// The program cache every ShaderLibrary on this context uses; null when there is none.
+    const std::shared_ptr<ProgramCache>& programCache() const { return m_programCache; }
+    /// Replaces it (tests: a cache of their own); renderers made after use the new one.
+    void setProgramCache(std::shared_ptr<ProgramCache> cache) { m_programCache = std::move(cache); }
 
 protected:
     Context() = default;
@@ -58,6 +68,7 @@ protected:
     GlInfo m_info;
     DebugOutput m_debug;
     std::string m_kind;
+    std::shared_ptr<ProgramCache> m_programCache;
 };
 
 class HeadlessContext : public Context {

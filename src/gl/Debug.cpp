@@ -105,6 +105,7 @@ GlInfo queryGlInfo() {
     info.hasBaseVertex = !es;
     info.hasSampleCounts = !es;
     info.hasSrgbSwitch = !es;
+    info.hasProgramBinary = programBinaryFormats() > 0;
 #if defined(__EMSCRIPTEN__)
     info.webgl = true;
     // GL_RENDERER says only "WebKit WebGL"; the GPU (or SwiftShader, a software

@@ -38,7 +38,9 @@ struct GlInfo {
     bool hasBaseVertex = true;      ///< glDrawElementsInstancedBaseVertex (not in ES 3.0)
     bool hasSampleCounts = true;    ///< GL_SAMPLES_PASSED queries (ES: any-samples only)
     bool hasSrgbSwitch = true;      ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
-    bool webgl = false;             ///< the context is a browser's WebGL2
+    /// glGetProgramBinary with at least one format (not in WebGL2): the program cache.
+    bool hasProgramBinary = false;
+    bool webgl = false; ///< the context is a browser's WebGL2
     /// Memory the render targets may use, in MiB; 0 where the driver does not say.
     /// NVIDIA (NVX_gpu_memory_info): dedicated memory; AMD (ATI_meminfo): free texture
     /// memory; software renderers: the free system memory.

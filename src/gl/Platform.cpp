@@ -3,6 +3,9 @@
 
 #include "gl/Platform.h"
 
+#include "gl/ProgramCache.h"
+
+#include <algorithm>
 #include <cstring>
 
 namespace pfx::gl {
@@ -82,5 +85,53 @@ bool allowParallelCompile() {
     }
     return false;
 }
+
+#if defined(__EMSCRIPTEN__)
+
+// WebGL2 has no program binaries.
+int programBinaryFormats() {
+    return 0;
+}
+void keepProgramBinary(GLuint) {}
+void loadProgramBinary(GLuint, const ProgramBinary&) {}
+ProgramBinary readProgramBinary(GLuint) {
+    return {};
+}
+
+#else
+
+int programBinaryFormats() {
+    if (currentVersion() < 41 && !hasExtension("GL_ARB_get_program_binary")) {
+        return 0;
+    }
+    GLint formats = 0;
+    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &formats);
+    return formats;
+}
+
+void keepProgramBinary(GLuint id) {
+    glProgramParameteri(id, GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
+}
+
+void loadProgramBinary(GLuint id, const ProgramBinary& binary) {
+    glProgramBinary(id, binary.format, binary.bytes.data(),
+                    static_cast<GLsizei>(binary.bytes.size()));
+}
+
+ProgramBinary readProgramBinary(GLuint id) {
+    GLint length = 0;
+    glGetProgramiv(id, GL_PROGRAM_BINARY_LENGTH, &length);
+    ProgramBinary binary;
+    if (length <= 0) {
+        return binary;
+    }
+    binary.bytes.resize(static_cast<std::size_t>(length));
+    GLsizei written = 0;
+    glGetProgramBinary(id, length, &written, &binary.format, binary.bytes.data());
+    binary.bytes.resize(static_cast<std::size_t>(std::max(written, 0)));
+    return binary;
+}
+
+#endif
 
 } // namespace pfx::gl

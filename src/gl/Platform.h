@@ -52,4 +52,15 @@ bool hasExtension(const char* name);
 /// ARB_parallel_shader_compile); false where it has neither.
 bool allowParallelCompile();
 
+struct ProgramBinary;
+/// How many program binary formats the driver offers (0 in WebGL2, or before GL 4.1
+/// without ARB_get_program_binary).
+int programBinaryFormats();
+/// Asks the driver to keep program `id`'s binary (before its link).
+void keepProgramBinary(GLuint id);
+/// Loads `binary` into program `id` (glProgramBinary); its link status says if it took.
+void loadProgramBinary(GLuint id, const ProgramBinary& binary);
+/// Program `id`'s binary; empty bytes where the driver gives none.
+ProgramBinary readProgramBinary(GLuint id);
+
 } // namespace pfx::gl

@@ -1,6 +1,7 @@
 #include "gl/Program.h"
 
 #include "core/Error.h"
+#include "gl/ProgramCache.h"
 #include "gl/ShaderError.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -43,14 +44,12 @@ struct StartedShader {
     std::vector<std::string> files; ///< for the log's file:line
 };
 
-StartedShader compile(GLenum stage, const ProgramDesc& desc, const std::string& path,
-                      const ShaderFiles& files, const ShaderTarget& target) {
-    ExpandedShader source = expandShader(files, path, desc.defines, target);
+StartedShader compile(GLenum stage, const std::string& path, const ExpandedShader& source) {
     Shader shader(stage);
     const char* text = source.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
     glCompileShader(shader.id());
-    return {std::move(shader), path, std::move(source.files)};
+    return {std::move(shader), path, source.files};
 }
 
 void check(const StartedShader& s, const ProgramDesc& desc) {
@@ -207,28 +206,56 @@ std::string BlockBindings::names() const {
 }
 
 struct Program::Pending {
-    StartedShader vertex;
-    StartedShader fragment;
+    ExpandedShader vertexSource;
+    ExpandedShader fragmentSource;
     BlockBindings blocks;
+    ProgramCache* cache = nullptr;
+    std::uint64_t sourceHash = 0;
+    bool fromCache = false; ///< the link is glProgramBinary's, not the compiler's
+    std::optional<StartedShader> vertex;
+    std::optional<StartedShader> fragment;
 };
 
 Program Program::build(const ProgramDesc& desc, const ShaderFiles& files,
-                       const BlockBindings& blocks, const ShaderTarget& target) {
-    Program program = start(desc, files, blocks, target);
+                       const BlockBindings& blocks, const ShaderTarget& target,
+                       ProgramCache* cache) {
+    Program program = start(desc, files, blocks, target, cache);
     program.finish();
     return program;
 }
 
-Program Program::start(const ProgramDesc& desc, const ShaderFiles& files,
-                       const BlockBindings& blocks, const ShaderTarget& target) {
-    auto pending = std::make_shared<Pending>(
-        Pending{compile(GL_VERTEX_SHADER, desc, desc.vertex, files, target),
-                compile(GL_FRAGMENT_SHADER, desc, desc.fragment, files, target), blocks});
-    Program program(glCreateProgram(), desc);
-    const GLuint id = program.id();
-    glAttachShader(id, pending->vertex.shader.id());
-    glAttachShader(id, pending->fragment.shader.id());
+void Program::compileAndLink(Pending& pending) const {
+    const GLuint id = this->id();
+    pending.vertex = compile(GL_VERTEX_SHADER, m_desc.vertex, pending.vertexSource);
+    pending.fragment = compile(GL_FRAGMENT_SHADER, m_desc.fragment, pending.fragmentSource);
+    glAttachShader(id, pending.vertex->shader.id());
+    glAttachShader(id, pending.fragment->shader.id());
+    if (pending.cache != nullptr) {
+        keepProgramBinary(id);
+    }
     glLinkProgram(id);
+}
+
+Program Program::start(const ProgramDesc& desc, const ShaderFiles& files,
+                       const BlockBindings& blocks, const ShaderTarget& target,
+                       ProgramCache* cache) {
+    auto pending = std::make_shared<Pending>();
+    pending->vertexSource = expandShader(files, desc.vertex, desc.defines, target);
+    pending->fragmentSource = expandShader(files, desc.fragment, desc.defines, target);
+    pending->blocks = blocks;
+    pending->cache = cache;
+    Program program(glCreateProgram(), desc);
+    if (cache != nullptr) {
+        pending->sourceHash =
+            hash64(pending->fragmentSource.text, hash64(pending->vertexSource.text + '\0'));
+        if (auto binary = cache->load(desc.key(), pending->sourceHash)) {
+            loadProgramBinary(program.id(), *binary);
+            pending->fromCache = true;
+        }
+    }
+    if (!pending->fromCache) {
+        program.compileAndLink(*pending);
+    }
     program.m_pending = std::move(pending);
     return program;
 }
@@ -240,14 +267,30 @@ void Program::finish() {
     const std::shared_ptr<Pending> pending = std::move(m_pending);
     const ProgramDesc& desc = m_desc;
     const GLuint id = this->id();
-    check(pending->vertex, desc);
-    check(pending->fragment, desc);
     GLint ok = GL_FALSE;
-    glGetProgramiv(id, GL_LINK_STATUS, &ok);
-    glDetachShader(id, pending->vertex.shader.id());
-    glDetachShader(id, pending->fragment.shader.id());
-    if (ok != GL_TRUE) {
-        throw ShaderError("program '" + desc.name + "' failed to link:\n" + infoLog(id, true));
+    if (pending->fromCache) {
+        glGetProgramiv(id, GL_LINK_STATUS, &ok);
+        if (ok != GL_TRUE) { // the driver would not take its own binary back: compile
+            pending->cache->refused();
+            pending->fromCache = false;
+            compileAndLink(*pending);
+        }
+    }
+    if (!pending->fromCache) {
+        check(*pending->vertex, desc);
+        check(*pending->fragment, desc);
+        glGetProgramiv(id, GL_LINK_STATUS, &ok);
+        glDetachShader(id, pending->vertex->shader.id());
+        glDetachShader(id, pending->fragment->shader.id());
+        if (ok != GL_TRUE) {
+            throw ShaderError("program '" + desc.name + "' failed to link:\n" + infoLog(id, true));
+        }
+        if (pending->cache != nullptr) {
+            const ProgramBinary binary = readProgramBinary(id);
+            if (!binary.bytes.empty()) {
+                pending->cache->store(desc.key(), pending->sourceHash, binary);
+            }
+        }
     }
 
     // Uniform blocks by name.

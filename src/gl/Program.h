@@ -29,6 +29,8 @@
 
 namespace pfx::gl {
 
+class ProgramCache;
+
 /// A plain uniform of GLSL type T (float, int, glm vectors and matrices), by its place
 /// in the desc's uniform list.
 template <class T> struct Uniform {
@@ -92,15 +94,19 @@ class Program : public Object<ObjectType::Program> {
 public:
     Program() = default;
 
-    /// Compiles and links; throws ShaderError with file:line messages.
+    /// Compiles and links; throws ShaderError with file:line messages. With a `cache`, a
+    /// binary it holds for these sources and this driver is loaded instead of compiling,
+    /// and a program compiled is stored in it.
     static Program build(const ProgramDesc& desc, const ShaderFiles& files,
-                         const BlockBindings& blocks = {}, const ShaderTarget& target = {});
+                         const BlockBindings& blocks = {}, const ShaderTarget& target = {},
+                         ProgramCache* cache = nullptr);
     /// build() in two halves: start() issues the compiles and the link and returns at
     /// once (a driver with KHR_parallel_shader_compile works on them meanwhile);
     /// finish() waits for them, checks them (throwing as build() does) and reads the
     /// uniforms. A started program must be finished before it is used.
     static Program start(const ProgramDesc& desc, const ShaderFiles& files,
-                         const BlockBindings& blocks = {}, const ShaderTarget& target = {});
+                         const BlockBindings& blocks = {}, const ShaderTarget& target = {},
+                         ProgramCache* cache = nullptr);
     void finish();
     bool finished() const { return m_pending == nullptr; }
 
@@ -135,6 +141,7 @@ private:
     static void setValues(GLint location, const glm::vec3* values, int count);
 
     struct Pending; ///< the shaders and the block table, from start() to finish()
+    void compileAndLink(Pending& pending) const;
     ProgramDesc m_desc;
     std::uint64_t m_generation = 0;
     std::vector<GLint> m_locations;

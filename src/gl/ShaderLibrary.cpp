@@ -4,16 +4,17 @@
 
 namespace pfx::gl {
 
-ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files, const ShaderTarget& target)
-    : m_files(std::move(files)), m_target(target) {}
+ShaderLibrary::ShaderLibrary(std::shared_ptr<const ShaderFiles> files, const ShaderTarget& target,
+                             std::shared_ptr<ProgramCache> cache)
+    : m_files(std::move(files)), m_target(target), m_cache(std::move(cache)) {}
 
 const Program& ShaderLibrary::get(const ProgramDesc& desc) {
     const std::string key = desc.key();
     auto it = m_programs.find(key);
     if (it == m_programs.end()) {
-        auto program =
-            std::make_unique<Program>(m_batch ? Program::start(desc, *m_files, m_blocks, m_target)
-                                              : Program::build(desc, *m_files, m_blocks, m_target));
+        auto program = std::make_unique<Program>(
+            m_batch ? Program::start(desc, *m_files, m_blocks, m_target, m_cache.get())
+                    : Program::build(desc, *m_files, m_blocks, m_target, m_cache.get()));
         program->setGeneration(++m_builds);
         it = m_programs.emplace(key, std::move(program)).first;
     }
@@ -56,7 +57,7 @@ ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFi
     ReloadResult result;
     for (auto& [key, program] : m_programs) {
         try {
-            *program = Program::build(program->desc(), *m_files, m_blocks, m_target);
+            *program = Program::build(program->desc(), *m_files, m_blocks, m_target, m_cache.get());
             program->setGeneration(++m_builds);
             ++result.rebuilt;
         } catch (const ShaderError& e) {

@@ -7,6 +7,7 @@
 /// fails keeps its last good version, and the errors are kept for the UI.
 
 #include "gl/Program.h"
+#include "gl/ProgramCache.h"
 #include "gl/ShaderSource.h"
 
 #include <map>
@@ -18,8 +19,11 @@ namespace pfx::gl {
 
 class ShaderLibrary {
 public:
+    /// With a `cache` (gl/ProgramCache.h), programs are loaded from it where it holds
+    /// them and stored in it when compiled, first builds and reloads alike.
     explicit ShaderLibrary(std::shared_ptr<const ShaderFiles> files,
-                           const ShaderTarget& target = {});
+                           const ShaderTarget& target = {},
+                           std::shared_ptr<ProgramCache> cache = nullptr);
 
     /// Builds on first use; throws ShaderError when that first build fails.
     const Program& get(const ProgramDesc& desc);
@@ -46,10 +50,13 @@ public:
     const BlockBindings& blocks() const { return m_blocks; }
     const std::vector<std::string>& lastErrors() const { return m_lastErrors; }
     std::size_t size() const { return m_programs.size(); }
+    /// Null when the library has no cache.
+    const ProgramCache* cache() const { return m_cache.get(); }
 
 private:
     std::shared_ptr<const ShaderFiles> m_files;
     ShaderTarget m_target;
+    std::shared_ptr<ProgramCache> m_cache;
     BlockBindings m_blocks;
     std::map<std::string, std::unique_ptr<Program>> m_programs;
     std::uint64_t m_builds = 0; ///< numbers each build (Program::generation)

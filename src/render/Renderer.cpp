@@ -62,7 +62,8 @@ gl::BlockBindings& claimBlocks(gl::BlockBindings& blocks) {
 
 Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> shaders,
                    StartUp startUp, const ConfigureSettings& configure)
-    : m_context(context), m_shaders(std::move(shaders), context.info().shaderTarget()),
+    : m_context(context),
+      m_shaders(std::move(shaders), context.info().shaderTarget(), context.programCache()),
       m_settings(std::make_unique<Settings>()),
       // Every uniform block is claimed before the first program is asked for.
       m_scene(context.info(), claimBlocks(m_shaders.blocks()).at("Material")),

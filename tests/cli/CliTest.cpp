@@ -221,6 +221,39 @@ TEST_F(Cli, BenchWritesJsonWithPassTimings) {
     }
 }
 
+TEST_F(Cli, TheSecondStartLoadsEveryProgramFromTheCacheAndNoProgramCacheWritesNone) {
+    // Three runs with a cache folder of their own: the first compiles and stores, the second
+    // loads all it needs, the third with --no-program-cache neither reads nor writes.
+    const auto run = [&](const std::string& cache, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"/usr/bin/env", "PARKFX_CACHE_DIR=" + path(cache),
+                                         PARKFX_BINARY,  "bench",
+                                         "--preset",     "all",
+                                         "--size",       "64x48",
+                                         "--frames",     "1",
+                                         "--warmup",     "0",
+                                         "--no-limits",  "--json",
+                                         path("b.json")};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const RunResult r = pfx::test::runProcess(args);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        return nlohmann::json::parse(readFile(path("b.json"))).value("program_cache", "");
+    };
+    const std::string first = run("cache", {});
+    if (first.find("no program binary format") != std::string::npos) {
+        GTEST_SKIP() << first;
+    }
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(first, m, std::regex("^0 loaded, ([0-9]+) compiled"))) << first;
+    const int compiled = std::stoi(m[1]);
+    EXPECT_GT(compiled, 20) << first;
+    EXPECT_EQ(std::distance(fs::directory_iterator(path("cache") + "/programs"),
+                            fs::directory_iterator{}),
+              compiled);
+    EXPECT_EQ(run("cache", {}).rfind(std::to_string(compiled) + " loaded, 0 compiled", 0), 0u);
+    EXPECT_EQ(run("unused", {"--no-program-cache"}), "off (--no-program-cache)");
+    EXPECT_FALSE(fs::exists(path("unused")));
+}
+
 TEST_F(Cli, BenchReportsTheReliefWallsCostPerCoveredPixel) {
     const std::string file = path("relief.json");
     const RunResult r = runParkfx({"bench", "--preset", "relief", "--size", "96x64", "--frames",

@@ -12,7 +12,8 @@
 namespace pfx::test {
 
 gl::HeadlessContext& context() {
-    static std::unique_ptr<gl::HeadlessContext> ctx = gl::HeadlessContext::create({true});
+    static std::unique_ptr<gl::HeadlessContext> ctx =
+        gl::HeadlessContext::create(gl::ContextOptions{});
     return *ctx;
 }
 

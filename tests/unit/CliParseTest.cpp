@@ -27,6 +27,20 @@ Exit fails(const std::vector<std::string>& args) {
     return {};
 }
 
+TEST(CliParseTest, EveryCommandThatDrawsTakesNoProgramCache) {
+    EXPECT_TRUE(ok({"render", "-o", "x.png"}).programCache);
+    for (const char* command : {"view", "render", "gallery", "bench", "soak", "record"}) {
+        SCOPED_TRACE(command);
+        std::vector<std::string> args = {command, "--no-program-cache"};
+        if (std::string(command) == "render" || std::string(command) == "gallery" ||
+            std::string(command) == "record") {
+            args.insert(args.end(), {"-o", std::string(command) == "record" ? "x.webp" : "x.png"});
+        }
+        EXPECT_FALSE(ok(args).programCache);
+    }
+    EXPECT_FALSE(ok({"--no-program-cache"}).programCache);
+}
+
 TEST(CliParseTest, NoSubcommandIsTheViewer) {
     EXPECT_EQ(ok({}).command, Command::View);
     const Options o = ok({"--preset", "dof", "--set", "camera.fov=50"});
