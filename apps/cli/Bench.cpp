@@ -195,38 +195,64 @@ std::string fixed(double v, int decimals) {
     return buf;
 }
 
-/// Prints the rates in one line and returns them as the JSON's "limits" entry.
-nlohmann::json reportRates(const limits::Rates& rates, Size2 size, int repetitions, double ms) {
+/// The rates as JSON objects by format name, and as text (`fetch` and `fill` lists).
+struct RatesText {
     nlohmann::json fetch = nlohmann::json::object();
     nlohmann::json fill = nlohmann::json::object();
     std::string fetchText;
     std::string fillText;
+};
+
+RatesText ratesText(const limits::Rates& rates) {
+    RatesText t;
     for (const TexelFormat f : limits::kTexelFormats) {
         const std::string name(limits::name(f));
-        fetch[name] = numberOrNull(rates.fetch(f));
-        const char* sep = fetchText.empty() ? "" : ", ";
-        fetchText += sep + name + " " + fixed(rates.fetch(f), 3);
-        if (!limits::filtered(f)) { // a filtered read's target is its stored format
-            fill[name] = numberOrNull(rates.fill(f));
-            fillText +=
-                std::string(fillText.empty() ? "" : ", ") + name + " " + fixed(rates.fill(f), 3);
+        t.fetch[name] = numberOrNull(rates.fetch(f));
+        const char* sep = t.fetchText.empty() ? "" : ", ";
+        t.fetchText += sep + name + " " + fixed(rates.fetch(f), 3);
+        if (!limits::filtered(f) && rates.fill(f) > 0.0) { // a filtered read's target is its
+                                                           // stored format
+            t.fill[name] = numberOrNull(rates.fill(f));
+            t.fillText +=
+                std::string(t.fillText.empty() ? "" : ", ") + name + " " + fixed(rates.fill(f), 3);
         }
     }
+    return t;
+}
+
+/// Prints the rates (and those of the compute passes, when measured) and returns them as
+/// the JSON's "limits" entry.
+nlohmann::json reportRates(const limits::Rates& rates, const limits::Rates* compute, Size2 size,
+                           int repetitions, double ms) {
+    const RatesText raster = ratesText(rates);
     std::printf(
         "\nlimit reference %dx%d: fetch %s taps/ns; fill %s px/ns (median of %d, %.0f ms)\n",
-        size.width, size.height, fetchText.c_str(), fillText.c_str(), repetitions, ms);
-    return {{"size", sizeJson(size)},     {"fetch_taps_per_ns", fetch},
-            {"fill_px_per_ns", fill},     {"fetch_taps_per_pixel", LimitReference::kTaps},
-            {"repetitions", repetitions}, {"measure_ms", ms}};
+        size.width, size.height, raster.fetchText.c_str(), raster.fillText.c_str(), repetitions,
+        ms);
+    nlohmann::json out = {
+        {"size", sizeJson(size)},        {"fetch_taps_per_ns", raster.fetch},
+        {"fill_px_per_ns", raster.fill}, {"fetch_taps_per_pixel", LimitReference::kTaps},
+        {"repetitions", repetitions},    {"measure_ms", ms}};
+    if (compute != nullptr) {
+        const RatesText c = ratesText(*compute);
+        std::printf("the same in compute passes: fetch %s taps/ns; fill %s px/ns\n",
+                    c.fetchText.c_str(), c.fillText.c_str());
+        out["compute"] = {{"fetch_taps_per_ns", c.fetch}, {"fill_px_per_ns", c.fill}};
+    }
+    return out;
 }
 
 /// The full-screen passes of the last frame set against `rates`: a table, and the
 /// JSON's "fullscreen" list. `measured`: each pass's median GPU ms.
 nlohmann::json reportLimits(const Renderer& r, const std::map<std::string, double>& measured,
-                            const limits::Rates& rates) {
+                            const limits::Rates& rates, const limits::Rates* compute) {
     nlohmann::json out = nlohmann::json::array();
-    std::printf("  %-24s %10s %10s %11s %8s\n", "full-screen pass", "taps/px", "limit ms",
-                "measured ms", "ratio");
+    // The compute limit: the same work at the compute passes' rates (their raster rate
+    // where they have none, a depth target's fill).
+    const std::optional<limits::Rates> computeRates =
+        compute != nullptr ? std::optional(limits::merged(*compute, rates)) : std::nullopt;
+    std::printf("  %-24s %10s %10s %11s %8s%s\n", "full-screen pass", "taps/px", "limit ms",
+                "measured ms", "ratio", computeRates ? "  compute limit ms" : "");
     for (auto& [name, draws] : r.fullscreenWork()) {
         if (draws.empty()) {
             continue;
@@ -234,9 +260,12 @@ nlohmann::json reportLimits(const Renderer& r, const std::map<std::string, doubl
         const auto m = measured.find(name);
         const limits::PassLimit p = limits::passLimit(
             name, draws, rates, m == measured.end() ? limits::kUnknown : m->second);
-        std::printf("  %-24s %10.1f %10s %11s %8s\n", p.name.c_str(), p.tapsPerPixel,
+        const double computeMs =
+            computeRates ? limits::limitMs(p.draws, *computeRates) : limits::kUnknown;
+        std::printf("  %-24s %10.1f %10s %11s %8s%s\n", p.name.c_str(), p.tapsPerPixel,
                     fixed(p.limitMs, 3).c_str(), fixed(p.measuredMs, 3).c_str(),
-                    fixed(p.ratio, 2).c_str());
+                    fixed(p.ratio, 2).c_str(),
+                    computeRates ? ("  " + fixed(computeMs, 3)).c_str() : "");
         nlohmann::json drawsJson = nlohmann::json::array();
         for (const FullscreenWork& w : p.draws) {
             const double tapsPerPixel = limits::tapsPerPixel(w);
@@ -262,6 +291,9 @@ nlohmann::json reportLimits(const Renderer& r, const std::map<std::string, doubl
                        {"measured_ms", numberOrNull(p.measuredMs)},
                        {"ratio", numberOrNull(p.ratio)},
                        {"draws", drawsJson}});
+        if (computeRates) {
+            out.back()["compute_limit_ms"] = numberOrNull(computeMs);
+        }
     }
     if (out.empty()) {
         std::printf("  (no full-screen pass reports its work)\n");
@@ -316,7 +348,8 @@ struct Startup {
 /// Runs `run` at `size`: warm-up, then the measured frames; prints its block and
 /// returns its JSON entry. `rates`: the limit reference at this size, if measured.
 nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const app::Options& o,
-                          Startup& startup, const limits::Rates* rates) {
+                          Startup& startup, const limits::Rates* rates,
+                          const limits::Rates* compute) {
     const int frames = o.frames.value_or(120);
     const Preset& p = *run.preset;
     r.applyPreset(p);
@@ -462,7 +495,7 @@ nlohmann::json measureRun(Renderer& r, const BenchRun& run, Size2 size, const ap
                             {"triangles", fs.triangles},
                             {"stats", stats}};
     if (rates != nullptr) {
-        entry["fullscreen"] = reportLimits(r, passMedians, *rates);
+        entry["fullscreen"] = reportLimits(r, passMedians, *rates, compute);
     }
     return entry;
 }
@@ -491,7 +524,9 @@ int runBench(const app::Options& o) {
     const int frames = o.frames.value_or(120);
 
     const auto t0 = Clock::now();
-    auto ctx = gl::HeadlessContext::create(app::contextOptions(o, false));
+    gl::ContextOptions contextOptions = app::contextOptions(o, false);
+    contextOptions.newestVersion = true; // compute shaders for the limit reference
+    auto ctx = gl::HeadlessContext::create(contextOptions);
     const double contextMs = msSince(t0);
     for (const Size2 size : sizes) {
         gl::checkTargetSize(ctx->info(), {size.width, size.height}, "--size");
@@ -540,6 +575,7 @@ int runBench(const app::Options& o) {
     }
     for (const Size2 size : sizes) {
         std::optional<limits::Rates> rates;
+        std::optional<limits::Rates> computeRates;
         if (measureLimits) {
             const auto tl = Clock::now();
             if (!reference) {
@@ -548,11 +584,17 @@ int runBench(const app::Options& o) {
             rates = reference->measure({size.width, size.height});
             const double ms = msSince(tl);
             startup.excludedMs += ms;
-            out["limits"].push_back(reportRates(*rates, size, reference->repetitions(), ms));
+            if (reference->hasCompute()) {
+                computeRates = reference->measureCompute({size.width, size.height});
+            }
+            const double allMs = msSince(tl);
+            startup.excludedMs += allMs - ms;
+            out["limits"].push_back(reportRates(*rates, computeRates ? &*computeRates : nullptr,
+                                                size, reference->repetitions(), allMs));
         }
         for (const BenchRun& run : runs) {
-            out["presets"].push_back(
-                measureRun(r, run, size, o, startup, rates ? &*rates : nullptr));
+            out["presets"].push_back(measureRun(r, run, size, o, startup, rates ? &*rates : nullptr,
+                                                computeRates ? &*computeRates : nullptr));
         }
     }
     out["startup_ms"] = startup.ms;

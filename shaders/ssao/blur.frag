@@ -29,6 +29,12 @@ void main() {
         fragAo = vec2(texelFetch(uAo, p >> uInputShift, 0).r * uStrength, z0);
         return;
     }
+    if (uMode == 2 && n0 == vec3(0.0)) {
+        // No surface here (the sky: the G-buffer's normal is cleared to zero): every tap's
+        // normal similarity would be 0 and the loop end in the fallback below, so skip it.
+        fragAo = vec2(texelFetch(uAo, p >> uInputShift, 0).r * uStrength, z0);
+        return;
+    }
     float sigma = max(float(uRadius) * 0.5, 0.5);
     // Each tap's weight as one exp2 of a sum of logarithms (two transcendentals a tap,
     // not four, and the depth scale divided once a pixel: they, not the taps, bound this

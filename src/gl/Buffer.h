@@ -5,6 +5,7 @@
 #include "gl/Object.h"
 
 #include <cstddef>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -53,7 +54,20 @@ public:
         : m_buffer(GL_UNIFORM_BUFFER, sizeof(Block), nullptr, GL_DYNAMIC_DRAW), m_binding(binding) {
     }
 
-    void upload(const Block& block) { m_buffer.update(0, sizeof(Block), &block); }
+    void upload(const Block& block) {
+        m_buffer.update(0, sizeof(Block), &block);
+        m_last = block;
+        m_uploaded = true;
+    }
+    /// Uploads `block` unless the buffer holds it already (what did not change since the
+    /// last frame is not sent again); returns whether it uploaded.
+    bool uploadIfChanged(const Block& block) {
+        if (m_uploaded && std::memcmp(&m_last, &block, sizeof(Block)) == 0) {
+            return false;
+        }
+        upload(block);
+        return true;
+    }
     void bind() const { m_buffer.bindBase(m_binding); }
     GLuint binding() const { return m_binding; }
     const Buffer& buffer() const { return m_buffer; }
@@ -61,6 +75,8 @@ public:
 private:
     Buffer m_buffer;
     GLuint m_binding = 0;
+    Block m_last{};
+    bool m_uploaded = false;
 };
 
 } // namespace pfx::gl

@@ -42,6 +42,9 @@ struct ContextOptions {
     /// parkfx's program binary cache (gl/ProgramCache.h) in this folder; none when empty or
     /// where the driver offers no program binary format.
     std::filesystem::path programCache;
+    /// Headless: ask for OpenGL 4.6 core first, then 3.3 (a driver may give exactly what is
+    /// asked for; the bench wants compute shaders for its limit reference).
+    bool newestVersion = false;
 };
 
 class Context {

@@ -106,6 +106,7 @@ GlInfo queryGlInfo() {
     info.hasSampleCounts = !es;
     info.hasSrgbSwitch = !es;
     info.hasProgramBinary = programBinaryFormats() > 0;
+    info.hasCompute = !es && hasComputeShaders();
 #if defined(__EMSCRIPTEN__)
     info.webgl = true;
     // GL_RENDERER says only "WebKit WebGL"; the GPU (or SwiftShader, a software

@@ -40,6 +40,8 @@ struct GlInfo {
     bool hasSrgbSwitch = true;      ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
     /// glGetProgramBinary with at least one format (not in WebGL2): the program cache.
     bool hasProgramBinary = false;
+    /// Compute shaders (desktop OpenGL 4.3): the limit reference's compute rates.
+    bool hasCompute = false;
     bool webgl = false; ///< the context is a browser's WebGL2
     /// Memory the render targets may use, in MiB; 0 where the driver does not say.
     /// NVIDIA (NVX_gpu_memory_info): dedicated memory; AMD (ATI_meminfo): free texture

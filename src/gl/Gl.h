@@ -30,6 +30,7 @@ extern "C" void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr si
 #define GL_TEXTURE_CUBE_MAP_SEAMLESS 0x884F
 #define GL_SAMPLES_PASSED 0x8914
 #define GL_TIME_ELAPSED 0x88BF
+#define GL_COMPUTE_SHADER 0x91B9
 #define GL_TIMESTAMP 0x8E28
 #define GL_LINE 0x1B01
 #define GL_FILL 0x1B02

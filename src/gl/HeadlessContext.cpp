@@ -48,7 +48,27 @@ struct Attempt {
     std::string kind;
 };
 
-EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
+EGLContext createContext(EGLDisplay display, EGLConfig config, int major, int minor, bool debug) {
+    std::vector<EGLint> attribs = {
+        EGL_CONTEXT_MAJOR_VERSION,       major,
+        EGL_CONTEXT_MINOR_VERSION,       minor,
+        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+    if (debug) {
+        attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
+    }
+    attribs.push_back(EGL_NONE);
+    EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
+    if (ctx == EGL_NO_CONTEXT && debug) {
+        // EGL 1.4 drivers reject EGL_CONTEXT_OPENGL_DEBUG: try once without it.
+        attribs.resize(attribs.size() - 3);
+        attribs.push_back(EGL_NONE);
+        ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
+    }
+    return ctx;
+}
+
+EGLContext makeContext(EGLDisplay display, const ContextOptions& options, std::string& why) {
+    const bool debug = options.debug;
     if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
         why = "eglBindAPI(EGL_OPENGL_API) failed";
         return EGL_NO_CONTEXT;
@@ -66,20 +86,11 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
         why = "EGL_KHR_surfaceless_context is missing";
         return EGL_NO_CONTEXT;
     }
-    std::vector<EGLint> attribs = {
-        EGL_CONTEXT_MAJOR_VERSION,       3,
-        EGL_CONTEXT_MINOR_VERSION,       3,
-        EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
-    if (debug) {
-        attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
-    }
-    attribs.push_back(EGL_NONE);
-    EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
-    if (ctx == EGL_NO_CONTEXT && debug) {
-        // EGL 1.4 drivers reject EGL_CONTEXT_OPENGL_DEBUG: try once without it.
-        attribs.resize(attribs.size() - 3);
-        attribs.push_back(EGL_NONE);
-        ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
+    // Some drivers give exactly the version asked for: the newest core first when wanted.
+    EGLContext ctx =
+        options.newestVersion ? createContext(display, config, 4, 6, debug) : EGL_NO_CONTEXT;
+    if (ctx == EGL_NO_CONTEXT) {
+        ctx = createContext(display, config, 3, 3, debug);
     }
     if (ctx == EGL_NO_CONTEXT) {
         why = "eglCreateContext for OpenGL 3.3 core failed (" + eglErrorName(eglGetError()) + ")";
@@ -93,7 +104,8 @@ EGLContext makeContext(EGLDisplay display, bool debug, std::string& why) {
     return ctx;
 }
 
-bool tryDisplay(EGLDisplay display, std::string kind, bool debug, Attempt& out, std::string& why) {
+bool tryDisplay(EGLDisplay display, std::string kind, const ContextOptions& options, Attempt& out,
+                std::string& why) {
     if (display == EGL_NO_DISPLAY) {
         return false;
     }
@@ -104,7 +116,7 @@ bool tryDisplay(EGLDisplay display, std::string kind, bool debug, Attempt& out, 
         return false;
     }
     std::string reason;
-    EGLContext ctx = makeContext(display, debug, reason);
+    EGLContext ctx = makeContext(display, options, reason);
     if (ctx == EGL_NO_CONTEXT) {
         why = kind + ": " + reason;
         eglTerminate(display);
@@ -114,7 +126,7 @@ bool tryDisplay(EGLDisplay display, std::string kind, bool debug, Attempt& out, 
     return true;
 }
 
-bool tryDevices(bool debug, Attempt& out, std::string& why) {
+bool tryDevices(const ContextOptions& options, Attempt& out, std::string& why) {
     if (!clientHas("EGL_EXT_device_enumeration") || !clientHas("EGL_EXT_platform_device")) {
         why = "EGL has no device platform";
         return false;
@@ -139,7 +151,7 @@ bool tryDevices(bool debug, Attempt& out, std::string& why) {
             EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
             if (tryDisplay(display,
                            software ? "headless EGL (software device)" : "headless EGL (device)",
-                           debug, out, why)) {
+                           options, out, why)) {
                 return true;
             }
         }
@@ -147,7 +159,7 @@ bool tryDevices(bool debug, Attempt& out, std::string& why) {
     return false;
 }
 
-bool trySurfaceless(bool debug, Attempt& out, std::string& why) {
+bool trySurfaceless(const ContextOptions& options, Attempt& out, std::string& why) {
     if (!clientHas("EGL_MESA_platform_surfaceless")) {
         why += (why.empty() ? "" : "; ") + std::string("EGL has no Mesa surfaceless platform");
         return false;
@@ -155,7 +167,7 @@ bool trySurfaceless(bool debug, Attempt& out, std::string& why) {
     EGLDisplay display =
         eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     std::string reason;
-    if (tryDisplay(display, "headless EGL (surfaceless)", debug, out, reason)) {
+    if (tryDisplay(display, "headless EGL (surfaceless)", options, out, reason)) {
         return true;
     }
     why += (why.empty() ? "" : "; ") + reason;
@@ -171,7 +183,7 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& o
     }
     Attempt attempt;
     std::string why;
-    if (!tryDevices(options.debug, attempt, why) && !trySurfaceless(options.debug, attempt, why)) {
+    if (!tryDevices(options, attempt, why) && !trySurfaceless(options, attempt, why)) {
         throw RuntimeError("cannot create a headless OpenGL 3.3 context (" + why +
                            "): install libegl-mesa0 and libgl1-mesa-dri, or a GPU driver with EGL");
     }

@@ -26,7 +26,7 @@ std::string shaderHeader(const ShaderTarget& target) {
                   "precision highp sampler2DShadow;\n"
                   "precision highp sampler2DArrayShadow;\n";
     } else {
-        header = "#version 330 core\n";
+        header = target.compute ? "#version 430 core\n" : "#version 330 core\n";
     }
     if (target.clipDistance) {
         header += "#define PLATFORM_CLIP_DISTANCE 1\n";
@@ -88,7 +88,7 @@ bool allowParallelCompile() {
 
 #if defined(__EMSCRIPTEN__)
 
-// WebGL2 has no program binaries.
+// WebGL2 has no program binaries and no compute shaders.
 int programBinaryFormats() {
     return 0;
 }
@@ -97,6 +97,11 @@ void loadProgramBinary(GLuint, const ProgramBinary&) {}
 ProgramBinary readProgramBinary(GLuint) {
     return {};
 }
+bool hasComputeShaders() {
+    return false;
+}
+void bindWriteImage(GLuint, GLuint, GLenum) {}
+void dispatchCompute(glm::ivec2) {}
 
 #else
 
@@ -130,6 +135,20 @@ ProgramBinary readProgramBinary(GLuint id) {
     glGetProgramBinary(id, length, &written, &binary.format, binary.bytes.data());
     binary.bytes.resize(static_cast<std::size_t>(std::max(written, 0)));
     return binary;
+}
+
+bool hasComputeShaders() {
+    return currentVersion() >= 43 || hasExtension("GL_ARB_compute_shader");
+}
+
+void bindWriteImage(GLuint unit, GLuint id, GLenum internalFormat) {
+    glBindImageTexture(unit, id, 0, GL_FALSE, 0, GL_WRITE_ONLY, internalFormat);
+}
+
+void dispatchCompute(glm::ivec2 groups) {
+    glDispatchCompute(static_cast<GLuint>(groups.x), static_cast<GLuint>(groups.y), 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
 }
 
 #endif

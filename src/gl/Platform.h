@@ -19,6 +19,8 @@
 
 #include "gl/Gl.h"
 
+#include <glm/vec2.hpp>
+
 #include <string>
 
 namespace pfx::gl {
@@ -33,7 +35,8 @@ enum class ShaderDialect {
 struct ShaderTarget {
     ShaderDialect dialect = ShaderDialect::Glsl330Core;
     bool clipDistance = true;
-    bool webgl = false; ///< WebGL2 (its clip distances come with WEBGL_clip_cull_distance)
+    bool webgl = false;   ///< WebGL2 (its clip distances come with WEBGL_clip_cull_distance)
+    bool compute = false; ///< a compute shader: desktop GLSL 4.30 (OpenGL 4.3)
 };
 
 /// The first lines of every shader for `target`: the #version line; for GLSL ES the
@@ -62,5 +65,13 @@ void keepProgramBinary(GLuint id);
 void loadProgramBinary(GLuint id, const ProgramBinary& binary);
 /// Program `id`'s binary; empty bytes where the driver gives none.
 ProgramBinary readProgramBinary(GLuint id);
+
+/// Whether the context runs compute shaders (desktop OpenGL 4.3 or ARB_compute_shader).
+bool hasComputeShaders();
+/// Binds level 0 of 2D texture `id` (`internalFormat`) to image unit `unit` for writing.
+void bindWriteImage(GLuint unit, GLuint id, GLenum internalFormat);
+/// Runs the current compute program on `groups` work groups, then makes its image
+/// writes visible to what reads the images next.
+void dispatchCompute(glm::ivec2 groups);
 
 } // namespace pfx::gl

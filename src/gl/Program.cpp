@@ -126,8 +126,18 @@ private:
 
 } // namespace
 
+ProgramDesc ProgramDesc::computeProgram(std::string programName, std::string computePath,
+                                        std::vector<std::string> variantDefines) {
+    ProgramDesc desc(std::move(programName), "", "", std::move(variantDefines));
+    desc.compute = std::move(computePath);
+    return desc;
+}
+
 std::string ProgramDesc::key() const {
     std::string k = name + "|" + vertex + "|" + fragment;
+    if (!compute.empty()) {
+        k += "|c:" + compute;
+    }
     for (const std::string& d : defines) {
         k += "|d:" + d;
     }
@@ -205,15 +215,20 @@ std::string BlockBindings::names() const {
     return out.empty() ? "none" : out;
 }
 
+/// One stage's expanded source, kept from start() until the program is linked.
+struct StageSource {
+    GLenum stage = 0;
+    std::string path;
+    ExpandedShader source;
+};
+
 struct Program::Pending {
-    ExpandedShader vertexSource;
-    ExpandedShader fragmentSource;
+    std::vector<StageSource> sources; ///< vertex and fragment, or compute
     BlockBindings blocks;
     ProgramCache* cache = nullptr;
     std::uint64_t sourceHash = 0;
     bool fromCache = false; ///< the link is glProgramBinary's, not the compiler's
-    std::optional<StartedShader> vertex;
-    std::optional<StartedShader> fragment;
+    std::vector<StartedShader> shaders;
 };
 
 Program Program::build(const ProgramDesc& desc, const ShaderFiles& files,
@@ -226,10 +241,10 @@ Program Program::build(const ProgramDesc& desc, const ShaderFiles& files,
 
 void Program::compileAndLink(Pending& pending) const {
     const GLuint id = this->id();
-    pending.vertex = compile(GL_VERTEX_SHADER, m_desc.vertex, pending.vertexSource);
-    pending.fragment = compile(GL_FRAGMENT_SHADER, m_desc.fragment, pending.fragmentSource);
-    glAttachShader(id, pending.vertex->shader.id());
-    glAttachShader(id, pending.fragment->shader.id());
+    for (const StageSource& s : pending.sources) {
+        pending.shaders.push_back(compile(s.stage, s.path, s.source));
+        glAttachShader(id, pending.shaders.back().shader.id());
+    }
     if (pending.cache != nullptr) {
         keepProgramBinary(id);
     }
@@ -240,14 +255,27 @@ Program Program::start(const ProgramDesc& desc, const ShaderFiles& files,
                        const BlockBindings& blocks, const ShaderTarget& target,
                        ProgramCache* cache) {
     auto pending = std::make_shared<Pending>();
-    pending->vertexSource = expandShader(files, desc.vertex, desc.defines, target);
-    pending->fragmentSource = expandShader(files, desc.fragment, desc.defines, target);
+    if (!desc.compute.empty()) {
+        ShaderTarget computeTarget = target;
+        computeTarget.compute = true;
+        pending->sources.push_back(
+            {GL_COMPUTE_SHADER, desc.compute,
+             expandShader(files, desc.compute, desc.defines, computeTarget)});
+    } else {
+        pending->sources.push_back({GL_VERTEX_SHADER, desc.vertex,
+                                    expandShader(files, desc.vertex, desc.defines, target)});
+        pending->sources.push_back({GL_FRAGMENT_SHADER, desc.fragment,
+                                    expandShader(files, desc.fragment, desc.defines, target)});
+    }
     pending->blocks = blocks;
     pending->cache = cache;
     Program program(glCreateProgram(), desc);
     if (cache != nullptr) {
-        pending->sourceHash =
-            hash64(pending->fragmentSource.text, hash64(pending->vertexSource.text + '\0'));
+        std::vector<std::string_view> texts;
+        for (const StageSource& s : pending->sources) {
+            texts.push_back(s.source.text);
+        }
+        pending->sourceHash = hashSources(texts);
         if (auto binary = cache->load(desc.key(), pending->sourceHash)) {
             loadProgramBinary(program.id(), *binary);
             pending->fromCache = true;
@@ -277,11 +305,13 @@ void Program::finish() {
         }
     }
     if (!pending->fromCache) {
-        check(*pending->vertex, desc);
-        check(*pending->fragment, desc);
+        for (const StartedShader& s : pending->shaders) {
+            check(s, desc);
+        }
         glGetProgramiv(id, GL_LINK_STATUS, &ok);
-        glDetachShader(id, pending->vertex->shader.id());
-        glDetachShader(id, pending->fragment->shader.id());
+        for (const StartedShader& s : pending->shaders) {
+            glDetachShader(id, s.shader.id());
+        }
         if (ok != GL_TRUE) {
             throw ShaderError("program '" + desc.name + "' failed to link:\n" + infoLog(id, true));
         }

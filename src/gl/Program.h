@@ -50,6 +50,9 @@ struct ProgramDesc {
     std::string name;   ///< for messages and the UI
     std::string vertex; ///< path in the shader tree, e.g. "scene/scene.vert"
     std::string fragment;
+    /// A compute program instead: its one stage (desktop GLSL 4.30; vertex and fragment
+    /// stay empty). Only where GlInfo::hasCompute.
+    std::string compute;
     std::vector<std::string> defines;  ///< "SHADOW_VSM", "CSM_CASCADES 4"
     std::vector<std::string> samplers; ///< sampler uniforms: the i-th reads texture unit i
     std::vector<std::string> uniforms; ///< plain uniforms, set through Uniform<T> handles
@@ -58,6 +61,9 @@ struct ProgramDesc {
     /// compiles it with every combination of them.
     bool shaded = false;
 
+    /// A compute program named `programName` of the shader at `computePath`.
+    static ProgramDesc computeProgram(std::string programName, std::string computePath,
+                                      std::vector<std::string> variantDefines = {});
     /// Identifies the program and variant (name, stages, defines, samplers, uniforms).
     std::string key() const;
     /// Appends a sampler and returns its unit; throws RuntimeError on a name given twice.

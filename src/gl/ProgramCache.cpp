@@ -80,6 +80,14 @@ std::uint64_t hash64(std::string_view text, std::uint64_t seed) {
     return h;
 }
 
+std::uint64_t hashSources(const std::vector<std::string_view>& stages) {
+    std::uint64_t h = hash64("");
+    for (const std::string_view text : stages) {
+        h = hash64(std::string_view("\0", 1), hash64(text, h));
+    }
+    return h;
+}
+
 std::string driverIdentity(const GlInfo& info) {
     return info.vendor + " | " + info.renderer + " | " + info.version;
 }

@@ -36,6 +36,9 @@ struct ProgramBinary {
 /// 64-bit FNV-1a of `text` continuing from `seed` (the cache's keys and source hashes).
 std::uint64_t hash64(std::string_view text, std::uint64_t seed = 0xcbf29ce484222325ull);
 
+/// The hash of a program's expanded stages, in order (what an entry is checked against).
+std::uint64_t hashSources(const std::vector<std::string_view>& stages);
+
 /// "vendor | renderer | version": what a binary is valid for.
 std::string driverIdentity(const GlInfo& info);
 

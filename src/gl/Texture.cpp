@@ -1,5 +1,7 @@
 #include "gl/Texture.h"
 
+#include "gl/Platform.h"
+
 #include "core/Error.h"
 
 #include <glm/common.hpp>
@@ -119,6 +121,10 @@ void Texture::specifyLevels(const void* const* data) {
 void Texture::bind(TextureUnit unit) const {
     glActiveTexture(GL_TEXTURE0 + unit.index);
     glBindTexture(m_target, id());
+}
+
+void Texture::bindWriteImage(GLuint unit) const {
+    gl::bindWriteImage(unit, id(), m_format);
 }
 
 void Texture::setFilter(GLenum minFilter, GLenum magFilter) {

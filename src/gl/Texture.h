@@ -48,6 +48,8 @@ public:
     int levels() const { return m_levels; }
 
     void bind(TextureUnit unit) const;
+    /// Binds level 0 to image unit `unit` for a compute shader's writes (GlInfo::hasCompute).
+    void bindWriteImage(GLuint unit) const;
     void setFilter(GLenum minFilter, GLenum magFilter);
     void setWrap(GLenum wrap);
     /// Depth textures: enables GL_COMPARE_REF_TO_TEXTURE (sampler2DShadow) or disables it.

@@ -92,6 +92,21 @@ struct Rates {
     double fill(TexelFormat f) const { return fillPxPerNs[index(stored(f))]; }
 };
 
+/// `compute`'s rates where it has them, `raster`'s where not (a compute pass stores no
+/// depth: a pass's compute limit keeps the raster fill of a depth target).
+inline Rates merged(const Rates& compute, const Rates& raster) {
+    Rates out = compute;
+    for (std::size_t i = 0; i < kTexelFormatCount; ++i) {
+        if (!(out.fetchTapsPerNs[i] > 0.0)) {
+            out.fetchTapsPerNs[i] = raster.fetchTapsPerNs[i];
+        }
+        if (!(out.fillPxPerNs[i] > 0.0)) {
+            out.fillPxPerNs[i] = raster.fillPxPerNs[i];
+        }
+    }
+    return out;
+}
+
 /// Median of `v` (the mean of the middle two for an even count); NaN when empty.
 inline double median(std::vector<double> v) {
     if (v.empty()) {

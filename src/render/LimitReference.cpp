@@ -66,6 +66,11 @@ std::vector<std::byte> sourceData(TexelFormat f, glm::ivec2 size) {
     return out;
 }
 
+/// Work groups of 8 x 8 (fetch.comp, fill.comp) covering `size`.
+glm::ivec2 groupsFor(glm::ivec2 size) {
+    return (size + 7) / 8;
+}
+
 /// The state the reference passes assume, whatever the renderer left.
 void prepareState() {
     glDisable(GL_DEPTH_TEST);
@@ -82,7 +87,7 @@ void prepareState() {
 
 LimitReference::LimitReference(gl::ShaderLibrary& shaders, const gl::GlInfo& info)
     : m_fetchProgram(&shaders.get(m_fetch.desc)), m_fillProgram(&shaders.get(m_fill.desc)),
-      m_emptyVao(gl::VertexArray::create()),
+      m_shaders(shaders), m_hasCompute(info.hasCompute), m_emptyVao(gl::VertexArray::create()),
       m_repetitions(info.softwareRenderer() ? kSoftwareRepetitions : kHardwareRepetitions),
       m_flushAfterBegin(info.softwareRenderer()) {}
 
@@ -132,8 +137,43 @@ LimitReference::FetchProgram::FetchProgram()
            "bench/fetch.frag",
            {"TAP_SIDE " + std::to_string(kTapSide), "TAP_FIRST " + std::to_string(kTapFirst)}} {}
 
+LimitReference::ComputeFetchProgram::ComputeFetchProgram()
+    : desc{gl::ProgramDesc::computeProgram(
+          "bench-fetch-compute", "bench/fetch.comp",
+          {"TAP_SIDE " + std::to_string(kTapSide), "TAP_FIRST " + std::to_string(kTapFirst)})} {}
+
+LimitReference::ComputeFillProgram::ComputeFillProgram(TexelFormat f)
+    : desc{gl::ProgramDesc::computeProgram("bench-fill-compute", "bench/fill.comp",
+                                           {std::string("IMAGE_FORMAT ") + imageFormat(f)})} {}
+
+const char* LimitReference::imageFormat(TexelFormat f) {
+    switch (limits::stored(f)) {
+    case TexelFormat::Rgba8:
+        return "rgba8";
+    case TexelFormat::Rgba16F:
+        return "rgba16f";
+    case TexelFormat::Rg16F:
+        return "rg16f";
+    case TexelFormat::Rg32F:
+        return "rg32f";
+    case TexelFormat::R32F:
+        return "r32f";
+    case TexelFormat::R8:
+        return "r8";
+    default:
+        return "";
+    }
+}
+
 std::vector<gl::ProgramDesc> LimitReference::programs() {
-    return {FetchProgram{}.desc, FillProgram{}.desc};
+    std::vector<gl::ProgramDesc> all = {FetchProgram{}.desc, FillProgram{}.desc,
+                                        ComputeFetchProgram{}.desc};
+    for (const TexelFormat f : limits::kTexelFormats) {
+        if (!limits::filtered(f) && f != TexelFormat::Depth) {
+            all.push_back(ComputeFillProgram(f).desc);
+        }
+    }
+    return all;
 }
 
 void LimitReference::ensureTarget(Target& t, TexelFormat f, glm::ivec2 size) {
@@ -204,6 +244,40 @@ void LimitReference::fill(TexelFormat f) {
     }
 }
 
+void LimitReference::fetchCompute() {
+    if (m_computeFetchProgram == nullptr) {
+        m_computeFetchProgram = &m_shaders.get(m_computeFetch.desc);
+    }
+    const gl::Program& p = *m_computeFetchProgram;
+    p.use();
+    p.set(m_computeFetch.texel, glm::vec2(1.0f) / glm::vec2(m_source.size()));
+    p.set(m_computeFetch.shift, tapShift(m_sourceFormat));
+    gl::Sampler::unbind(m_computeFetch.source);
+    m_source.bind(m_computeFetch.source);
+    m_fetchTarget.texture.bindWriteImage(0);
+    gl::dispatchCompute(groupsFor(m_fetchTarget.texture.size()));
+}
+
+void LimitReference::fillCompute(TexelFormat f) {
+    const ComputeFillProgram fill(f);
+    const gl::Program& p = m_shaders.get(fill.desc);
+    p.use();
+    p.set(fill.value, kFillValue);
+    m_fillTarget.texture.bindWriteImage(0);
+    gl::dispatchCompute(groupsFor(m_fillTarget.texture.size()));
+}
+
+void LimitReference::drawFetchCompute(TexelFormat f, glm::ivec2 size) {
+    ensureTarget(m_fetchTarget, TexelFormat::Rgba8, size);
+    ensureSource(f, size);
+    fetchCompute();
+}
+
+void LimitReference::drawFillCompute(TexelFormat f, glm::ivec2 size) {
+    ensureTarget(m_fillTarget, f, size);
+    fillCompute(f);
+}
+
 void LimitReference::drawFetch(TexelFormat f, glm::ivec2 size) {
     ensureTarget(m_fetchTarget, TexelFormat::Rgba8, size);
     ensureSource(f, size);
@@ -264,6 +338,36 @@ limits::Rates LimitReference::measure(glm::ivec2 size) {
     }
     gl::Framebuffer::bindDefault();
     // The frames measured next need the memory more than a later call needs these.
+    m_source = {};
+    m_fetchTarget = {};
+    m_fillTarget = {};
+    return rates;
+}
+
+limits::Rates LimitReference::measureCompute(glm::ivec2 size) {
+    limits::Rates rates;
+    if (!m_hasCompute) {
+        return rates;
+    }
+    const double pixels = static_cast<double>(size.x) * size.y;
+    double rgba8FillMs = limits::kUnknown;
+    for (const TexelFormat f : limits::kTexelFormats) {
+        if (limits::filtered(f) || f == TexelFormat::Depth) {
+            continue;
+        }
+        ensureTarget(m_fillTarget, f, size);
+        const double ms = timeMs([&] { fillCompute(f); });
+        rates.fillPxPerNs[limits::index(f)] = limits::perNs(pixels, ms);
+        if (f == TexelFormat::Rgba8) {
+            rgba8FillMs = ms;
+        }
+    }
+    ensureTarget(m_fetchTarget, TexelFormat::Rgba8, size);
+    for (const TexelFormat f : limits::kTexelFormats) {
+        ensureSource(f, size);
+        const double ms = timeMs([&] { fetchCompute(); });
+        rates.fetchTapsPerNs[limits::index(f)] = limits::fetchRate(kTaps * pixels, ms, rgba8FillMs);
+    }
     m_source = {};
     m_fetchTarget = {};
     m_fillTarget = {};

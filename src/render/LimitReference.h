@@ -52,6 +52,17 @@ public:
 
     /// Measures every rate at `size` (waits for the GPU).
     limits::Rates measure(glm::ivec2 size);
+    /// Whether the context runs compute shaders (measureCompute() measures something).
+    bool hasCompute() const { return m_hasCompute; }
+    /// The same taps and fills as compute passes (shaders/bench/fetch.comp, fill.comp: 8 x 8
+    /// work groups, one invocation a pixel, image stores): how far the raster path is from
+    /// what the chip does without it. No depth fill (a compute pass stores no depth). Zero
+    /// rates where the context has no compute shaders.
+    limits::Rates measureCompute(glm::ivec2 size);
+    /// One untimed compute fetch pass over format `f`'s source at `size` into fetchTarget().
+    void drawFetchCompute(TexelFormat f, glm::ivec2 size);
+    /// One untimed compute fill into a target of format `f` (not Depth) at `size`.
+    void drawFillCompute(TexelFormat f, glm::ivec2 size);
 
     /// One untimed fetch pass over format `f`'s source at `size` into fetchTarget().
     void drawFetch(TexelFormat f, glm::ivec2 size);
@@ -87,6 +98,20 @@ private:
         gl::ProgramDesc desc{"bench-fill", "common/fullscreen.vert", "bench/fill.frag"};
         gl::Uniform<glm::vec4> value{desc, "uValue"};
     };
+    struct ComputeFetchProgram {
+        gl::ProgramDesc desc;
+        gl::TextureUnit source{desc, "uSource"};
+        gl::Uniform<glm::vec2> texel{desc, "uTexel"};
+        gl::Uniform<float> shift{desc, "uShift"};
+        ComputeFetchProgram();
+    };
+    struct ComputeFillProgram {
+        gl::ProgramDesc desc;
+        gl::Uniform<glm::vec4> value{desc, "uValue"};
+        explicit ComputeFillProgram(TexelFormat f);
+    };
+    /// The image layout qualifier of stored format `f` ("rgba16f"); empty for Depth.
+    static const char* imageFormat(TexelFormat f);
     struct Target {
         gl::Texture2D texture;
         gl::Framebuffer fbo;
@@ -98,12 +123,18 @@ private:
     double timeMs(const std::function<void()>& draw);
     void fetch();
     void fill(TexelFormat f);
+    void fetchCompute();
+    void fillCompute(TexelFormat f);
     void drawTriangle() const;
 
     FetchProgram m_fetch;
     FillProgram m_fill;
     const gl::Program* m_fetchProgram = nullptr;
     const gl::Program* m_fillProgram = nullptr;
+    gl::ShaderLibrary& m_shaders;
+    bool m_hasCompute = false;
+    ComputeFetchProgram m_computeFetch;
+    const gl::Program* m_computeFetchProgram = nullptr; ///< made on first use
     gl::VertexArray m_emptyVao;
     int m_repetitions = 0;
     bool m_flushAfterBegin = false;

@@ -259,7 +259,7 @@ void Renderer::updateUniforms(const FrameInput& input, const SceneView& camera) 
     }
     m_frameBlock.upload(m_frameData);
     m_lightsData = packLights(m_settings->light, m_scene.scene().layout);
-    m_lightsBlock.upload(m_lightsData);
+    m_lightsBlock.uploadIfChanged(m_lightsData);
 }
 
 void Renderer::render(const FrameInput& input) {

@@ -4,6 +4,7 @@
 
 #include "GlTestSupport.h"
 
+#include "gl/Buffer.h"
 #include "gl/Framebuffer.h"
 #include "gl/GpuTimer.h"
 #include "gl/ShaderError.h"
@@ -32,6 +33,22 @@ TEST_F(GlObjectsTest, MovesTransferOwnershipAndDestructionDeletes) {
         EXPECT_EQ(glIsTexture(id), GL_FALSE);
     }
     EXPECT_EQ(gl::liveObjects()[gl::ObjectType::Texture], textures);
+}
+
+TEST_F(GlObjectsTest, AUniformBlockIsUploadedAgainOnlyWhenItChanged) {
+    struct Block {
+        glm::vec4 a{1.0f, 2.0f, 3.0f, 4.0f};
+    };
+    gl::UniformBlock<Block> block(0);
+    EXPECT_TRUE(block.uploadIfChanged(Block{})) << "the first upload";
+    EXPECT_FALSE(block.uploadIfChanged(Block{})) << "the same block again";
+    const Block changed{{1.0f, 2.0f, 3.0f, 5.0f}};
+    EXPECT_TRUE(block.uploadIfChanged(changed));
+    const std::vector<std::byte> stored = block.buffer().read();
+    ASSERT_EQ(stored.size(), sizeof(Block));
+    EXPECT_EQ(std::memcmp(stored.data(), &changed, sizeof(Block)), 0);
+    block.upload(changed);
+    EXPECT_FALSE(block.uploadIfChanged(changed)) << "upload() counts as the last upload";
 }
 
 TEST_F(GlObjectsTest, TextureUploadReadsBackExactly) {

@@ -133,6 +133,52 @@ TEST_F(LimitReferenceTest, FetchPassIsTheMeanOfItsTapsRoundEachPixel) {
     }
 }
 
+TEST_F(LimitReferenceTest, TheComputePassesMakeTheSameTapsAndFillsAndHaveRates) {
+    if (!reference->hasCompute()) {
+        GTEST_SKIP() << "this context has no compute shaders";
+    }
+    const glm::ivec2 size{37, 23}; // not a multiple of the 8 x 8 work groups
+    for (const TexelFormat f : kTexelFormats) {
+        SCOPED_TRACE(std::string(limits::name(f)));
+        reference->drawFetchCompute(f, size);
+        const std::vector<std::byte> out =
+            reference->fetchTarget().read(0, GL_RGBA, GL_UNSIGNED_BYTE);
+        ASSERT_EQ(out.size(), static_cast<std::size_t>(size.x) * size.y * 4);
+        std::string first;
+        EXPECT_EQ(mismatches(out, f, size, {0, 0}, &first), 0) << first;
+        EXPECT_GT(mismatches(out, f, size, {1, 0}), size.x * size.y / 2);
+        if (f == TexelFormat::Depth || limits::filtered(f)) {
+            continue; // no compute fill of its own
+        }
+        reference->drawFillCompute(f, size);
+        const std::vector<std::byte> bytes = reference->fillTarget().read(0, GL_RGBA, GL_FLOAT);
+        std::vector<float> v(bytes.size() / sizeof(float));
+        std::memcpy(v.data(), bytes.data(), bytes.size());
+        const int formatChannels = reference->fillTarget().info().components;
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            const int c = static_cast<int>(i % 4);
+            const float want = c < formatChannels ? LimitReference::kFillValue[c]
+                               : c == 3           ? 1.0f
+                                                  : 0.0f;
+            ASSERT_NEAR(v[i], want, 1.0f / 255.0f) << "value " << i;
+        }
+    }
+    const limits::Rates rates = reference->measureCompute({64, 48});
+    for (const TexelFormat f : kTexelFormats) {
+        SCOPED_TRACE(std::string(limits::name(f)));
+        EXPECT_TRUE(std::isfinite(rates.fetch(f)) && rates.fetch(f) > 0.0) << rates.fetch(f);
+        if (f == TexelFormat::Depth) {
+            EXPECT_EQ(rates.fill(f), 0.0) << "a compute pass stores no depth";
+        } else {
+            EXPECT_TRUE(std::isfinite(rates.fill(f)) && rates.fill(f) > 0.0) << rates.fill(f);
+        }
+    }
+    // A pass's compute limit takes the raster fill where compute has none.
+    const limits::Rates raster = reference->measure({64, 48});
+    EXPECT_EQ(limits::merged(rates, raster).fill(TexelFormat::Depth),
+              raster.fill(TexelFormat::Depth));
+}
+
 TEST_F(LimitReferenceTest, SourcesHoldDifferentValuesAndOnlyTheirChannels) {
     for (const TexelFormat f : kTexelFormats) {
         SCOPED_TRACE(std::string(limits::name(f)));

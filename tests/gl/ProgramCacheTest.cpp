@@ -34,16 +34,16 @@ namespace fs = std::filesystem;
 /// A full-screen triangle that writes the colour its source names.
 std::shared_ptr<gl::MemoryShaderFiles> fillShaders(const std::string& color) {
     return std::make_shared<gl::MemoryShaderFiles>(
-        std::map<std::string, std::string>{
-            {"test/fill.vert", "void main() {\n"
-                               "    vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0,\n"
-                               "                  gl_VertexID == 2 ? 3.0 : -1.0);\n"
-                               "    gl_Position = vec4(p, 0.0, 1.0);\n"
-                               "}\n"},
-            {"test/fill.frag", "uniform float uScale;\n"
-                               "out vec4 fragColor;\n"
-                               "void main() { fragColor = vec4(" +
-                                   color + ", 1.0) * uScale; }\n"}},
+        std::map<std::string, std::string>{{"test/fill.vert",
+                                            "void main() {\n"
+                                            "    vec2 p = vec2(gl_VertexID == 1 ? 3.0 : -1.0,\n"
+                                            "                  gl_VertexID == 2 ? 3.0 : -1.0);\n"
+                                            "    gl_Position = vec4(p, 0.0, 1.0);\n"
+                                            "}\n"},
+                                           {"test/fill.frag", "uniform float uScale;\n"
+                                                              "out vec4 fragColor;\n"
+                                                              "void main() { fragColor = vec4(" +
+                                                                  color + ", 1.0) * uScale; }\n"}},
         "test shaders");
 }
 
@@ -60,8 +60,8 @@ protected:
         context();
         dir = fs::temp_directory_path() /
               ("parkfx-program-cache-" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-               "-" + std::to_string(getpid()));
+               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+               std::to_string(getpid()));
         fs::remove_all(dir);
     }
     void TearDown() override {
@@ -212,11 +212,11 @@ TEST_F(ProgramCacheTest, ABinaryTheDriverRefusesIsCompiledFromSource) {
     auto cache = newCache();
     const auto files = fillShaders("1.0, 0.0, 0.0");
     const std::optional<gl::ProgramBinary> real = [&] {
-        const gl::ExpandedShader vs = gl::expandShader(*files, "test/fill.vert", {},
-                                                       context().info().shaderTarget());
-        const gl::ExpandedShader fs = gl::expandShader(*files, "test/fill.frag", {},
-                                                       context().info().shaderTarget());
-        const std::uint64_t hash = gl::hash64(fs.text, gl::hash64(vs.text + '\0'));
+        const gl::ExpandedShader vs =
+            gl::expandShader(*files, "test/fill.vert", {}, context().info().shaderTarget());
+        const gl::ExpandedShader fs =
+            gl::expandShader(*files, "test/fill.frag", {}, context().info().shaderTarget());
+        const std::uint64_t hash = gl::hashSources({vs.text, fs.text});
         auto binary = cache->load(fillDesc().key(), hash);
         if (binary) {
             gl::ProgramBinary garbage{binary->format,
@@ -241,8 +241,8 @@ TEST_F(ProgramCacheTest, AFolderThatCannotBeMadeIsReportedAndTheProgramsStillBui
         GTEST_SKIP() << "this driver offers no program binary format";
     }
     writeAll(dir, "a file where the folder should be"); // dir is a plain file now
-    auto cache = std::make_shared<gl::ProgramCache>(dir / "programs",
-                                                    gl::driverIdentity(context().info()));
+    auto cache =
+        std::make_shared<gl::ProgramCache>(dir / "programs", gl::driverIdentity(context().info()));
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), cache), kRed);
     EXPECT_EQ(cache->counts().storeFailed, 1);
     EXPECT_NE(cache->problem().find((dir / "programs").string()), std::string::npos)

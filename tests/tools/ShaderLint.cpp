@@ -80,13 +80,23 @@ std::vector<StageReport> lintProgram(const std::string& validator,
         defines += (defines.empty() ? "" : ", ") + d;
     }
     const std::string name = desc.name + (defines.empty() ? "" : " [" + defines + "]");
-    for (const auto& [stage, path] : {std::pair{std::string("vert"), desc.vertex},
-                                      std::pair{std::string("frag"), desc.fragment}}) {
+    // A compute program: its one stage, as desktop GLSL 4.30 (ES 3.00 has no compute).
+    const bool compute = !desc.compute.empty();
+    if (compute && target.dialect != pfx::gl::ShaderDialect::Glsl330Core) {
+        return reports;
+    }
+    pfx::gl::ShaderTarget stageTarget = target;
+    stageTarget.compute = compute;
+    const std::vector<std::pair<std::string, std::string>> stages =
+        compute ? std::vector<std::pair<std::string, std::string>>{{"comp", desc.compute}}
+                : std::vector<std::pair<std::string, std::string>>{{"vert", desc.vertex},
+                                                                   {"frag", desc.fragment}};
+    for (const auto& [stage, path] : stages) {
         StageReport r;
         r.label = targetName + " " + name + " " + stage + " " + path;
         try {
             const pfx::gl::ExpandedShader shader =
-                pfx::gl::expandShader(files, path, desc.defines, target);
+                pfx::gl::expandShader(files, path, desc.defines, stageTarget);
             const pfx::test::ProcessResult v = runValidator(validator, stage, shader.text);
             r.ok = v.exitCode == 0;
             if (!r.ok) {
@@ -150,11 +160,15 @@ std::vector<pfx::gl::ProgramDesc> allVariants() {
 
 /// Lints `programs`, printing one line per stage; returns the number of failing stages.
 int lintAll(const std::string& validator, const pfx::gl::ShaderFiles& files,
-            const std::vector<pfx::gl::ProgramDesc>& programs, const std::string& indent = "") {
+            const std::vector<pfx::gl::ProgramDesc>& programs, const std::string& indent = "",
+            int* stages = nullptr) {
     int failures = 0;
     for (const auto& [targetName, target] : targets()) {
         for (const pfx::gl::ProgramDesc& desc : programs) {
             for (const StageReport& r : lintProgram(validator, files, desc, targetName, target)) {
+                if (stages != nullptr) {
+                    ++*stages;
+                }
                 if (r.ok) {
                     std::cout << indent << "ok    " << r.label << "\n";
                     continue;
@@ -272,9 +286,9 @@ int main(int argc, char** argv) {
     }
     const std::vector<pfx::gl::ProgramDesc> programs = allVariants();
     const pfx::gl::MemoryShaderFiles files(pfx::embeddedShaders(), "the built-in shaders");
-    const int failures = lintAll(validator, files, programs);
-    std::cout << programs.size() << " programs, " << 2 * programs.size() * targets().size()
-              << " stages in " << targets().size() << " shading languages, " << failures
-              << " failing\n";
+    int stages = 0;
+    const int failures = lintAll(validator, files, programs, "", &stages);
+    std::cout << programs.size() << " programs, " << stages << " stages in " << targets().size()
+              << " shading languages, " << failures << " failing\n";
     return failures == 0 ? 0 : 1;
 }

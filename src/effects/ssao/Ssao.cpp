@@ -229,7 +229,7 @@ void Ssao::aoPass(FrameContext& ctx) {
     }
     if (m_params.view == kLit) {
         const FrameBlock& f = ctx.frame;
-        m_lensBlock.upload({f.view, {f.projection.z, f.viewport.x, f.viewport.y, 0.0f}});
+        m_lensBlock.uploadIfChanged({f.view, {f.projection.z, f.viewport.x, f.viewport.y, 0.0f}});
     }
     const GBuffer& g = ctx.targets.gbuffer;
     m_rawFbo.bindWithViewport(m_raw.size());
