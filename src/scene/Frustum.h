@@ -52,6 +52,8 @@ public:
         f.m_eye = eye;
         f.m_axis = axis;
         f.m_halfAngle = halfAngle;
+        f.m_cosHalf = std::cos(halfAngle);
+        f.m_sinHalf = std::sin(halfAngle);
         f.m_range = range;
         f.m_count = 0;
         return f;
@@ -75,8 +77,16 @@ public:
         if (distance > m_range + s.radius) {
             return false;
         }
-        const float angle = std::acos(std::clamp(glm::dot(d / distance, m_axis), -1.0f, 1.0f));
-        return angle - std::asin(s.radius / distance) <= m_halfAngle;
+        // angle(d, axis) - asin(r / distance) <= halfAngle, without inverse trigonometry
+        // (this runs for every instance of every lens view): with a = asin(r / distance)
+        // in [0, pi/2), it holds at once when halfAngle + a reaches pi, else it is
+        // cos(angle) >= cos(halfAngle + a), cosine falling over [0, pi].
+        const float sinA = s.radius / distance;
+        const float cosA = std::sqrt(std::max(0.0f, 1.0f - sinA * sinA));
+        if (m_halfAngle >= 1.57079633f && sinA >= m_sinHalf) {
+            return true;
+        }
+        return glm::dot(d, m_axis) >= (m_cosHalf * cosA - m_sinHalf * sinA) * distance;
     }
 
 private:
@@ -85,6 +95,8 @@ private:
     glm::vec3 m_eye{0.0f};
     glm::vec3 m_axis{0.0f, 0.0f, -1.0f};
     float m_halfAngle = 0.0f;
+    float m_cosHalf = 1.0f;
+    float m_sinHalf = 0.0f;
     float m_range = 0.0f; ///< 0: no cone
 };
 

@@ -77,11 +77,18 @@ public:
             return kAll;
         }
         if (m_kind == Kind::Lens) {
-            // The largest angle from the axis a point of the sphere has, and the lens's
-            // tangential magnification there.
-            const float theta = std::acos(std::clamp(depth / distance, -1.0f, 1.0f)) +
-                                std::asin(s.radius / distance);
-            const float half = std::cos(std::min(theta, 3.14159265f) * 0.5f);
+            // The largest angle from the axis a point of the sphere has, theta =
+            // acos(c) + asin(r / distance), and the lens's tangential magnification there,
+            // cos(theta / 2): from cos(theta) by the angle sum and the half angle, without
+            // inverse trigonometry (this runs for every instance of the lens view).
+            const float c = std::clamp(depth / distance, -1.0f, 1.0f);
+            const float sinA = s.radius / distance;
+            const float cosA = std::sqrt(std::max(0.0f, 1.0f - sinA * sinA));
+            if (c <= -cosA) { // theta >= pi: the sphere reaches round behind the eye
+                return kAll;
+            }
+            const float cosTheta = c * cosA - std::sqrt(std::max(0.0f, 1.0f - c * c)) * sinA;
+            const float half = std::sqrt(std::max(0.0f, 0.5f * (1.0f + cosTheta)));
             if (half <= 1e-4f) {
                 return kAll;
             }

@@ -222,16 +222,26 @@ TEST_F(Cli, BenchWritesJsonWithPassTimings) {
 }
 
 TEST_F(Cli, TheSecondStartLoadsEveryProgramFromTheCacheAndNoProgramCacheWritesNone) {
-    // Three runs with a cache folder of their own: the first compiles and stores, the second
-    // loads all it needs, the third with --no-program-cache neither reads nor writes.
-    const auto run = [&](const std::string& cache, std::vector<std::string> extra) {
-        std::vector<std::string> args = {"/usr/bin/env", "PARKFX_CACHE_DIR=" + path(cache),
-                                         PARKFX_BINARY,  "bench",
-                                         "--preset",     "all",
-                                         "--size",       "64x48",
-                                         "--frames",     "1",
-                                         "--warmup",     "0",
-                                         "--no-limits",  "--json",
+    // Runs with a cache folder of their own: the first compiles and stores, the second
+    // loads all it needs; with --no-program-cache, or a driver without program binaries,
+    // nothing is read or written.
+    const auto run = [&](const std::string& cache, std::vector<std::string> extra,
+                         const std::string& emulate = "") {
+        std::vector<std::string> args = {"/usr/bin/env",
+                                         "PARKFX_CACHE_DIR=" + path(cache),
+                                         "PARKFX_GL_EMULATE=" + emulate,
+                                         PARKFX_BINARY,
+                                         "bench",
+                                         "--preset",
+                                         "all",
+                                         "--size",
+                                         "64x48",
+                                         "--frames",
+                                         "1",
+                                         "--warmup",
+                                         "0",
+                                         "--no-limits",
+                                         "--json",
                                          path("b.json")};
         args.insert(args.end(), extra.begin(), extra.end());
         const RunResult r = pfx::test::runProcess(args);
@@ -251,6 +261,8 @@ TEST_F(Cli, TheSecondStartLoadsEveryProgramFromTheCacheAndNoProgramCacheWritesNo
               compiled);
     EXPECT_EQ(run("cache", {}).rfind(std::to_string(compiled) + " loaded, 0 compiled", 0), 0u);
     EXPECT_EQ(run("unused", {"--no-program-cache"}), "off (--no-program-cache)");
+    EXPECT_EQ(run("unused", {}, "no-program-binary"),
+              "off: this driver offers no program binary format");
     EXPECT_FALSE(fs::exists(path("unused")));
 }
 

@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
 namespace pfx {
 namespace {
 
@@ -67,4 +71,44 @@ TEST(FrustumTest, TheLensConeKeepsItsAngleAndRange) {
 }
 
 } // namespace
+TEST(FrustumTest, TheLensConeDecidesAsTheAngleFormulaDoes) {
+    // The cone test avoids acos/asin; it must decide as angle - asin(r / d) <= half does,
+    // for narrow and wide lenses (half angles past 90 degrees), except within a hair of
+    // the boundary.
+    std::uint32_t state = 12345u;
+    const auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+    };
+    int disagreements = 0;
+    int checked = 0;
+    for (const float halfDegrees : {20.0f, 50.0f, 89.0f, 90.0f, 100.0f, 135.0f, 170.0f}) {
+        const float half = glm::radians(halfDegrees);
+        const glm::vec3 eye(1.0f, 2.0f, 3.0f);
+        const glm::vec3 axis = glm::normalize(glm::vec3(0.3f, -0.2f, -1.0f));
+        const pfx::Frustum cone = pfx::Frustum::cone(eye, axis, half, 1000.0f);
+        for (int i = 0; i < 20000; ++i) {
+            const glm::vec3 d(next() * 2.0f - 1.0f, next() * 2.0f - 1.0f, next() * 2.0f - 1.0f);
+            if (glm::length(d) < 1e-3f) {
+                continue;
+            }
+            const pfx::Sphere s{eye + glm::normalize(d) * (1.0f + next() * 50.0f), next() * 10.0f};
+            const float distance = glm::length(s.centre - eye);
+            if (distance <= s.radius) {
+                continue;
+            }
+            const float angle =
+                std::acos(std::clamp(glm::dot((s.centre - eye) / distance, axis), -1.0f, 1.0f));
+            const float margin = angle - std::asin(s.radius / distance) - half;
+            if (std::abs(margin) < 1e-4f) {
+                continue; // on the boundary: either answer is right
+            }
+            ++checked;
+            disagreements += cone.intersects(s) != (margin <= 0.0f) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(checked, 100000);
+    EXPECT_EQ(disagreements, 0);
+}
+
 } // namespace pfx

@@ -134,6 +134,30 @@ TEST(LodTest, LensSizeBoundsTheImageMovementOverTheWholeImageCircle) {
     }
 }
 
+TEST(LodTest, LensSizeIsTheAngleFormulasWithoutInverseTrigonometry) {
+    // radiusPixels computes cos(theta / 2), theta = acos(depth / d) + asin(r / d), by the
+    // angle sum and half-angle formulas; it must match the direct formula.
+    const float pixels = 300.0f;
+    const LodView lod = LodView::lens({0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f}, pixels);
+    for (float degrees = 0.0f; degrees <= 180.0f; degrees += 7.5f) {
+        const float t = glm::radians(degrees);
+        for (const float radius : {0.05f, 0.5f, 3.0f}) {
+            const Sphere s{10.0f * glm::vec3(std::sin(t), 0.0f, -std::cos(t)), radius};
+            const float distance = 10.0f;
+            const float theta =
+                std::acos(std::clamp(std::cos(t), -1.0f, 1.0f)) + std::asin(radius / distance);
+            const float half = std::cos(std::min(theta, 3.14159265f) * 0.5f);
+            const float got = lod.radiusPixels(s);
+            if (half <= 2e-4f) {
+                EXPECT_TRUE(std::isinf(got) || got > 1e4f) << degrees << " deg, r " << radius;
+                continue;
+            }
+            const float want = pixels * radius / ((distance - radius) * half);
+            EXPECT_NEAR(got, want, want * 1e-3f) << degrees << " deg, r " << radius;
+        }
+    }
+}
+
 TEST(LodTest, SphereFacesLieWithinTheirDepthError) {
     for (const glm::ivec2 cells : {glm::ivec2(8, 4), glm::ivec2(16, 8), glm::ivec2(32, 16)}) {
         const MeshData m = meshgen::sphere(1.0f, cells.x, cells.y);
