@@ -249,8 +249,9 @@ int runRecord(const app::Options& o) {
     Renderer r(*ctx, files, StartUp::ProgramsAndPark,
                [&](Settings& s) { app::configure(s, preset, o.sets); });
 
-    VideoEncoder encoder(o.output, size, o.recordFps);
+    // The handlers first: an interrupt from the moment ffmpeg runs is noted, not fatal.
     const Interrupts interrupts;
+    VideoEncoder encoder(o.output, size, o.recordFps);
     const Progress progress(frames);
     FrameInput in;
     in.size = {size.width, size.height};
