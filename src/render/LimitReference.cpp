@@ -131,16 +131,20 @@ std::vector<glm::ivec2> LimitReference::tapOffsets() {
     return out;
 }
 
-LimitReference::FetchProgram::FetchProgram()
-    : desc{"bench-fetch",
-           "common/fullscreen.vert",
-           "bench/fetch.frag",
-           {"TAP_SIDE " + std::to_string(kTapSide), "TAP_FIRST " + std::to_string(kTapFirst)}} {}
+namespace {
 
-LimitReference::ComputeFetchProgram::ComputeFetchProgram()
-    : desc{gl::ProgramDesc::computeProgram(
-          "bench-fetch-compute", "bench/fetch.comp",
-          {"TAP_SIDE " + std::to_string(kTapSide), "TAP_FIRST " + std::to_string(kTapFirst)})} {}
+std::vector<std::string> tapDefines() {
+    return {"TAP_SIDE " + std::to_string(LimitReference::kTapSide),
+            "TAP_FIRST " + std::to_string(LimitReference::kTapFirst)};
+}
+
+} // namespace
+
+LimitReference::FetchProgram::FetchProgram(bool compute)
+    : desc{compute ? gl::ProgramDesc::computeProgram("bench-fetch-compute", "bench/fetch.comp",
+                                                     tapDefines())
+                   : gl::ProgramDesc("bench-fetch", "common/fullscreen.vert", "bench/fetch.frag",
+                                     tapDefines())} {}
 
 LimitReference::ComputeFillProgram::ComputeFillProgram(TexelFormat f)
     : desc{gl::ProgramDesc::computeProgram("bench-fill-compute", "bench/fill.comp",
@@ -166,8 +170,8 @@ const char* LimitReference::imageFormat(TexelFormat f) {
 }
 
 std::vector<gl::ProgramDesc> LimitReference::programs() {
-    std::vector<gl::ProgramDesc> all = {FetchProgram{}.desc, FillProgram{}.desc,
-                                        ComputeFetchProgram{}.desc};
+    std::vector<gl::ProgramDesc> all = {FetchProgram(false).desc, FillProgram{}.desc,
+                                        FetchProgram(true).desc};
     for (const TexelFormat f : limits::kTexelFormats) {
         if (!limits::filtered(f) && f != TexelFormat::Depth) {
             all.push_back(ComputeFillProgram(f).desc);
@@ -316,15 +320,25 @@ double LimitReference::timeMs(const std::function<void()>& draw) {
 }
 
 limits::Rates LimitReference::measure(glm::ivec2 size) {
+    return measureRates(size, false);
+}
+
+limits::Rates LimitReference::measureCompute(glm::ivec2 size) {
+    return m_hasCompute ? measureRates(size, true) : limits::Rates{};
+}
+
+limits::Rates LimitReference::measureRates(glm::ivec2 size, bool compute) {
     limits::Rates rates;
     const double pixels = static_cast<double>(size.x) * size.y;
     double rgba8FillMs = limits::kUnknown;
     for (const TexelFormat f : limits::kTexelFormats) {
-        if (limits::filtered(f)) {
-            continue; // its target would be its stored format's: Rates::fill
+        // A filtered format's target would be its stored format's (Rates::fill); a compute
+        // pass stores no depth.
+        if (limits::filtered(f) || (compute && f == TexelFormat::Depth)) {
+            continue;
         }
         ensureTarget(m_fillTarget, f, size);
-        const double ms = timeMs([&] { fill(f); });
+        const double ms = timeMs([&] { compute ? fillCompute(f) : fill(f); });
         rates.fillPxPerNs[limits::index(f)] = limits::perNs(pixels, ms);
         if (f == TexelFormat::Rgba8) {
             rgba8FillMs = ms;
@@ -333,41 +347,11 @@ limits::Rates LimitReference::measure(glm::ivec2 size) {
     ensureTarget(m_fetchTarget, TexelFormat::Rgba8, size);
     for (const TexelFormat f : limits::kTexelFormats) {
         ensureSource(f, size);
-        const double ms = timeMs([&] { fetch(); });
+        const double ms = timeMs([&] { compute ? fetchCompute() : fetch(); });
         rates.fetchTapsPerNs[limits::index(f)] = limits::fetchRate(kTaps * pixels, ms, rgba8FillMs);
     }
     gl::Framebuffer::bindDefault();
     // The frames measured next need the memory more than a later call needs these.
-    m_source = {};
-    m_fetchTarget = {};
-    m_fillTarget = {};
-    return rates;
-}
-
-limits::Rates LimitReference::measureCompute(glm::ivec2 size) {
-    limits::Rates rates;
-    if (!m_hasCompute) {
-        return rates;
-    }
-    const double pixels = static_cast<double>(size.x) * size.y;
-    double rgba8FillMs = limits::kUnknown;
-    for (const TexelFormat f : limits::kTexelFormats) {
-        if (limits::filtered(f) || f == TexelFormat::Depth) {
-            continue;
-        }
-        ensureTarget(m_fillTarget, f, size);
-        const double ms = timeMs([&] { fillCompute(f); });
-        rates.fillPxPerNs[limits::index(f)] = limits::perNs(pixels, ms);
-        if (f == TexelFormat::Rgba8) {
-            rgba8FillMs = ms;
-        }
-    }
-    ensureTarget(m_fetchTarget, TexelFormat::Rgba8, size);
-    for (const TexelFormat f : limits::kTexelFormats) {
-        ensureSource(f, size);
-        const double ms = timeMs([&] { fetchCompute(); });
-        rates.fetchTapsPerNs[limits::index(f)] = limits::fetchRate(kTaps * pixels, ms, rgba8FillMs);
-    }
     m_source = {};
     m_fetchTarget = {};
     m_fillTarget = {};

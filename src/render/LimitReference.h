@@ -87,23 +87,17 @@ public:
     static GLenum internalFormat(TexelFormat f);
 
 private:
+    /// bench/fetch.frag, or bench/fetch.comp (`compute`): the same uniforms.
     struct FetchProgram {
         gl::ProgramDesc desc;
         gl::TextureUnit source{desc, "uSource"};
         gl::Uniform<glm::vec2> texel{desc, "uTexel"};
         gl::Uniform<float> shift{desc, "uShift"};
-        FetchProgram();
+        explicit FetchProgram(bool compute);
     };
     struct FillProgram {
         gl::ProgramDesc desc{"bench-fill", "common/fullscreen.vert", "bench/fill.frag"};
         gl::Uniform<glm::vec4> value{desc, "uValue"};
-    };
-    struct ComputeFetchProgram {
-        gl::ProgramDesc desc;
-        gl::TextureUnit source{desc, "uSource"};
-        gl::Uniform<glm::vec2> texel{desc, "uTexel"};
-        gl::Uniform<float> shift{desc, "uShift"};
-        ComputeFetchProgram();
     };
     struct ComputeFillProgram {
         gl::ProgramDesc desc;
@@ -125,15 +119,17 @@ private:
     void fill(TexelFormat f);
     void fetchCompute();
     void fillCompute(TexelFormat f);
+    /// measure() (raster) or measureCompute().
+    limits::Rates measureRates(glm::ivec2 size, bool compute);
     void drawTriangle() const;
 
-    FetchProgram m_fetch;
+    FetchProgram m_fetch{false};
     FillProgram m_fill;
     const gl::Program* m_fetchProgram = nullptr;
     const gl::Program* m_fillProgram = nullptr;
     gl::ShaderLibrary& m_shaders;
     bool m_hasCompute = false;
-    ComputeFetchProgram m_computeFetch;
+    FetchProgram m_computeFetch{true};
     const gl::Program* m_computeFetchProgram = nullptr; ///< made on first use
     gl::VertexArray m_emptyVao;
     int m_repetitions = 0;
