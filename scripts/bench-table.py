@@ -39,18 +39,23 @@ def main():
         print("|---|---|" + "---:|" * len(formats))
         for lim in limits:
             size = "x".join(str(v) for v in lim["size"])
-            for key, label in (("fetch_taps_per_ns", "fetch, taps/ns"),
-                               ("fill_px_per_ns", "fill, px/ns")):
-                print(f"| {size} | {label} | " +
-                      " | ".join(fmt(lim[key].get(f)) for f in formats) + " |")
+            sets = [("", lim)] + ([("compute ", lim["compute"])] if "compute" in lim else [])
+            for prefix, rates in sets:
+                for key, label in (("fetch_taps_per_ns", "fetch, taps/ns"),
+                                   ("fill_px_per_ns", "fill, px/ns")):
+                    print(f"| {size} | {prefix}{label} | " +
+                          " | ".join(fmt(rates[key].get(f)) for f in formats) + " |")
     rows = [(e, p) for e in bench["presets"] for p in e.get("fullscreen", [])]
     if rows:
-        print("\n| preset | size | pass | taps/px | limit ms | measured ms | measured/limit |")
-        print("|---|---|---|---:|---:|---:|---:|")
+        compute = any("compute_limit_ms" in p for _, p in rows)
+        print("\n| preset | size | pass | taps/px | limit ms | measured ms | measured/limit |" +
+              (" compute limit ms |" if compute else ""))
+        print("|---|---|---|---:|---:|---:|---:|" + ("---:|" if compute else ""))
         for e, p in rows:
             size = "x".join(str(v) for v in e.get("size", bench["size"]))
             print(f"| {e['name']} | {size} | {p['name']} | {p['taps_per_pixel']:.1f} | "
-                  f"{fmt(p['limit_ms'], 3)} | {fmt(p['measured_ms'], 3)} | {fmt(p['ratio'])} |")
+                  f"{fmt(p['limit_ms'], 3)} | {fmt(p['measured_ms'], 3)} | {fmt(p['ratio'])} |" +
+                  (f" {fmt(p.get('compute_limit_ms'), 3)} |" if compute else ""))
 
 
 if __name__ == "__main__":
