@@ -99,6 +99,43 @@ int mismatches(const std::vector<std::byte>& rgba, TexelFormat f, glm::ivec2 siz
     return bad;
 }
 
+/// The fetch pass's output `target` over format `f`'s source is the CPU's mean of the taps,
+/// and the check tells a one-pixel shift of the taps (and, for a filtered format, a read
+/// that does not blend) from the right ones.
+void expectFetched(const gl::Texture2D& target, TexelFormat f, glm::ivec2 size) {
+    const std::vector<std::byte> out = target.read(0, GL_RGBA, GL_UNSIGNED_BYTE);
+    ASSERT_EQ(out.size(), static_cast<std::size_t>(size.x) * size.y * 4);
+    std::string first;
+    EXPECT_EQ(mismatches(out, f, size, {0, 0}, &first), 0) << first;
+    for (const glm::ivec2 shift : {glm::ivec2(1, 0), glm::ivec2(0, -1)}) {
+        EXPECT_GT(mismatches(out, f, size, shift), size.x * size.y / 2)
+            << "shift " << shift.x << ", " << shift.y;
+    }
+    if (limits::filtered(f)) {
+        EXPECT_GT(mismatches(out, f, size, {0, 0}, nullptr, false), size.x * size.y / 2);
+    }
+}
+
+/// Every texel of the fill pass's target `t` of format `f` holds the fill value (the depth
+/// target the triangle's 0.5; channels the format lacks read 0, 0, 1).
+void expectFilled(const gl::Texture2D& t, TexelFormat f, glm::ivec2 size) {
+    ASSERT_EQ(t.internalFormat(), LimitReference::internalFormat(f));
+    ASSERT_EQ(t.size(), size);
+    const bool depth = f == TexelFormat::Depth;
+    const std::vector<std::byte> bytes = depth ? t.read(0) : t.read(0, GL_RGBA, GL_FLOAT);
+    std::vector<float> v(bytes.size() / sizeof(float));
+    std::memcpy(v.data(), bytes.data(), bytes.size());
+    const int channels = depth ? 1 : 4;
+    const int formatChannels = t.info().components;
+    const glm::vec4 value = LimitReference::kFillValue;
+    ASSERT_EQ(v.size(), static_cast<std::size_t>(size.x * size.y * channels));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const int c = static_cast<int>(i % static_cast<std::size_t>(channels));
+        const float want = depth ? 0.5f : c < formatChannels ? value[c] : c == 3 ? 1.0f : 0.0f;
+        ASSERT_NEAR(v[i], want, 1.0f / 255.0f) << "value " << i;
+    }
+}
+
 TEST_F(LimitReferenceTest, RatesArePositiveAndFiniteForEveryFormat) {
     for (const glm::ivec2 size : {glm::ivec2(64, 48), glm::ivec2(96, 64)}) {
         const limits::Rates rates = reference->measure(size);
@@ -117,19 +154,7 @@ TEST_F(LimitReferenceTest, FetchPassIsTheMeanOfItsTapsRoundEachPixel) {
     for (const TexelFormat f : kTexelFormats) {
         SCOPED_TRACE(std::string(limits::name(f)));
         reference->drawFetch(f, size);
-        const std::vector<std::byte> out =
-            reference->fetchTarget().read(0, GL_RGBA, GL_UNSIGNED_BYTE);
-        ASSERT_EQ(out.size(), static_cast<std::size_t>(size.x) * size.y * 4);
-        std::string first;
-        EXPECT_EQ(mismatches(out, f, size, {0, 0}, &first), 0) << first;
-        // The check tells a one-pixel shift of the taps from the right ones.
-        for (const glm::ivec2 shift : {glm::ivec2(1, 0), glm::ivec2(0, -1)}) {
-            EXPECT_GT(mismatches(out, f, size, shift), size.x * size.y / 2)
-                << "shift " << shift.x << ", " << shift.y;
-        }
-        if (limits::filtered(f)) { // and a read that blends from one that does not
-            EXPECT_GT(mismatches(out, f, size, {0, 0}, nullptr, false), size.x * size.y / 2);
-        }
+        expectFetched(reference->fetchTarget(), f, size);
     }
 }
 
@@ -141,27 +166,12 @@ TEST_F(LimitReferenceTest, TheComputePassesMakeTheSameTapsAndFillsAndHaveRates) 
     for (const TexelFormat f : kTexelFormats) {
         SCOPED_TRACE(std::string(limits::name(f)));
         reference->drawFetchCompute(f, size);
-        const std::vector<std::byte> out =
-            reference->fetchTarget().read(0, GL_RGBA, GL_UNSIGNED_BYTE);
-        ASSERT_EQ(out.size(), static_cast<std::size_t>(size.x) * size.y * 4);
-        std::string first;
-        EXPECT_EQ(mismatches(out, f, size, {0, 0}, &first), 0) << first;
-        EXPECT_GT(mismatches(out, f, size, {1, 0}), size.x * size.y / 2);
+        expectFetched(reference->fetchTarget(), f, size);
         if (f == TexelFormat::Depth || limits::filtered(f)) {
             continue; // no compute fill of its own
         }
         reference->drawFillCompute(f, size);
-        const std::vector<std::byte> bytes = reference->fillTarget().read(0, GL_RGBA, GL_FLOAT);
-        std::vector<float> v(bytes.size() / sizeof(float));
-        std::memcpy(v.data(), bytes.data(), bytes.size());
-        const int formatChannels = reference->fillTarget().info().components;
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            const int c = static_cast<int>(i % 4);
-            const float want = c < formatChannels ? LimitReference::kFillValue[c]
-                               : c == 3           ? 1.0f
-                                                  : 0.0f;
-            ASSERT_NEAR(v[i], want, 1.0f / 255.0f) << "value " << i;
-        }
+        expectFilled(reference->fillTarget(), f, size);
     }
     const limits::Rates rates = reference->measureCompute({64, 48});
     for (const TexelFormat f : kTexelFormats) {
@@ -200,25 +210,10 @@ TEST_F(LimitReferenceTest, SourcesHoldDifferentValuesAndOnlyTheirChannels) {
 
 TEST_F(LimitReferenceTest, FillPassWritesItsConstantIntoEveryTarget) {
     const glm::ivec2 size{16, 8};
-    const glm::vec4 value = LimitReference::kFillValue;
     for (const TexelFormat f : kTexelFormats) {
         SCOPED_TRACE(std::string(limits::name(f)));
         reference->drawFill(f, size);
-        const gl::Texture2D& t = reference->fillTarget();
-        ASSERT_EQ(t.internalFormat(), LimitReference::internalFormat(f));
-        ASSERT_EQ(t.size(), size);
-        const bool depth = f == TexelFormat::Depth;
-        const std::vector<std::byte> bytes = depth ? t.read(0) : t.read(0, GL_RGBA, GL_FLOAT);
-        std::vector<float> v(bytes.size() / sizeof(float));
-        std::memcpy(v.data(), bytes.data(), bytes.size());
-        const int channels = depth ? 1 : 4;
-        const int formatChannels = t.info().components;
-        ASSERT_EQ(v.size(), static_cast<std::size_t>(size.x * size.y * channels));
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            const int c = static_cast<int>(i % static_cast<std::size_t>(channels));
-            const float want = depth ? 0.5f : c < formatChannels ? value[c] : c == 3 ? 1.0f : 0.0f;
-            ASSERT_NEAR(v[i], want, 1.0f / 255.0f) << "value " << i;
-        }
+        expectFilled(reference->fillTarget(), f, size);
     }
 }
 

@@ -63,6 +63,9 @@ protected:
                std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
                std::to_string(getpid()));
         fs::remove_all(dir);
+        if (!context().info().hasProgramBinary) {
+            GTEST_SKIP() << "this driver offers no program binary format";
+        }
     }
     void TearDown() override {
         context().setProgramCache(nullptr);
@@ -118,9 +121,6 @@ constexpr std::array<int, 3> kRed{255, 0, 0};
 constexpr std::array<int, 3> kGreen{0, 255, 0};
 
 TEST_F(ProgramCacheTest, AMissCompilesAndStoresAndAHitLoadsWhatDrawsTheSame) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     auto first = newCache();
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), first), kRed);
     EXPECT_EQ(first->counts().missing, 1);
@@ -135,9 +135,6 @@ TEST_F(ProgramCacheTest, AMissCompilesAndStoresAndAHitLoadsWhatDrawsTheSame) {
 }
 
 TEST_F(ProgramCacheTest, AStaleEntryIsCompiledFromTheNewSourceAndStoredAgain) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), newCache()), kRed);
     const std::string before = readAll(fileOfFill());
 
@@ -154,9 +151,6 @@ TEST_F(ProgramCacheTest, AStaleEntryIsCompiledFromTheNewSourceAndStoredAgain) {
 }
 
 TEST_F(ProgramCacheTest, AnEntryOfAnotherDriverIsNotUsed) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     auto other = newCache("Other vendor | Other GPU | 4.6 other 1.2.3");
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), other), kRed);
     EXPECT_EQ(other->counts().stored, 1);
@@ -173,9 +167,6 @@ TEST_F(ProgramCacheTest, AnEntryOfAnotherDriverIsNotUsed) {
 }
 
 TEST_F(ProgramCacheTest, ACorruptFileIsCompiledAgainNeverTrusted) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), newCache()), kRed);
     const std::string good = readAll(fileOfFill());
     ASSERT_GT(good.size(), 64u);
@@ -203,9 +194,6 @@ TEST_F(ProgramCacheTest, ACorruptFileIsCompiledAgainNeverTrusted) {
 }
 
 TEST_F(ProgramCacheTest, ABinaryTheDriverRefusesIsCompiledFromSource) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), newCache()), kRed);
     // A well-formed entry of the right driver and source whose binary is garbage: only the
     // driver can tell.
@@ -237,9 +225,6 @@ TEST_F(ProgramCacheTest, ABinaryTheDriverRefusesIsCompiledFromSource) {
 }
 
 TEST_F(ProgramCacheTest, AFolderThatCannotBeMadeIsReportedAndTheProgramsStillBuild) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     writeAll(dir, "a file where the folder should be"); // dir is a plain file now
     auto cache =
         std::make_shared<gl::ProgramCache>(dir / "programs", gl::driverIdentity(context().info()));
@@ -251,9 +236,6 @@ TEST_F(ProgramCacheTest, AFolderThatCannotBeMadeIsReportedAndTheProgramsStillBui
 }
 
 TEST_F(ProgramCacheTest, TheAllPresetFromCachedProgramsIsTheSameImage) {
-    if (!context().info().hasProgramBinary) {
-        GTEST_SKIP() << "this driver offers no program binary format";
-    }
     const CameraPose camera = findPreset("all").camera.value_or(CameraPose{});
     context().setProgramCache(newCache());
     auto compiled = makeRenderer(findPreset("all"), {});
