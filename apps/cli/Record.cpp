@@ -5,6 +5,7 @@
 #include "cli/VideoEncoder.h"
 
 #include "common/FrontEnd.h"
+#include "common/System.h"
 #include "core/CameraPath.h"
 #include "core/Error.h"
 #include "core/Image.h"
@@ -23,7 +24,6 @@
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 namespace pfx::cli {
 namespace {
@@ -194,7 +194,7 @@ private:
 class Progress {
 public:
     explicit Progress(int total)
-        : m_total(total), m_tty(::isatty(STDERR_FILENO) == 1),
+        : m_total(total), m_tty(app::stderrIsTerminal()),
           m_start(std::chrono::steady_clock::now()) {}
     void show(int done) const {
         if (!m_tty) {

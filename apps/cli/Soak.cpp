@@ -20,6 +20,7 @@
 
 #include "cli/Commands.h"
 #include "common/FrontEnd.h"
+#include "common/System.h"
 #include "core/Error.h"
 #include "core/Image.h"
 #include "core/Rng.h"
@@ -34,10 +35,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace pfx::cli {
@@ -61,18 +60,6 @@ std::vector<std::string> smallestSizes(const ParamSet& params) {
         }
     }
     return sets;
-}
-
-/// Resident set size of this process in MiB (/proc/self/statm), 0 where unknown.
-double residentMiB() {
-    std::ifstream in("/proc/self/statm");
-    long long pages = 0;
-    long long resident = 0;
-    if (!(in >> pages >> resident)) {
-        return 0.0;
-    }
-    return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) /
-           (1024.0 * 1024.0);
 }
 
 /// Left alone: pure GL state that allocates nothing, and together (wireframe lines sampled
@@ -272,7 +259,7 @@ int runSoak(const app::Options& o) {
     r.render(warm);
     r.render(warm);
     std::vector<Checkpoint> checkpoints = {
-        {0, gl::liveObjects(), r.shaders().size(), residentMiB(), 0.0, 0}};
+        {0, gl::liveObjects(), r.shaders().size(), app::residentMiB(), 0.0, 0}};
     std::printf("  %8s %9ld %10zu %9.1f %9s %10s  (after the warm-up)\n", "start",
                 checkpoints[0].objects.total(), checkpoints[0].programsInLibrary,
                 checkpoints[0].rssMiB, "-", "-");
@@ -315,7 +302,8 @@ int runSoak(const app::Options& o) {
         in.camera = home;
         r.render(in);
         r.render(in);
-        Checkpoint c{frame + 1, gl::liveObjects(), r.shaders().size(), residentMiB(), ms, rejected};
+        Checkpoint c{frame + 1, gl::liveObjects(), r.shaders().size(), app::residentMiB(),
+                     ms,        rejected};
         std::printf("  %8d %9ld %10zu %9.1f %9.2f %10d\n", c.frame, c.objects.total(),
                     c.programsInLibrary, c.rssMiB, c.msPerFrame, c.rejected);
         std::fflush(stdout);

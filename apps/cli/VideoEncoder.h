@@ -24,6 +24,10 @@ void checkVideoName(const std::filesystem::path& path, Size2 size, const std::st
 /// throws UsageError for a .gif whose frames take more than 512 MiB.
 void checkVideoLength(const std::filesystem::path& path, Size2 size, int frames);
 
+/// What ffmpeg is told after its input for `path`'s format (codec, filters, muxer); null
+/// for a name checkVideoName refuses.
+const std::vector<std::string>* ffmpegOutputArguments(const std::filesystem::path& path);
+
 /// ffmpeg's path on PATH; throws RuntimeError (exit 1) saying how to install it.
 std::string findFfmpeg();
 

@@ -1,9 +1,11 @@
 // The viewer on the desktop (viewer/Platform.h): OpenGL 3.3 core, screenshots
-// as files under screenshots/.
+// as files under app::screenshotDir().
 
 #include "viewer/Platform.h"
 
+#include "common/System.h"
 #include "core/Error.h"
+#include "core/Paths.h"
 
 #include <GLFW/glfw3.h>
 
@@ -15,12 +17,10 @@
 namespace pfx::viewer {
 
 GLFWwindow* openWindow(glm::ivec2 size, const std::string& title, bool debug) {
-    const char* display = std::getenv("DISPLAY");
-    const char* wayland = std::getenv("WAYLAND_DISPLAY");
-    if ((display == nullptr || *display == '\0') && (wayland == nullptr || *wayland == '\0')) {
-        throw RuntimeError("cannot open the viewer: no display (DISPLAY is not set); run "
-                           "'parkfx render' or 'parkfx gallery' to render headless, or use "
-                           "xvfb-run");
+    if (const std::string why = app::missingDisplay(); !why.empty()) {
+        throw RuntimeError("cannot open the viewer: " + why +
+                           "; run 'parkfx render' or 'parkfx gallery' to render headless, or "
+                           "use xvfb-run");
     }
     if (glfwInit() != GLFW_TRUE) {
         const char* why = nullptr;
@@ -56,7 +56,7 @@ float windowContentScale(GLFWwindow* window) {
 }
 
 std::string uiFontPath() {
-    return "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+    return app::uiFontFile();
 }
 
 const char* windowAdvice() {
@@ -73,11 +73,12 @@ const char* imguiShaderVersion() {
 
 std::string saveScreenshot(const Image& image) {
     const std::time_t t = std::time(nullptr);
-    char path[64];
-    std::strftime(path, sizeof(path), "screenshots/parkfx-%Y%m%d-%H%M%S.png", std::localtime(&t));
+    char name[64];
+    std::strftime(name, sizeof(name), "parkfx-%Y%m%d-%H%M%S.png", std::localtime(&t));
+    const std::filesystem::path path = app::screenshotDir() / name;
     savePng(path, image);
-    std::cout << "screenshot: " << path << "\n";
-    return path;
+    std::cout << "screenshot: " << utf8(path) << "\n";
+    return utf8(path);
 }
 
 } // namespace pfx::viewer
