@@ -12,6 +12,7 @@
 #include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "gl/Context.h"
 #include "gl/GpuTimer.h"
 #include "render/LimitReference.h"
@@ -517,7 +518,8 @@ int runBench(const app::Options& o) {
         app::validateSettings(*run.preset, run.sets);
     }
     if (!o.benchJson.empty()) {
-        checkWritable(o.benchJson, "--json file"); // before minutes of measuring, not after
+        checkWritable(pathFromUtf8(o.benchJson),
+                      "--json file"); // before minutes of measuring, not after
     }
     const std::vector<Size2> sizes =
         o.benchSizes.empty() ? std::vector<Size2>{{1920, 1080}} : o.benchSizes;
@@ -609,7 +611,7 @@ int runBench(const app::Options& o) {
     std::printf("program cache: %s\n", out["program_cache"].get<std::string>().c_str());
     app::printProgramCacheProblem(*ctx);
     if (!o.benchJson.empty()) {
-        writeFile(o.benchJson, out.dump(2) + "\n", "--json file");
+        writeFile(pathFromUtf8(o.benchJson), out.dump(2) + "\n", "--json file");
         std::printf("wrote %s\n", o.benchJson.c_str());
     }
     return kExitOk;

@@ -6,6 +6,7 @@
 #include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "gl/Context.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
@@ -52,8 +53,9 @@ void requireDrawingDriver(const gl::Context& ctx) {
 int runRender(const app::Options& o) {
     const Preset preset = findPreset(o.preset);
     app::validateSettings(preset, o.sets);
-    checkWritable(o.output, "output file");
-    checkPngName(o.output, "output file");
+    const std::filesystem::path output = pathFromUtf8(o.output);
+    checkWritable(output, "output file");
+    checkPngName(output, "output file");
     auto files = app::shaderFiles(o.shaderDir);
     auto ctx = gl::HeadlessContext::create(app::contextOptions(o, o.glDebug));
     app::printDriverNotes(*ctx);
@@ -64,11 +66,11 @@ int runRender(const app::Options& o) {
     Renderer r(*ctx, files, StartUp::ProgramsAndPark,
                [&](Settings& s) { app::configure(s, preset, o.sets); });
     renderFrames(r, o, preset, size, o.frames.value_or(preset.frames));
-    savePng(o.output, r.readOutput());
+    savePng(output, r.readOutput());
     std::cout << o.output << "\n";
     if (!o.dumpTargets.empty()) {
-        for (const auto& p : r.dumpTargets(o.dumpTargets)) {
-            std::cout << p.string() << "\n";
+        for (const auto& p : r.dumpTargets(pathFromUtf8(o.dumpTargets))) {
+            std::cout << utf8(p) << "\n";
         }
     }
     app::printProgramCacheProblem(*ctx);
@@ -95,9 +97,9 @@ int runGallery(const app::Options& o) {
     for (const Preset& p : presets) {
         app::configure(r, p, o.sets);
         renderFrames(r, o, p, size, p.frames);
-        const std::filesystem::path file = std::filesystem::path(o.output) / (p.name + ".png");
+        const std::filesystem::path file = pathFromUtf8(o.output) / (p.name + ".png");
         savePng(file, r.readOutput());
-        std::cout << "  " << file.string() << "\n";
+        std::cout << "  " << utf8(file) << "\n";
     }
     app::printProgramCacheProblem(*ctx);
     app::reportGlErrors(*ctx);

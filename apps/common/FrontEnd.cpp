@@ -2,9 +2,11 @@
 // the shader sources, and the context's driver notes and GL errors reported.
 
 #include "common/FrontEnd.h"
+#include "common/System.h"
 
 #include "common/CommandLine.h"
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "gl/Context.h"
 #include "render/Embedded.h"
 #include "render/Presets.h"
@@ -60,20 +62,15 @@ gl::ContextOptions contextOptions(const Options& o, bool debug) {
 
 std::filesystem::path programCacheDir() {
     if (const char* dir = std::getenv("PARKFX_CACHE_DIR"); dir != nullptr && *dir != '\0') {
-        return std::filesystem::path(dir) / "programs";
+        return pathFromUtf8(dir) / "programs";
     }
-    if (const char* dir = std::getenv("XDG_CACHE_HOME"); dir != nullptr && *dir != '\0') {
-        return std::filesystem::path(dir) / "parkfx" / "programs";
-    }
-    if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
-        return std::filesystem::path(home) / ".cache" / "parkfx" / "programs";
-    }
-    return {};
+    const std::filesystem::path dir = userCacheDir();
+    return dir.empty() ? dir : dir / "programs";
 }
 
 std::string programCacheSummary(const gl::Context& ctx, const Options& o) {
     if (const auto& cache = ctx.programCache()) {
-        return cache->summary() + " in " + cache->dir().string();
+        return cache->summary() + " in " + utf8(cache->dir());
     }
     if (!o.programCache) {
         return "off (--no-program-cache)";

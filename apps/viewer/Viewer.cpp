@@ -8,6 +8,7 @@
 #include "common/FrontEnd.h"
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
 #include "viewer/Panels.h"
@@ -192,8 +193,8 @@ void moveCamera(GLFWwindow* w, Camera& camera, Input& input, float dt) {
 void checkOptions(const Preset& first, const app::Options& o) {
     app::validateSettings(first, o.sets);
     if (!o.screenshot.empty()) {
-        checkWritable(o.screenshot, "--screenshot file");
-        checkPngName(o.screenshot, "--screenshot file");
+        checkWritable(pathFromUtf8(o.screenshot), "--screenshot file");
+        checkPngName(pathFromUtf8(o.screenshot), "--screenshot file");
     }
 }
 
@@ -503,7 +504,7 @@ void Session::State::requests() {
 int Session::finish() {
     State& s = *m;
     if (!s.o.screenshot.empty() && s.frame > 0) {
-        savePng(s.o.screenshot, s.renderer->readOutput());
+        savePng(pathFromUtf8(s.o.screenshot), s.renderer->readOutput());
         std::cout << s.o.screenshot << "\n";
     }
     // With --frames (a test's run): how large the panel came out.

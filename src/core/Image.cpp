@@ -1,6 +1,7 @@
 #include "core/Image.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -47,7 +48,7 @@ void checkImageSize(long long w, long long h, const std::string& what, const std
 } // namespace
 
 Image loadImage(const std::filesystem::path& path, int channels, const std::string& what) {
-    const std::string name = path.string();
+    const std::string name = utf8(path);
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
         throw UsageError(what + " '" + name + "' does not exist");
@@ -124,7 +125,7 @@ void ensureParentDirectory(const std::filesystem::path& path) {
     std::error_code ec;
     std::filesystem::create_directories(parent, ec);
     if (ec || !std::filesystem::is_directory(parent)) {
-        throw UsageError("cannot create directory '" + parent.string() + "' for '" + path.string() +
+        throw UsageError("cannot create directory '" + utf8(parent) + "' for '" + utf8(path) +
                          "': " + (ec ? ec.message() : "not a directory"));
     }
 }
@@ -132,14 +133,14 @@ void ensureParentDirectory(const std::filesystem::path& path) {
 void checkWritable(const std::filesystem::path& path, const std::string& what) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
-        throw UsageError(what + " '" + path.string() + "' is a directory");
+        throw UsageError(what + " '" + utf8(path) + "' is a directory");
     }
     ensureParentDirectory(path);
     const bool existed = std::filesystem::exists(path, ec);
     {
         std::ofstream probe(path, std::ios::app | std::ios::binary);
         if (!probe) {
-            throw UsageError(what + " '" + path.string() +
+            throw UsageError(what + " '" + utf8(path) +
                              "' cannot be written: " + std::strerror(errno));
         }
     }
@@ -152,8 +153,7 @@ void writeFile(const std::filesystem::path& path, std::string_view bytes, const 
     ensureParentDirectory(path);
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) {
-        throw UsageError(what + " '" + path.string() +
-                         "' cannot be written: " + std::strerror(errno));
+        throw UsageError(what + " '" + utf8(path) + "' cannot be written: " + std::strerror(errno));
     }
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close(); // the last of the data reaches the disk here, or fails
@@ -163,18 +163,18 @@ void writeFile(const std::filesystem::path& path, std::string_view bytes, const 
         if (std::filesystem::is_regular_file(path, ec)) {
             std::filesystem::remove(path, ec); // no file that looks complete
         }
-        throw RuntimeError("writing " + what + " '" + path.string() + "' failed: " + reason + " (" +
+        throw RuntimeError("writing " + what + " '" + utf8(path) + "' failed: " + reason + " (" +
                            std::to_string(bytes.size()) +
                            " bytes; is the disk full?); no file was left");
     }
 }
 
 void checkPngName(const std::filesystem::path& path, const std::string& what) {
-    std::string ext = path.extension().string();
+    std::string ext = utf8(path.extension());
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext != ".png") {
-        throw UsageError(what + " '" + path.string() +
+        throw UsageError(what + " '" + utf8(path) +
                          "': parkfx writes PNG images only; give the name the .png extension");
     }
 }
@@ -187,7 +187,7 @@ void savePng(const std::filesystem::path& path, const Image& image) {
     };
     if (stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels,
                                image.pixels.data(), image.width * image.channels) == 0) {
-        throw RuntimeError("cannot encode the PNG for '" + path.string() + "'");
+        throw RuntimeError("cannot encode the PNG for '" + utf8(path) + "'");
     }
     writeFile(path, bytes, "PNG");
 }
