@@ -16,6 +16,9 @@ if(EMSCRIPTEN)
     # The browser (make web): no tests here, the page is tested in a browser (tests/web).
     set(PARKFX_BUILD_TESTS OFF)
     include(cmake/Web.cmake)
+elseif(WIN32)
+    # Windows (make windows): the same program, cross-built with mingw-w64.
+    include(cmake/Windows.cmake)
 else()
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)

@@ -7,7 +7,7 @@ BUILD := build/release
 WERROR ?= 0
 CMAKE_FLAGS := -DPARKFX_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF)
 
-.PHONY: all build demo test deps gallery sanitize fuzz format check-format web web-test web-bench clean
+.PHONY: all build demo test deps gallery sanitize fuzz format check-format web web-test web-bench windows windows-test clean
 
 all: build
 
@@ -39,6 +39,15 @@ web-test: build web
 # docs/web.md's figures: frame times per preset beside native llvmpipe, the start-up.
 web-bench: build web
 	@scripts/web-test --bench
+
+# docs/windows.md: parkfx.exe and build/windows/parkfx-windows-x64.zip, cross-built with
+# mingw-w64; its tests under wine on Xvfb (they compare with the native build's images).
+windows: deps
+	@scripts/setup-deps windows
+	@JOBS=$(JOBS) CMAKE_FLAGS="$(CMAKE_FLAGS)" scripts/windows-build
+
+windows-test: build windows
+	@JOBS=$(JOBS) scripts/windows-test
 
 # docs/robustness.md: ASan + UBSan unit and GL tests (clang), and each fuzz target for
 # FUZZ_SECONDS.

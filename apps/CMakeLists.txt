@@ -5,7 +5,13 @@
 #   parkfx  parkfx         main(): the one place that calls both
 # cli and viewer never include or link each other (the layers test, tests/tools).
 
-add_library(parkfx_app STATIC common/CommandLine.cpp common/FrontEnd.cpp)
+# common/System.h: one file per platform.
+if(WIN32)
+    set(PARKFX_SYSTEM common/SystemWindows.cpp)
+else()
+    set(PARKFX_SYSTEM common/SystemPosix.cpp)
+endif()
+add_library(parkfx_app STATIC common/CommandLine.cpp common/FrontEnd.cpp ${PARKFX_SYSTEM})
 parkfx_precompile(parkfx_app)
 target_include_directories(parkfx_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_app PUBLIC parkfx_engine PRIVATE CLI11::CLI11 parkfx_warnings)
@@ -15,12 +21,17 @@ if(EMSCRIPTEN) # the browser's page is the viewer alone
     return()
 endif()
 
+if(WIN32) # record's child process (cli/VideoEncoder.h)
+    set(PARKFX_VIDEO_PROCESS cli/VideoEncoderWindows.cpp)
+else()
+    set(PARKFX_VIDEO_PROCESS cli/VideoEncoderPosix.cpp)
+endif()
 add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp cli/Record.cpp
-                              cli/VideoEncoder.cpp)
+                              cli/VideoEncoder.cpp ${PARKFX_VIDEO_PROCESS})
 parkfx_precompile(parkfx_cli)
 target_link_libraries(parkfx_cli PUBLIC parkfx_app PRIVATE parkfx_warnings)
 
-if(PARKFX_BUILD_VIEWER)
+if(PARKFX_BUILD_VIEWER AND NOT TARGET parkfx_imgui_backends) # Windows has its own
     set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
     add_library(parkfx_imgui_backends STATIC
         ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
@@ -28,7 +39,8 @@ if(PARKFX_BUILD_VIEWER)
     target_compile_definitions(parkfx_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
     target_compile_options(parkfx_imgui_backends PRIVATE -include epoxy/gl.h)
     target_link_libraries(parkfx_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
-
+endif()
+if(PARKFX_BUILD_VIEWER)
     add_library(parkfx_viewer STATIC viewer/Viewer.cpp viewer/Panels.cpp viewer/Window.cpp
                 viewer/Desktop.cpp)
     target_link_libraries(parkfx_viewer PUBLIC parkfx_app parkfx_imgui_backends
@@ -38,7 +50,10 @@ else()
     target_link_libraries(parkfx_viewer PUBLIC parkfx_app PRIVATE parkfx_warnings)
 endif()
 
-add_executable(parkfx parkfx/main.cpp)
+if(WIN32) # the process's memory (common/SystemWindows.cpp)
+    target_link_libraries(parkfx_app PRIVATE psapi)
+endif()
+add_executable(parkfx parkfx/main.cpp ${PARKFX_RESOURCES})
 target_link_libraries(parkfx PRIVATE parkfx_cli parkfx_viewer parkfx_app parkfx_warnings)
 # The binary sits at the top of the build directory, where the README says.
 set_target_properties(parkfx PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

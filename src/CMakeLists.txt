@@ -2,8 +2,13 @@
 
 file(GLOB_RECURSE PARKFX_ENGINE_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
-if(EMSCRIPTEN) # the browser's context is its page's canvas (apps/web), not EGL
+# The headless context: EGL on Linux (gl/HeadlessContext.cpp), a hidden GLFW window on
+# Windows (gl/HeadlessWindow.cpp); the browser's context is its page's canvas (apps/web).
+if(EMSCRIPTEN OR WIN32)
     list(REMOVE_ITEM PARKFX_ENGINE_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/gl/HeadlessContext.cpp")
+endif()
+if(NOT WIN32)
+    list(REMOVE_ITEM PARKFX_ENGINE_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/gl/HeadlessWindow.cpp")
 endif()
 
 file(GLOB_RECURSE PARKFX_SHADER_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*")
@@ -29,6 +34,9 @@ target_link_libraries(parkfx_engine
     PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer
             parkfx_warnings)
+if(WIN32)
+    target_link_libraries(parkfx_engine PRIVATE glfw)
+endif()
 target_compile_definitions(parkfx_engine PUBLIC
     PARKFX_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     PARKFX_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -1,23 +1,45 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# A GoogleTest executable's tests for ctest: one test each (discovered from the executable)
+# here; under wine (Windows, tests/windows) the executable in SHARDS parts, as each wine
+# process start costs seconds.
+function(parkfx_add_gtests target label shards)
+    if(WIN32)
+        foreach(i RANGE 1 ${shards})
+            math(EXPR index "${i} - 1")
+            add_test(NAME ${target}-${i}-of-${shards} COMMAND ${target} --gtest_brief=1
+                     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+            set_tests_properties(${target}-${i}-of-${shards} PROPERTIES LABELS ${label}
+                TIMEOUT 300 ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${index}")
+        endforeach()
+    else()
+        gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+            PROPERTIES LABELS ${label} TIMEOUT 120 ${ARGN})
+    endif()
+endfunction()
+
 # Unit tests: no GL.
 file(GLOB PARKFX_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
-add_executable(parkfx_unit_tests ${PARKFX_UNIT_TESTS})
+add_executable(parkfx_unit_tests ${PARKFX_UNIT_TESTS} ${PARKFX_RESOURCES})
 parkfx_precompile(parkfx_unit_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_unit_tests PRIVATE parkfx_app GTest::gtest_main parkfx_warnings)
-gtest_discover_tests(parkfx_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+parkfx_add_gtests(parkfx_unit_tests unit 1)
 
 # GL tests: headless EGL (llvmpipe in CI), small sizes.
 file(GLOB PARKFX_GL_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp")
-add_executable(parkfx_gl_tests ${PARKFX_GL_TESTS})
+add_executable(parkfx_gl_tests ${PARKFX_GL_TESTS} ${PARKFX_RESOURCES})
 parkfx_precompile(parkfx_gl_tests <gtest/gtest.h>)
 target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main parkfx_warnings)
 target_compile_definitions(parkfx_gl_tests PRIVATE
     PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-gtest_discover_tests(parkfx_gl_tests DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    PROPERTIES LABELS gl TIMEOUT 120)
+parkfx_add_gtests(parkfx_gl_tests gl 4)
+
+if(WIN32) # Windows: the command line, the viewer and the zip are tested from Linux
+    include(windows/Tests.cmake)
+    return()
+endif()
 
 # No allocation per frame: an executable of its own, as it replaces the global operator new
 # to count (not with AddressSanitizer, whose runtime replaces it too).

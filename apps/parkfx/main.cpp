@@ -3,6 +3,7 @@
 
 #include "cli/Commands.h"
 #include "common/CommandLine.h"
+#include "common/System.h"
 #include "core/Error.h"
 #include "viewer/Viewer.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
         return exit->code;
     }
     const auto& o = std::get<app::Options>(parsed);
+    app::startProcess(o.command == app::Command::View);
     try {
         switch (o.command) {
         case app::Command::Render:

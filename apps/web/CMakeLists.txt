@@ -5,7 +5,7 @@
 add_executable(parkfx_web WebMain.cpp Browser.cpp ../viewer/Viewer.cpp ../viewer/Panels.cpp
                ../viewer/Window.cpp)
 target_include_directories(parkfx_web PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(parkfx_web PRIVATE parkfx_app parkfx_web_imgui parkfx_warnings)
+target_link_libraries(parkfx_web PRIVATE parkfx_app parkfx_source_imgui parkfx_warnings)
 set(PARKFX_WEB_SITE "${PROJECT_SOURCE_DIR}/build/web" CACHE PATH "where make web puts the page")
 set_target_properties(parkfx_web PROPERTIES OUTPUT_NAME index SUFFIX ".html"
                       RUNTIME_OUTPUT_DIRECTORY "${PARKFX_WEB_SITE}")

@@ -1,7 +1,11 @@
-// parkfx_image_check FILE.png [--min-stddev X] [--size WxH]: prints an image's size, mean
-// colour and luma standard deviation, and fails when the file is missing or unreadable, has
-// another size than --size, or is (nearly) uniform. A blank or single-colour frame is the
-// usual symptom of a broken render, so the smoke test uses this to check its screenshot.
+// parkfx_image_check FILE.png [--min-stddev X] [--size WxH] [--same-as OTHER.png]: prints an
+// image's size, mean colour and luma standard deviation, and fails when the file is missing
+// or unreadable, has another size than --size, or is (nearly) uniform. A blank or
+// single-colour frame is the usual symptom of a broken render, so the smoke test uses this to
+// check its screenshot. --same-as compares with another image within the golden images'
+// tolerance (tests/gl/GlTestSupport.h): a mean absolute difference of at most 1.5 and at most
+// 1 % of the pixels more than 24 apart in a channel (the Windows build's images beside the
+// Linux build's).
 
 #include "core/Error.h"
 #include "core/Image.h"
@@ -20,8 +24,47 @@ namespace {
 
 int usage(const std::string& problem) {
     std::cerr << "parkfx_image_check: " << problem << "\n"
-              << "usage: parkfx_image_check FILE.png [--min-stddev X] [--size WxH]\n";
+              << "usage: parkfx_image_check FILE.png [--min-stddev X] [--size WxH] "
+                 "[--same-as OTHER.png]\n";
     return 2;
+}
+
+/// 0 when `image` (from `file`) matches `otherFile` within the golden images' tolerance.
+int compare(const std::string& file, const pfx::Image& image, const std::string& otherFile) {
+    pfx::Image other;
+    try {
+        other = pfx::loadImage(otherFile, 3, "image");
+    } catch (const std::exception& e) {
+        std::cerr << "parkfx_image_check: FAIL: " << e.what() << "\n";
+        return 1;
+    }
+    if (other.width != image.width || other.height != image.height) {
+        std::cerr << "parkfx_image_check: FAIL: " << file << " and " << otherFile
+                  << " differ in size\n";
+        return 1;
+    }
+    double sum = 0.0;
+    std::size_t apart = 0;
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        int widest = 0;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const int d = std::abs(int(image.pixels[i * 3 + c]) - int(other.pixels[i * 3 + c]));
+            sum += d;
+            widest = std::max(widest, d);
+        }
+        apart += widest > 24 ? 1 : 0;
+    }
+    const double mean = sum / (3.0 * static_cast<double>(pixels));
+    const double fraction = static_cast<double>(apart) / static_cast<double>(pixels);
+    std::printf("%s vs %s: mean difference %.3f, %.3f %% of pixels more than 24 apart\n",
+                file.c_str(), otherFile.c_str(), mean, 100.0 * fraction);
+    if (mean > 1.5 || fraction > 0.01) {
+        std::cerr << "parkfx_image_check: FAIL: " << file << " is not the same image as "
+                  << otherFile << " (allowed: mean difference 1.5, 1 % of pixels)\n";
+        return 1;
+    }
+    return 0;
 }
 
 } // namespace
@@ -30,10 +73,11 @@ int main(int argc, char** argv) {
     std::string file;
     double minStddev = 8.0;
     std::optional<pfx::Size2> size;
+    std::string other;
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string arg = argv[i];
-            if ((arg == "--min-stddev" || arg == "--size") && i + 1 >= argc) {
+            if ((arg == "--min-stddev" || arg == "--size" || arg == "--same-as") && i + 1 >= argc) {
                 return usage(arg + " needs a value");
             }
             if (arg == "--min-stddev") {
@@ -43,6 +87,8 @@ int main(int argc, char** argv) {
                 if (value.empty() || *end != '\0' || !std::isfinite(minStddev) || minStddev < 0.0) {
                     return usage("--min-stddev '" + value + "' is not a number >= 0");
                 }
+            } else if (arg == "--same-as") {
+                other = argv[++i];
             } else if (arg == "--size") {
                 size = pfx::parseSize(argv[++i], "--size");
             } else if (!arg.empty() && arg[0] == '-') {
@@ -99,6 +145,9 @@ int main(int argc, char** argv) {
                      "parkfx_image_check: FAIL: %s is (nearly) uniform: luma stddev %.2f is "
                      "below --min-stddev %.2f\n",
                      file.c_str(), stddev, minStddev);
+        result = 1;
+    }
+    if (!other.empty() && compare(file, image, other) != 0) {
         result = 1;
     }
     return result;
