@@ -45,8 +45,8 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& o
     if (window == nullptr) {
         const std::string why = lastGlfwError();
         glfwTerminate();
-        throw RuntimeError("cannot create a hidden window with an OpenGL 3.3 core context (" +
-                           why + "): update the graphics driver");
+        throw RuntimeError("cannot create a hidden window with an OpenGL 3.3 core context (" + why +
+                           "): update the graphics driver");
     }
     glfwMakeContextCurrent(window);
     std::unique_ptr<HeadlessContext> ctx(new HeadlessContext());

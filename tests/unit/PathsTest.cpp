@@ -2,8 +2,8 @@
 // letters are made, written and read back under the name given, on Linux and on Windows
 // (under wine: there std::filesystem::path's plain conversion would mangle them).
 
-#include "core/Image.h"
 #include "core/Paths.h"
+#include "core/Image.h"
 
 #include <gtest/gtest.h>
 
