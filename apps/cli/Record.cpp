@@ -9,6 +9,7 @@
 #include "core/CameraPath.h"
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "gl/Context.h"
 #include "render/Presets.h"
 #include "render/Renderer.h"
@@ -91,7 +92,7 @@ CameraPath cameraPathFor(const std::string& spec, const Preset& preset, const Ca
                                  orbitSeconds);
     }
     if (spec.size() > 5 && spec.ends_with(".json")) {
-        return loadCameraPathFile(spec);
+        return loadCameraPathFile(pathFromUtf8(spec));
     }
     throw UsageError(what + " '" + spec +
                      "' is not a camera path; allowed: still, orbit, orbit:x,y,z, tour (a "

@@ -4,6 +4,7 @@
 #include "cli/VideoEncoder.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 
 #include <cctype>
 
@@ -31,7 +32,7 @@ const std::vector<Format>& formats() {
 }
 
 const Format* formatOf(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
+    std::string ext = utf8(path.extension());
     for (char& c : ext) {
         c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
@@ -52,14 +53,12 @@ std::string videoFormats() {
 void checkVideoName(const std::filesystem::path& path, Size2 size, const std::string& what) {
     const Format* f = formatOf(path);
     if (f == nullptr) {
-        throw UsageError(what + " '" + path.string() +
-                         "' does not end in a format record writes; " +
+        throw UsageError(what + " '" + utf8(path) + "' does not end in a format record writes; " +
                          "allowed: " + videoFormats());
     }
     if (std::string(f->extension) == ".mp4" && (size.width % 2 != 0 || size.height % 2 != 0)) {
-        throw UsageError(what + " '" + path.string() +
-                         "': an .mp4 needs an even width and height, " + "got " +
-                         std::to_string(size.width) + "x" + std::to_string(size.height));
+        throw UsageError(what + " '" + utf8(path) + "': an .mp4 needs an even width and height, " +
+                         "got " + std::to_string(size.width) + "x" + std::to_string(size.height));
     }
 }
 

@@ -93,7 +93,7 @@ std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir) {
     if (dir.empty()) {
         return std::make_shared<gl::MemoryShaderFiles>(embeddedShaders(), "the built-in shaders");
     }
-    return std::make_shared<gl::DirectoryShaderFiles>(dir);
+    return std::make_shared<gl::DirectoryShaderFiles>(pathFromUtf8(dir));
 }
 
 } // namespace pfx::app

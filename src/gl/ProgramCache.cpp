@@ -1,5 +1,7 @@
 #include "gl/ProgramCache.h"
 
+#include "core/Paths.h"
+
 #include "gl/Debug.h"
 
 #include <cstdio>
@@ -172,7 +174,7 @@ void ProgramCache::store(std::string_view key, std::uint64_t sourceHash,
     std::error_code ec;
     std::filesystem::create_directories(m_dir, ec);
     if (ec) {
-        fail("cannot make the folder " + m_dir.string() + ": " + ec.message());
+        fail("cannot make the folder " + utf8(m_dir) + ": " + ec.message());
         return;
     }
     // A name of its own per writer, renamed over the entry: two parkfx processes starting
@@ -186,7 +188,7 @@ void ProgramCache::store(std::string_view key, std::uint64_t sourceHash,
         f.close();
         if (!f) {
             std::filesystem::remove(temp, ec);
-            fail("cannot write " + temp.string());
+            fail("cannot write " + utf8(temp));
             return;
         }
     }
@@ -194,7 +196,7 @@ void ProgramCache::store(std::string_view key, std::uint64_t sourceHash,
     if (ec) {
         std::error_code ignored;
         std::filesystem::remove(temp, ignored);
-        fail("cannot write " + file.string() + ": " + ec.message());
+        fail("cannot write " + utf8(file) + ": " + ec.message());
         return;
     }
     ++m_counts.stored;

@@ -1,6 +1,7 @@
 #include "gl/ShaderSource.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "gl/ShaderError.h"
 
 #include <algorithm>
@@ -26,7 +27,7 @@ std::optional<std::string> MemoryShaderFiles::read(const std::string& path) cons
 DirectoryShaderFiles::DirectoryShaderFiles(std::filesystem::path root) : m_root(std::move(root)) {
     std::error_code ec;
     if (!std::filesystem::is_directory(m_root, ec)) {
-        throw UsageError("shader directory '" + m_root.string() +
+        throw UsageError("shader directory '" + utf8(m_root) +
                          "' does not exist or is not a directory");
     }
 }
@@ -42,7 +43,7 @@ std::optional<std::string> DirectoryShaderFiles::read(const std::string& path) c
 }
 
 std::string DirectoryShaderFiles::describe() const {
-    return "directory " + m_root.string();
+    return "directory " + utf8(m_root);
 }
 
 long long DirectoryShaderFiles::stamp() const {

@@ -1,6 +1,7 @@
 #include "render/Presets.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "render/Embedded.h"
 
 #include <algorithm>
@@ -104,7 +105,7 @@ std::vector<CameraKey> parseCameraKeys(const nlohmann::json& keys, const std::st
 }
 
 CameraPath loadCameraPathFile(const std::filesystem::path& path) {
-    const std::string where = "camera path file '" + path.string() + "'";
+    const std::string where = "camera path file '" + utf8(path) + "'";
     const std::string text = readJsonFile(path, where);
     nlohmann::json j;
     try {
@@ -182,7 +183,7 @@ Preset parsePreset(const std::string& text, const std::string& where) {
 }
 
 Preset loadPresetFile(const std::filesystem::path& path) {
-    const std::string where = "preset file '" + path.string() + "'";
+    const std::string where = "preset file '" + utf8(path) + "'";
     return parsePreset(readJsonFile(path, where), where);
 }
 
@@ -210,7 +211,7 @@ const std::vector<Preset>& builtinPresets() {
 
 Preset findPreset(const std::string& nameOrPath) {
     if (nameOrPath.size() > 5 && nameOrPath.ends_with(".json")) {
-        return loadPresetFile(nameOrPath);
+        return loadPresetFile(pathFromUtf8(nameOrPath));
     }
     std::string names;
     for (const Preset& p : builtinPresets()) {

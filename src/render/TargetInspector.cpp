@@ -4,6 +4,7 @@
 
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "gl/Debug.h"
 #include "gl/ShaderLibrary.h"
 
@@ -122,7 +123,7 @@ std::vector<std::filesystem::path> TargetInspector::dump(const std::filesystem::
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (!std::filesystem::is_directory(dir)) {
-        throw UsageError("--dump-targets: cannot create directory '" + dir.string() + "'");
+        throw UsageError("--dump-targets: cannot create directory '" + utf8(dir) + "'");
     }
     std::vector<std::filesystem::path> written;
     nlohmann::json index = nlohmann::json::array();
@@ -144,7 +145,7 @@ std::vector<std::filesystem::path> TargetInspector::dump(const std::filesystem::
             written.push_back(png);
             nlohmann::json entry = {{"name", desc.name},
                                     {"layer", layer},
-                                    {"png", png.filename().string()},
+                                    {"png", utf8(png.filename())},
                                     {"format", std::string(fmt.name)},
                                     {"size", {src->size().x, src->size().y}},
                                     {"png_range", {desc.range.x, desc.range.y}},
@@ -158,7 +159,7 @@ std::vector<std::filesystem::path> TargetInspector::dump(const std::filesystem::
                 const auto pfm = dir / (stem + ".pfm");
                 savePfm(pfm, readFloats(*src, m_readPath));
                 written.push_back(pfm);
-                entry["raw"] = pfm.filename().string();
+                entry["raw"] = utf8(pfm.filename());
             }
             index.push_back(entry);
         }

@@ -1,6 +1,7 @@
 #include "scene/ObjLoader.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "scene/MeshGen.h"
 
 #include <tiny_obj_loader.h>
@@ -28,7 +29,7 @@ constexpr float kDegenerateSine = 1e-7f;
 
 /// Where the message names the file.
 std::string quoted(const std::filesystem::path& path) {
-    return "OBJ file '" + path.string() + "'";
+    return "OBJ file '" + utf8(path) + "'";
 }
 
 /// Counts the triangles the `f` lines of the file make (n - 2 per polygon of n corners),
@@ -143,7 +144,7 @@ MeshData loadObj(const std::filesystem::path& path) {
     config.triangulate = true;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path.string(), config)) {
+    if (!reader.ParseFromFile(utf8(path), config)) {
         throw UsageError(quoted(path) + " cannot be parsed: " + trimmed(reader.Error()));
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();

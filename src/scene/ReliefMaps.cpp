@@ -1,6 +1,7 @@
 #include "scene/ReliefMaps.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "scene/Noise.h"
 #include "scene/TextureMath.h"
 
@@ -436,14 +437,14 @@ ReliefMaps loadReliefMaps(const std::filesystem::path& dir) {
     const std::filesystem::path reliefPath = dir / "relief.png";
     std::error_code ec;
     if (!std::filesystem::exists(dir, ec)) {
-        throw UsageError("relief map directory '" + dir.string() +
-                         "' does not exist (it should hold '" + colorPath.string() + "' and '" +
-                         reliefPath.string() + "')");
+        throw UsageError("relief map directory '" + utf8(dir) +
+                         "' does not exist (it should hold '" + utf8(colorPath) + "' and '" +
+                         utf8(reliefPath) + "')");
     }
     if (!std::filesystem::is_directory(dir, ec)) {
-        throw UsageError("relief map directory '" + dir.string() +
-                         "' is not a directory (it should hold '" + colorPath.string() + "' and '" +
-                         reliefPath.string() + "')");
+        throw UsageError("relief map directory '" + utf8(dir) +
+                         "' is not a directory (it should hold '" + utf8(colorPath) + "' and '" +
+                         utf8(reliefPath) + "')");
     }
     ReliefMaps maps;
     maps.color = loadImage(colorPath, 4, "relief colour map");
@@ -452,16 +453,15 @@ ReliefMaps loadReliefMaps(const std::filesystem::path& dir) {
     int w = 0;
     int h = 0;
     int channels = 4;
-    if (stbi_info(reliefPath.string().c_str(), &w, &h, &channels) != 0 && channels != 4) {
-        throw UsageError("relief map '" + reliefPath.string() + "' has " +
-                         std::to_string(channels) +
+    if (stbi_info(utf8(reliefPath).c_str(), &w, &h, &channels) != 0 && channels != 4) {
+        throw UsageError("relief map '" + utf8(reliefPath) + "' has " + std::to_string(channels) +
                          " channels; it must be RGBA (normal in rgb, depth in alpha)");
     }
     if (maps.color.width != maps.relief.width || maps.color.height != maps.relief.height) {
-        throw UsageError("relief map '" + reliefPath.string() + "' is " +
+        throw UsageError("relief map '" + utf8(reliefPath) + "' is " +
                          std::to_string(maps.relief.width) + "x" +
                          std::to_string(maps.relief.height) + " but colour map '" +
-                         colorPath.string() + "' is " + std::to_string(maps.color.width) + "x" +
+                         utf8(colorPath) + "' is " + std::to_string(maps.color.width) + "x" +
                          std::to_string(maps.color.height) + "; both must be the same size");
     }
     return maps;

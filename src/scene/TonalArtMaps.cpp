@@ -1,6 +1,7 @@
 #include "scene/TonalArtMaps.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "core/Rng.h"
 #include "scene/Noise.h"
 #include "scene/TextureMath.h"
@@ -382,15 +383,15 @@ TonalArtMap loadTonalArtMap(const std::filesystem::path& dir) {
     const auto tonePath = [&](int tone) {
         return dir / ("tone" + std::to_string(tone + 1) + ".png");
     };
-    const std::string holds = "it should hold '" + tonePath(0).string() + "' .. '" +
-                              tonePath(kHatchTones - 1).string() + "', tone1.png the lightest";
+    const std::string holds = "it should hold '" + utf8(tonePath(0)) + "' .. '" +
+                              utf8(tonePath(kHatchTones - 1)) + "', tone1.png the lightest";
     std::error_code ec;
     if (!std::filesystem::exists(dir, ec)) {
-        throw UsageError("tonal art map directory '" + dir.string() + "' does not exist (" + holds +
+        throw UsageError("tonal art map directory '" + utf8(dir) + "' does not exist (" + holds +
                          ")");
     }
     if (!std::filesystem::is_directory(dir, ec)) {
-        throw UsageError("tonal art map directory '" + dir.string() + "' is not a directory (" +
+        throw UsageError("tonal art map directory '" + utf8(dir) + "' is not a directory (" +
                          holds + ")");
     }
     TonalArtMap map;
@@ -402,14 +403,14 @@ TonalArtMap loadTonalArtMap(const std::filesystem::path& dir) {
         const std::string sizeText =
             std::to_string(image.width) + "x" + std::to_string(image.height);
         if (image.width != image.height) {
-            throw UsageError("tonal art map tone '" + path.string() + "' is " + sizeText +
+            throw UsageError("tonal art map tone '" + utf8(path) + "' is " + sizeText +
                              "; the tones must be square");
         }
         if (t > 0 && image.width != tones[0].width) {
-            throw UsageError(
-                "tonal art map tone '" + path.string() + "' is " + sizeText + " but '" +
-                tonePath(0).string() + "' is " + std::to_string(tones[0].width) + "x" +
-                std::to_string(tones[0].height) + "; all six tones must be the same size");
+            throw UsageError("tonal art map tone '" + utf8(path) + "' is " + sizeText + " but '" +
+                             utf8(tonePath(0)) + "' is " + std::to_string(tones[0].width) + "x" +
+                             std::to_string(tones[0].height) +
+                             "; all six tones must be the same size");
         }
         tones[static_cast<std::size_t>(t)] = std::move(image);
     }

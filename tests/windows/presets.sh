@@ -2,7 +2,7 @@
 # presets.sh PARKFX_EXE LINUX_PARKFX IMAGE_CHECK OUTDIR: parkfx.exe under wine renders every
 # preset the Linux build lists, into a folder whose name has spaces and non-ASCII letters,
 # and each image must be the Linux build's within the golden images' tolerance
-# (parkfx_image_check --same-as). Then bad input: both builds must give the same exit code
+# (parkfx_image_check --same-as); a preset file is read from that folder too. Then bad input: both builds must give the same exit code
 # and the same message. Runs on the display (Xvfb) scripts/windows-test started.
 set -u
 if [ $# -ne 4 ]; then
@@ -40,6 +40,16 @@ for p in $presets; do
     fi
     "$check" "$out/windows/$p.png" --size 160x120 --same-as "$out/linux/$p.png" || failed=1
 done
+
+# A preset file read from that folder (an input path with spaces and non-ASCII letters).
+cp "$(dirname "$0")/../../assets/presets/dof.json" "$out/głębia ostrości.json"
+if ! wine "$exe" render --preset "$out/głębia ostrości.json" --size 160x120 \
+    -o "$out/windows/dof-file.png" >/dev/null; then
+    echo "presets: FAIL: parkfx.exe could not render the preset file '$out/głębia ostrości.json'" >&2
+    failed=1
+else
+    "$check" "$out/windows/dof-file.png" --same-as "$out/linux/dof.png" || failed=1
+fi
 
 # Bad input: the same exit code and message (wine's console gives CR LF line ends).
 same() {

@@ -13,6 +13,7 @@
 #include "effects/glass/Glass.h"
 
 #include "core/Error.h"
+#include "core/Paths.h"
 #include "gl/ShaderLibrary.h"
 #include "render/FrameContext.h"
 #include "scene/MeshGen.h"
@@ -42,7 +43,7 @@ void Glass::Params::describe(ParamBuilder& b) {
               "size renders it at once",
               "frames");
     b.file("model", model, "OBJ file shown as glass instead of the torus knot (empty: the knot)",
-           [](const std::string& path) { loadObj(path); });
+           [](const std::string& path) { loadObj(pathFromUtf8(path)); });
     b.flag("check_cube", checkCube,
            "the assignment's check: a cube textured with the environment map (looked up from its "
            "centre) instead of the glass; seamless when the faces are right");
@@ -106,7 +107,7 @@ void Glass::loadModelIfChanged(const ParkLayout& layout) {
         return;
     }
     try {
-        MeshData mesh = loadObj(m_params.model);
+        MeshData mesh = loadObj(pathFromUtf8(m_params.model));
         normalizeToSize(mesh, 2.0f * layout.glassRadius);
         m_model = std::make_unique<GpuMesh>(mesh);
         m_loadedModel = m_params.model;

@@ -12,6 +12,7 @@
 // broken up.
 
 #include "effects/hatching/Hatching.h"
+#include "core/Paths.h"
 #include "core/Tasks.h"
 
 #include "core/Error.h"
@@ -39,7 +40,7 @@ void Hatching::Params::describe(ParamBuilder& b) {
     b.file("tones", tones,
            "a directory with tone1.png (lightest) .. tone6.png (darkest), all one size (empty: "
            "the procedural tonal art maps)",
-           [](const std::string& dir) { loadTonalArtMap(dir); });
+           [](const std::string& dir) { loadTonalArtMap(pathFromUtf8(dir)); });
     b.number("scale", scale, 0.05f, 16.0f,
              "tonal art map repeats per unit of the meshes' texture coordinates");
     b.color("ink", ink, "the assignment's fixed material colour: the unlit colour (keep it dark)");
@@ -154,7 +155,7 @@ void Hatching::ensureMaps() {
         m_startedSide = 0;
     } else {
         try {
-            map = loadTonalArtMap(m_params.tones);
+            map = loadTonalArtMap(pathFromUtf8(m_params.tones));
         } catch (const UsageError& e) {
             m_params.tones = m_builtTones == "-" ? std::string() : m_builtTones; // the last good
             throw UsageError(std::string("hatching.tones: ") + e.what());

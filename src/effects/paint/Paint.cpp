@@ -14,6 +14,7 @@
 
 #include "core/Error.h"
 #include "core/Image.h"
+#include "core/Paths.h"
 #include "gl/Debug.h"
 #include "gl/ShaderLibrary.h"
 #include "gl/State.h"
@@ -51,7 +52,7 @@ void Paint::Params::describe(ParamBuilder& b) {
     b.file("image", image,
            "black-and-white PNG or JPEG, white = paint, any size (empty: the built-in "
            "assets/paint/parkfx.png)",
-           [](const std::string& path) { loadImage(path, 1, "paint image"); });
+           [](const std::string& path) { loadImage(pathFromUtf8(path), 1, "paint image"); });
     b.number("speed", speed, 0.0f, 10.0f,
              "simulation time per frame time (0: every step is an exact copy)");
     b.flag("paused", paused, "no steps: the paint stands still");
@@ -143,7 +144,7 @@ void Paint::ensureResources() {
         try {
             grey = m_params.image.empty()
                        ? decodeImage(embeddedAssets().at(kDefaultImage), 1, "paint image")
-                       : loadImage(m_params.image, 1, "paint image");
+                       : loadImage(pathFromUtf8(m_params.image), 1, "paint image");
             if (grey.width > m_maxTextureSize || grey.height > m_maxTextureSize) {
                 throw UsageError("paint image '" + m_params.image + "' is " +
                                  std::to_string(grey.width) + "x" + std::to_string(grey.height) +

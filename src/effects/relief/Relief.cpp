@@ -11,6 +11,7 @@
 // depth correction.
 
 #include "effects/relief/Relief.h"
+#include "core/Paths.h"
 #include "core/Tasks.h"
 
 #include "core/Error.h"
@@ -64,7 +65,7 @@ void Relief::Params::describe(ParamBuilder& b) {
     b.file("maps", maps,
            "a directory with color.png and relief.png (normal in rgb, depth in alpha) for every "
            "wall (empty: the procedural bricks, cobblestones and tiles)",
-           [](const std::string& dir) { loadReliefMaps(dir); });
+           [](const std::string& dir) { loadReliefMaps(pathFromUtf8(dir)); });
 }
 
 int Relief::Params::mapSide() const {
@@ -141,7 +142,7 @@ void Relief::ensureMaps() {
         m_startedSide = 0;
     } else {
         try {
-            sets[0] = loadReliefMaps(m_params.maps);
+            sets[0] = loadReliefMaps(pathFromUtf8(m_params.maps));
         } catch (const UsageError& e) {
             m_params.maps = m_builtMaps == "-" ? std::string() : m_builtMaps; // the last good
             throw UsageError(std::string("relief.maps: ") + e.what());
