@@ -31,15 +31,6 @@ add_library(parkfx_cli STATIC cli/Commands.cpp cli/Bench.cpp cli/Soak.cpp cli/Re
 parkfx_precompile(parkfx_cli)
 target_link_libraries(parkfx_cli PUBLIC parkfx_app PRIVATE parkfx_warnings)
 
-if(PARKFX_BUILD_VIEWER AND NOT TARGET parkfx_imgui_backends) # Windows has its own
-    set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
-    add_library(parkfx_imgui_backends STATIC
-        ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp)
-    target_include_directories(parkfx_imgui_backends PUBLIC /usr/include/imgui/backends)
-    target_compile_definitions(parkfx_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
-    target_compile_options(parkfx_imgui_backends PRIVATE -include epoxy/gl.h)
-    target_link_libraries(parkfx_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY glfw)
-endif()
 if(PARKFX_BUILD_VIEWER)
     add_library(parkfx_viewer STATIC viewer/Viewer.cpp viewer/Panels.cpp viewer/Window.cpp
                 viewer/Desktop.cpp)

@@ -1,9 +1,8 @@
-# The libraries the browser and Windows builds compile themselves, as the targets the
-# desktop build finds on the system, so src/ and apps/ build unchanged: from
-# PARKFX_DEPS_DIR (what scripts/web-deps fetched), Debian's header-only libraries as
+# The libraries the browser build compiles itself, as the targets the Linux and Windows
+# builds find as packages (cmake/Dependencies.cmake), so src/ and apps/ build unchanged:
+# from PARKFX_DEPS_DIR (what scripts/web-deps fetched), Debian's header-only libraries as
 # copies, ImGui and meshoptimizer from Debian's source packages, stb's and tinyobjloader's
-# implementations from their headers (SourceLibraries.cpp). The including file sets
-# PARKFX_DEPS_DIR and adds the ImGui backends its platform needs to parkfx_source_imgui.
+# implementations from their headers (StbImplementation.cpp, TinyObjLoaderImplementation.cpp).
 
 file(GLOB PARKFX_IMGUI_DIR LIST_DIRECTORIES true "${PARKFX_DEPS_DIR}/src/imgui-*")
 file(GLOB PARKFX_MESHOPT_DIR LIST_DIRECTORIES true "${PARKFX_DEPS_DIR}/src/meshoptimizer-*")
@@ -19,9 +18,10 @@ add_library(glm::glm ALIAS parkfx_source_headers)
 add_library(nlohmann_json::nlohmann_json ALIAS parkfx_source_headers)
 add_library(CLI11::CLI11 ALIAS parkfx_source_headers)
 
-add_library(parkfx_source_libraries STATIC "${CMAKE_CURRENT_LIST_DIR}/SourceLibraries.cpp")
+add_library(parkfx_source_libraries STATIC "${CMAKE_CURRENT_LIST_DIR}/StbImplementation.cpp"
+            "${CMAKE_CURRENT_LIST_DIR}/TinyObjLoaderImplementation.cpp")
 target_link_libraries(parkfx_source_libraries PUBLIC parkfx_source_headers)
-add_library(PkgConfig::STB ALIAS parkfx_source_libraries)
+add_library(parkfx_stb ALIAS parkfx_source_libraries)
 add_library(tinyobjloader::tinyobjloader ALIAS parkfx_source_libraries)
 
 file(GLOB PARKFX_MESHOPT_SOURCES "${PARKFX_MESHOPT_DIR}/src/*.cpp")

@@ -1,30 +1,12 @@
-# The Windows cross-build (make windows, cmake/mingw-w64.cmake's toolchain): GLFW,
-# libepoxy and GoogleTest as scripts/windows-deps installed them in
-# PARKFX_WINDOWS_DEPS/prefix, the rest compiled from its sources (cmake/SourceDeps.cmake).
-# GL is Windows' opengl32 through libepoxy (WGL).
+# Windows (make windows's cross-build, or a build on Windows with MinGW-w64): what differs
+# from Linux in the build itself. The libraries come as on Linux (cmake/Dependencies.cmake);
+# the code that differs lives behind the platform seam (docs/architecture.md).
 
-set(PARKFX_DEPS_DIR "${PARKFX_WINDOWS_DEPS}")
-include(cmake/SourceDeps.cmake)
-find_package(Threads REQUIRED)
-find_package(glfw3 REQUIRED CONFIG)
-
-set(PARKFX_WINDOWS_PREFIX "${PARKFX_WINDOWS_DEPS}/prefix")
-if(NOT EXISTS "${PARKFX_WINDOWS_PREFIX}/lib/libepoxy.a")
-    message(FATAL_ERROR "the Windows build needs scripts/windows-deps first (make windows "
-                        "runs it): no libepoxy in ${PARKFX_WINDOWS_PREFIX}")
+if(MSVC)
+    message(FATAL_ERROR "parkfx builds with GCC or Clang; on Windows that is MinGW-w64 "
+                        "(the README's Windows section: MSYS2's UCRT64 GCC with vcpkg's "
+                        "x64-mingw-static libraries). MSVC is not supported.")
 endif()
-add_library(PkgConfig::EPOXY STATIC IMPORTED)
-set_target_properties(PkgConfig::EPOXY PROPERTIES
-    IMPORTED_LOCATION "${PARKFX_WINDOWS_PREFIX}/lib/libepoxy.a"
-    INTERFACE_INCLUDE_DIRECTORIES "${PARKFX_WINDOWS_PREFIX}/include"
-    INTERFACE_LINK_LIBRARIES "opengl32;gdi32")
-
-# The viewer's ImGui backends load GL through libepoxy, as on Linux.
-add_library(parkfx_imgui_backends INTERFACE)
-target_link_libraries(parkfx_imgui_backends INTERFACE parkfx_source_imgui)
-target_compile_definitions(parkfx_source_imgui PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
-target_compile_options(parkfx_source_imgui PRIVATE -include epoxy/gl.h)
-target_link_libraries(parkfx_source_imgui PUBLIC PkgConfig::EPOXY glfw)
 
 # Paths, the command line and the console are UTF-8: every executable carries the manifest
 # that makes UTF-8 its active code page (apps/parkfx/parkfx.rc).

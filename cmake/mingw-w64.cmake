@@ -1,8 +1,9 @@
 # The Windows cross-build (make windows, docs/windows.md): Debian's mingw-w64 GCC with the
-# posix thread model (std::thread, std::mutex), 64-bit. PARKFX_WINDOWS_DEPS is where
-# scripts/windows-deps installed GLFW, libepoxy and GoogleTest; only it and mingw's own
-# sysroot are searched, so no Linux library or header enters the build. ctest runs the
-# test executables through wine (CMAKE_CROSSCOMPILING_EMULATOR).
+# posix thread model (std::thread, std::mutex), 64-bit. PARKFX_WINDOWS_DEPS/prefix is where
+# scripts/windows-deps installed the libraries as a package manager on Windows would; only
+# it and mingw's own sysroot are searched (CMake packages, headers, libraries, pkg-config
+# files), so no Linux library or header enters the build. ctest runs the test executables
+# through wine (CMAKE_CROSSCOMPILING_EMULATOR).
 
 set(CMAKE_SYSTEM_NAME Windows)
 set(CMAKE_SYSTEM_PROCESSOR x86_64)
@@ -23,6 +24,9 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(ENV{PKG_CONFIG_LIBDIR} "${PARKFX_WINDOWS_DEPS}/prefix/lib/pkgconfig")
+set(ENV{PKG_CONFIG_PATH} "")
+set(PARKFX_WINDOWS_CROSS ON)
 
 # One .exe that imports only Windows' own DLLs: the C and C++ runtimes linked in.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-static -static-libgcc -static-libstdc++")

@@ -32,7 +32,7 @@ parkfx_precompile(parkfx_engine)
 target_include_directories(parkfx_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(parkfx_engine
     PUBLIC PkgConfig::EPOXY glm::glm nlohmann_json::nlohmann_json Threads::Threads
-    PRIVATE PkgConfig::STB tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer
+    PRIVATE parkfx_stb tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer
             parkfx_warnings)
 if(WIN32)
     target_link_libraries(parkfx_engine PRIVATE glfw)

@@ -37,7 +37,9 @@ target_compile_definitions(parkfx_gl_tests PRIVATE
 parkfx_add_gtests(parkfx_gl_tests gl 4)
 
 if(WIN32) # Windows: the command line, the viewer and the zip are tested from Linux
-    include(windows/Tests.cmake)
+    if(PARKFX_WINDOWS_CROSS) # (make windows-test; a build on Windows has the two above)
+        include(windows/Tests.cmake)
+    endif()
     return()
 endif()
 
