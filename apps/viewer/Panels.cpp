@@ -10,7 +10,9 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <type_traits>
 
 namespace pfx::viewer {
 
@@ -23,6 +25,16 @@ void UiState::recordItem(const std::string& name) {
 }
 
 namespace {
+
+/// An OpenGL texture name as ImGui's texture id: a pointer up to ImGui 1.91.3 (void*), a
+/// 64-bit integer from 1.91.4 on (ImU64), whatever an imconfig.h makes it.
+template <typename Id = ImTextureID> Id textureId(GLuint name) {
+    if constexpr (std::is_pointer_v<Id>) {
+        return reinterpret_cast<Id>(static_cast<std::uintptr_t>(name));
+    } else {
+        return static_cast<Id>(name);
+    }
+}
 
 /// One widget for one declared parameter; true when the value changed.
 bool paramWidget(const Param& p, UiState& ui) {
@@ -300,7 +312,7 @@ void buffersPanel(Renderer& renderer, UiState& ui) {
     }
     renderer.viewTargetInto(desc, ui.targetLayer, ui.targetView);
     // GL textures start at the bottom row: flip v for ImGui.
-    ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(ui.targetView.id())),
+    ImGui::Image(textureId(ui.targetView.id()),
                  ImVec2(static_cast<float>(viewSize.x), static_cast<float>(viewSize.y)),
                  ImVec2(0, 1), ImVec2(1, 0));
 }

@@ -32,6 +32,37 @@
 namespace pfx::viewer {
 namespace {
 
+// What differs between the Dear ImGui releases the viewer builds with: Debian's 1.86 and the
+// newer ones a package manager brings (1.90 to 1.92). Everything version dependent is here.
+//
+// Mouse and wheel: up to 1.86 the GLFW backend read the cursor position itself every frame;
+// from 1.87 on it only learns it from GLFW's cursor callback, which the viewer installs for
+// itself, so the viewer passes each move on. In the browser, newer backends ignore GLFW's
+// wheel and wait for the browser's wheel events, which the page handles itself
+// (Session::scroll): that wheel goes straight into ImGui's input queue.
+//
+// Fonts: up to 1.91 a font has one size, baked into a texture the OpenGL backend uploads: a new
+// scale means a new font and a new texture. From 1.92 on a font is drawn sharp at any size and
+// the backend keeps its textures up to date itself: the font is loaded once and drawn at the
+// scaled size.
+
+/// ImGui learns that the cursor moved to (x, y) in window coordinates.
+void imguiCursorMoved([[maybe_unused]] GLFWwindow* window, [[maybe_unused]] double x,
+                      [[maybe_unused]] double y) {
+#if IMGUI_VERSION_NUM >= 18700
+    ImGui_ImplGlfw_CursorPosCallback(window, x, y);
+#endif
+}
+
+/// ImGui learns of a wheel turned by (dx, dy) notches that did not come through GLFW.
+void imguiWheel([[maybe_unused]] GLFWwindow* window, double dx, double dy) {
+#if IMGUI_VERSION_NUM >= 18700
+    ImGui::GetIO().AddMouseWheelEvent(static_cast<float>(dx), static_cast<float>(dy));
+#else
+    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+#endif
+}
+
 /// ImGui's lifetime inside the window's context, and its scale: the panel's font and
 /// spacing follow the screen's pixels per point (2 on a 2x screen), so it reads the same
 /// everywhere.
@@ -43,6 +74,9 @@ struct ImGuiScope {
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init(imguiShaderVersion());
+#if IMGUI_VERSION_NUM >= 19200
+        m_fontPixels = addFont(1.0f); // once: setScale() only changes the size it is drawn at
+#endif
         setScale(1.0f);
     }
     ~ImGuiScope() {
@@ -53,37 +87,57 @@ struct ImGuiScope {
     ImGuiScope(const ImGuiScope&) = delete;
     ImGuiScope& operator=(const ImGuiScope&) = delete;
 
-    /// The font made again at `scale` times its size (sharp, not stretched) and the style's
-    /// sizes scaled with it.
+    /// The font at `scale` times its size (sharp, not stretched) and the style's sizes scaled
+    /// with it.
     void setScale(float scale) {
         scale = std::clamp(scale, 0.5f, 4.0f);
         if (scale == m_scale) {
             return;
         }
-        constexpr float kFontPixels = 15.0f;
-        ImGuiIO& io = ImGui::GetIO();
-        io.Fonts->Clear();
-        const std::string font = uiFontPath();
-        std::error_code ec;
-        if (!font.empty() && std::filesystem::is_regular_file(font, ec)) {
-            io.Fonts->AddFontFromFileTTF(font.c_str(), std::round(kFontPixels * scale));
-        } else { // ImGui's own 13-pixel font, scaled
-            ImFontConfig config;
-            config.SizePixels = std::round(13.0f * scale);
-            io.Fonts->AddFontDefault(&config);
-        }
+#if IMGUI_VERSION_NUM < 19200
+        ImGui::GetIO().Fonts->Clear();
+        addFont(scale);
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
+#endif
         ImGuiStyle& style = ImGui::GetStyle();
         style = ImGuiStyle();
         ImGui::StyleColorsDark(&style);
         style.ScaleAllSizes(scale);
+#if IMGUI_VERSION_NUM >= 19200
+        // The same pixel size as a font made at this scale: its size rounded to whole pixels.
+        style.FontSizeBase = m_fontPixels;
+        style.FontScaleMain = std::round(m_fontPixels * scale) / m_fontPixels;
+#endif
         m_scale = scale;
     }
-    float scale() const { return m_scale; }
+    float scale() const {
+        return m_scale;
+    }
 
 private:
+    /// Adds the panel's font at `scale` times its size; returns its size in pixels.
+    static float addFont(float scale) {
+        constexpr float kFontPixels = 15.0f;
+        ImGuiIO& io = ImGui::GetIO();
+        const std::string font = uiFontPath();
+        std::error_code ec;
+        if (!font.empty() && std::filesystem::is_regular_file(font, ec)) {
+            const float pixels = std::round(kFontPixels * scale);
+            io.Fonts->AddFontFromFileTTF(font.c_str(), pixels);
+            return pixels;
+        }
+        // ImGui's own 13-pixel font, scaled
+        ImFontConfig config;
+        config.SizePixels = std::round(13.0f * scale);
+        io.Fonts->AddFontDefault(&config);
+        return config.SizePixels;
+    }
+
     float m_scale = 0.0f;
+#if IMGUI_VERSION_NUM >= 19200
+    float m_fontPixels = 13.0f; ///< the size the font was added at
+#endif
 };
 
 /// Where hot reload reads shaders: --shaders DIR, else the source tree this
@@ -114,11 +168,16 @@ struct Input {
     glm::dvec2 cursor{0.0};
 };
 
-void scrollCallback(GLFWwindow* window, double dx, double dy) {
-    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+/// The wheel turns the camera's speed or zoom unless it is over the panel.
+void scrollCamera(GLFWwindow* window, double dy) {
     if (!ImGui::GetIO().WantCaptureMouse) {
         static_cast<Input*>(glfwGetWindowUserPointer(window))->scroll += static_cast<float>(dy);
     }
+}
+
+void scrollCallback(GLFWwindow* window, double dx, double dy) {
+    ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
+    scrollCamera(window, dy);
 }
 
 void keyCallback(GLFWwindow* window, int key, int scancode, int action, int mods) {
@@ -134,7 +193,8 @@ void cursorEnterCallback(GLFWwindow* window, int entered) {
     input.inside = entered == GLFW_TRUE;
 }
 
-void cursorPosCallback(GLFWwindow* window, double /*x*/, double /*y*/) {
+void cursorPosCallback(GLFWwindow* window, double x, double y) {
+    imguiCursorMoved(window, x, y);
     Input& input = *static_cast<Input*>(glfwGetWindowUserPointer(window));
     input.inside = true; // moves are reported over the window only
     input.seen = true;
@@ -334,7 +394,9 @@ void Session::setUiScale(float scale) {
 }
 
 void Session::scroll(double dx, double dy) {
-    scrollCallback(m->window->window(), dx, dy);
+    GLFWwindow* w = m->window->window();
+    imguiWheel(w, dx, dy);
+    scrollCamera(w, dy);
 }
 glm::ivec2 Session::framebufferSize() const {
     return m->window->framebufferSize();
