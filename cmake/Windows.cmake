@@ -4,7 +4,7 @@
 
 if(MSVC)
     message(FATAL_ERROR "parkfx builds with GCC or Clang; on Windows that is MinGW-w64 "
-                        "(the README's Windows section: MSYS2's UCRT64 GCC with vcpkg's "
+                        "(the README's Windows section: MSYS2's MINGW64 GCC with vcpkg's "
                         "x64-mingw-static libraries). MSVC is not supported.")
 endif()
 
