@@ -35,6 +35,9 @@ target_link_libraries(parkfx_gl_tests PRIVATE parkfx_engine GTest::gtest_main pa
 target_compile_definitions(parkfx_gl_tests PRIVATE
     PARKFX_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 parkfx_add_gtests(parkfx_gl_tests gl 4)
+# The two test executables every platform builds, without the program:
+# cmake --build DIR --target parkfx-tests (make windows builds them with everything).
+add_custom_target(parkfx-tests DEPENDS parkfx_unit_tests parkfx_gl_tests)
 
 if(WIN32) # Windows: the command line, the viewer and the zip are tested from Linux
     if(PARKFX_WINDOWS_CROSS) # (make windows-test; a build on Windows has the two above)
