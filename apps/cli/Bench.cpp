@@ -601,6 +601,7 @@ int runBench(const app::Options& o) {
     }
     out["startup_ms"] = startup.ms;
     out["program_cache"] = app::programCacheSummary(*ctx, o);
+    out["texture_cache"] = app::textureCacheSummary(*ctx, o);
     const nlohmann::json& startupMs = startup.ms;
     std::printf("\nstart-up: context %.1f ms, renderer and shaders %.1f ms, park and textures "
                 "%.1f ms (made while the shaders compiled), first frame %.1f ms; %.1f ms to the "
@@ -609,7 +610,8 @@ int runBench(const app::Options& o) {
                 startupMs["park"].get<double>(), startupMs.value("first_frame", 0.0),
                 startupMs.value("total_to_first_frame", 0.0));
     std::printf("program cache: %s\n", out["program_cache"].get<std::string>().c_str());
-    app::printProgramCacheProblem(*ctx);
+    std::printf("texture cache: %s\n", out["texture_cache"].get<std::string>().c_str());
+    app::printCacheProblems(*ctx);
     if (!o.benchJson.empty()) {
         writeFile(pathFromUtf8(o.benchJson), out.dump(2) + "\n", "--json file");
         std::printf("wrote %s\n", o.benchJson.c_str());

@@ -73,7 +73,7 @@ int runRender(const app::Options& o) {
             std::cout << utf8(p) << "\n";
         }
     }
-    app::printProgramCacheProblem(*ctx);
+    app::printCacheProblems(*ctx);
     app::reportGlErrors(*ctx);
     return kExitOk;
 }
@@ -101,7 +101,7 @@ int runGallery(const app::Options& o) {
         savePng(file, r.readOutput());
         std::cout << "  " << utf8(file) << "\n";
     }
-    app::printProgramCacheProblem(*ctx);
+    app::printCacheProblems(*ctx);
     app::reportGlErrors(*ctx);
     return kExitOk;
 }

@@ -275,7 +275,7 @@ int runRecord(const app::Options& o) {
         }
     }
     encoder.finish();
-    app::printProgramCacheProblem(*ctx);
+    app::printCacheProblems(*ctx);
     app::reportGlErrors(*ctx);
     std::cout << o.output << " (" << frames << " frames, " << size.width << "x" << size.height
               << ", " << o.recordFps << " fps)\n";

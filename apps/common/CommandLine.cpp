@@ -21,6 +21,9 @@ void addCommon(CLI::App& app, Options& o, std::string& size, std::vector<std::st
     app.add_flag("!--no-program-cache", o.programCache,
                  "compile every program at start: neither read nor write parkfx's program "
                  "cache (under the user's cache folder)");
+    app.add_flag("!--no-texture-cache", o.textureCache,
+                 "make the park's textures and the techniques' maps at start: neither read "
+                 "nor write parkfx's texture cache (under the user's cache folder)");
 }
 
 } // namespace

@@ -41,6 +41,7 @@ struct Options {
     std::string shaderDir;   ///< load shaders from here instead of the embedded copy
     bool glDebug = true;
     bool programCache = true; ///< --no-program-cache: compile every program at start
+    bool textureCache = true; ///< --no-texture-cache: make every texture at start
     // list
     bool listParams = false;
     bool listJson = false;

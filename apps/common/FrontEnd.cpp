@@ -55,17 +55,23 @@ gl::ContextOptions contextOptions(const Options& o, bool debug) {
     gl::ContextOptions options;
     options.debug = debug;
     if (o.programCache) {
-        options.programCache = programCacheDir();
+        options.programCache = cacheDir("programs");
+    }
+    if (o.textureCache) {
+        options.textureCache = cacheDir("textures");
+        if (!options.textureCache.empty()) {
+            options.build = programBuild(programFile());
+        }
     }
     return options;
 }
 
-std::filesystem::path programCacheDir() {
+std::filesystem::path cacheDir(const char* what) {
     if (const char* dir = std::getenv("PARKFX_CACHE_DIR"); dir != nullptr && *dir != '\0') {
-        return pathFromUtf8(dir) / "programs";
+        return pathFromUtf8(dir) / what;
     }
     const std::filesystem::path dir = userCacheDir();
-    return dir.empty() ? dir : dir / "programs";
+    return dir.empty() ? dir : dir / what;
 }
 
 std::string programCacheSummary(const gl::Context& ctx, const Options& o) {
@@ -81,10 +87,28 @@ std::string programCacheSummary(const gl::Context& ctx, const Options& o) {
     return "off: neither PARKFX_CACHE_DIR, XDG_CACHE_HOME nor HOME is set";
 }
 
-void printProgramCacheProblem(const gl::Context& ctx) {
+std::string textureCacheSummary(const gl::Context& ctx, const Options& o) {
+    if (const auto& cache = ctx.textureCache()) {
+        return cache->summary() + " in " + utf8(cache->dir());
+    }
+    if (!o.textureCache) {
+        return "off (--no-texture-cache)";
+    }
+    if (programFile().empty()) {
+        return "off: the program's own file cannot be found";
+    }
+    return "off: neither PARKFX_CACHE_DIR, XDG_CACHE_HOME nor HOME is set";
+}
+
+void printCacheProblems(const gl::Context& ctx) {
     if (const auto& cache = ctx.programCache(); cache && !cache->problem().empty()) {
         std::cerr << "parkfx: note: the program cache could not be written (" << cache->problem()
                   << "); programs are compiled at every start (--no-program-cache turns the "
+                     "cache off)\n";
+    }
+    if (const auto& cache = ctx.textureCache(); cache && !cache->problem().empty()) {
+        std::cerr << "parkfx: note: the texture cache could not be written (" << cache->problem()
+                  << "); textures are made at every start (--no-texture-cache turns the "
                      "cache off)\n";
     }
 }

@@ -37,16 +37,20 @@ void reportGlErrors(gl::Context& ctx);
 /// What this driver lacks (gl::driverNotes), on stderr.
 void printDriverNotes(const gl::Context& ctx);
 
-/// The context's options for a front end: a debug context or not, and parkfx's program
-/// cache in programCacheDir() unless --no-program-cache was given.
+/// The context's options for a front end: a debug context or not, parkfx's program cache
+/// in cacheDir("programs") unless --no-program-cache was given, its texture cache in
+/// cacheDir("textures") unless --no-texture-cache was.
 gl::ContextOptions contextOptions(const Options& o, bool debug);
-/// Where programs are cached: $PARKFX_CACHE_DIR/programs, $XDG_CACHE_HOME/parkfx/programs or
-/// ~/.cache/parkfx/programs, the first whose variable is set; empty when none is.
-std::filesystem::path programCacheDir();
+/// Where parkfx caches `what` ("programs", "textures"): $PARKFX_CACHE_DIR/what,
+/// $XDG_CACHE_HOME/parkfx/what or ~/.cache/parkfx/what (%LOCALAPPDATA%\parkfx\what on
+/// Windows), the first whose variable is set; empty when none is.
+std::filesystem::path cacheDir(const char* what);
 /// "12 loaded, 3 compiled (3 new)", or why there is no cache.
 std::string programCacheSummary(const gl::Context& ctx, const Options& o);
-/// A note when the program cache could not be written (the programs are compiled each start).
-void printProgramCacheProblem(const gl::Context& ctx);
+/// "13 loaded, 0 made", or why there is no cache.
+std::string textureCacheSummary(const gl::Context& ctx, const Options& o);
+/// A note for each cache that could not be written (what it holds is made at each start).
+void printCacheProblems(const gl::Context& ctx);
 
 /// The built-in shaders, or those of `dir` when it is not empty.
 std::shared_ptr<const gl::ShaderFiles> shaderFiles(const std::string& dir);

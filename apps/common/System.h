@@ -17,6 +17,10 @@ void startProcess(bool viewer);
 /// Linux; %LOCALAPPDATA%\parkfx on Windows. Empty where none can be found.
 std::filesystem::path userCacheDir();
 
+/// The file of the running program (its checksum tells one build's cached textures from
+/// another's); empty where it cannot be found, and in the browser, which keeps no cache.
+std::filesystem::path programFile();
+
 /// Where the viewer's screenshot key saves: screenshots/ under the working directory on
 /// Linux; %LOCALAPPDATA%\parkfx\screenshots on Windows (a double-clicked program's working
 /// directory may not be writable).

@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <system_error>
 #include <unistd.h>
 
 namespace pfx::app {
@@ -18,6 +19,16 @@ std::filesystem::path userCacheDir() {
         return std::filesystem::path(home) / ".cache" / "parkfx";
     }
     return {};
+}
+
+std::filesystem::path programFile() {
+#if defined(__EMSCRIPTEN__)
+    return {};
+#else
+    std::error_code ec;
+    std::filesystem::path file = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path() : file;
+#endif
 }
 
 std::filesystem::path screenshotDir() {

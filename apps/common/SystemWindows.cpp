@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cwchar>
+#include <string>
 
 namespace pfx::app {
 
@@ -30,6 +31,21 @@ std::filesystem::path userCacheDir() {
         return {};
     }
     return std::filesystem::path(dir) / L"parkfx";
+}
+
+std::filesystem::path programFile() {
+    std::wstring name(MAX_PATH, L'\0');
+    for (;;) {
+        const DWORD n = GetModuleFileNameW(nullptr, name.data(), static_cast<DWORD>(name.size()));
+        if (n == 0) {
+            return {};
+        }
+        if (n < name.size()) {
+            name.resize(n);
+            return std::filesystem::path(name);
+        }
+        name.resize(name.size() * 2); // cut short: a longer path
+    }
 }
 
 std::filesystem::path screenshotDir() {

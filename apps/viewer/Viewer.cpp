@@ -366,7 +366,7 @@ Session::Session(const app::Options& o) : m(std::make_unique<State>(o)) {
     s.renderer = std::make_unique<Renderer>(
         *s.window, app::shaderFiles(o.shaderDir), StartUp::ProgramsAndPark,
         [&](Settings& settings) { app::configure(settings, s.first, o.sets); });
-    app::printProgramCacheProblem(*s.window);
+    app::printCacheProblems(*s.window);
     s.ui.actions = s.renderer->actions();
     s.ui.recordItems = o.viewFrames > 0; // finish() reports the panel's size
     applyPreset(s.first);

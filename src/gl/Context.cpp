@@ -103,6 +103,9 @@ void Context::initialiseGl(std::string kind, const ContextOptions& options) {
         m_programCache =
             std::make_shared<ProgramCache>(options.programCache, driverIdentity(m_info));
     }
+    if (!options.textureCache.empty() && options.build != 0) {
+        m_textureCache = std::make_shared<TextureCache>(options.textureCache, options.build);
+    }
 }
 
 } // namespace pfx::gl

@@ -3,9 +3,11 @@
 /// window one in the viewer. Both hand the same Renderer the same GL.
 /// The context is created before and destroyed after every GL object.
 
+#include "core/TextureCache.h"
 #include "gl/Debug.h"
 #include "gl/ProgramCache.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -42,6 +44,11 @@ struct ContextOptions {
     /// parkfx's program binary cache (gl/ProgramCache.h) in this folder; none when empty or
     /// where the driver offers no program binary format.
     std::filesystem::path programCache;
+    /// parkfx's cache of the textures it makes on the CPU (core/TextureCache.h) in this
+    /// folder, for the program whose build is `build` (programBuild()); none when either is
+    /// empty or 0.
+    std::filesystem::path textureCache;
+    std::uint64_t build = 0;
     /// Headless: ask for OpenGL 4.6 core first, then 3.3 (a driver may give exactly what is
     /// asked for; the bench wants compute shaders for its limit reference).
     bool newestVersion = false;
@@ -61,6 +68,10 @@ public:
     const std::shared_ptr<ProgramCache>& programCache() const { return m_programCache; }
     /// Replaces it (tests: a cache of their own); renderers made after use the new one.
     void setProgramCache(std::shared_ptr<ProgramCache> cache) { m_programCache = std::move(cache); }
+    /// The texture cache renderers on this context make their textures through; null when
+    /// there is none.
+    const std::shared_ptr<TextureCache>& textureCache() const { return m_textureCache; }
+    void setTextureCache(std::shared_ptr<TextureCache> cache) { m_textureCache = std::move(cache); }
 
 protected:
     Context() = default;
@@ -72,6 +83,7 @@ protected:
     DebugOutput m_debug;
     std::string m_kind;
     std::shared_ptr<ProgramCache> m_programCache;
+    std::shared_ptr<TextureCache> m_textureCache;
 };
 
 class HeadlessContext : public Context {

@@ -222,6 +222,27 @@ struct StageSource {
     ExpandedShader source;
 };
 
+struct Program::Stored {
+    ProgramCache* cache;
+    std::uint64_t sourceHash;
+    GLenum format;
+    std::vector<std::uint8_t> bytes;
+};
+
+bool Program::storeAgainIfChanged() {
+    if (!m_stored) {
+        return false;
+    }
+    const std::shared_ptr<Stored> stored = std::move(m_stored);
+    const ProgramBinary binary = readProgramBinary(id());
+    if (binary.bytes.empty() ||
+        (binary.format == stored->format && binary.bytes == stored->bytes)) {
+        return false;
+    }
+    stored->cache->storeAgain(m_desc.key(), stored->sourceHash, binary);
+    return true;
+}
+
 struct Program::Pending {
     std::vector<StageSource> sources; ///< vertex and fragment, or compute
     BlockBindings blocks;
@@ -319,6 +340,8 @@ void Program::finish() {
             const ProgramBinary binary = readProgramBinary(id);
             if (!binary.bytes.empty()) {
                 pending->cache->store(desc.key(), pending->sourceHash, binary);
+                m_stored = std::make_shared<Stored>(
+                    Stored{pending->cache, pending->sourceHash, binary.format, binary.bytes});
             }
         }
     }

@@ -115,6 +115,11 @@ public:
                          ProgramCache* cache = nullptr);
     void finish();
     bool finished() const { return m_pending == nullptr; }
+    /// A program compiled and stored in its cache this start: its binary is read once more
+    /// after its first draws and stored again where the driver's has grown since the link
+    /// (a driver may add the code it makes at a first draw). True when it stored again.
+    /// Afterwards, and for a program loaded from the cache or without one, does nothing.
+    bool storeAgainIfChanged();
 
     void use() const;
 
@@ -152,6 +157,8 @@ private:
     std::uint64_t m_generation = 0;
     std::vector<GLint> m_locations;
     std::shared_ptr<Pending> m_pending;
+    struct Stored; ///< what was stored at the link, for storeAgainIfChanged()
+    std::shared_ptr<Stored> m_stored;
 };
 
 template <class T>

@@ -2,18 +2,17 @@
 /// parkfx's own cache of linked programs (glGetProgramBinary), so that a start after the
 /// first skips the driver's compiler even where the driver keeps no cache of its own.
 ///
-/// One file per program variant in the cache folder, named by a hash of the variant's key
-/// (its ProgramDesc and dialect). Each file holds the driver it was made by (vendor,
-/// renderer and version strings), the hash of the two expanded stages it was linked from,
-/// the binary's format and its bytes with their checksum. An entry is used only when all
-/// of that matches; a stale (other source), foreign (other driver) or corrupt (short,
-/// garbled, bad checksum) one is reported as such and the program is compiled from source
-/// and stored again. A binary the driver refuses to load is compiled from source too. The
-/// cache never changes what is drawn: it only skips the compile.
+/// A FileCache (core/FileCache.h): one file per program variant, keyed by the variant
+/// (its ProgramDesc and dialect), made by the driver (vendor, renderer and version strings)
+/// from the two expanded stages (their hash is the version), the binary's format its tag.
+/// A stale (other source), foreign (other driver) or corrupt entry is compiled from source
+/// and stored again, and so is a binary the driver refuses to load. The cache never changes
+/// what is drawn: it only skips the compile.
 ///
-/// The file I/O lives here; the GL calls (glProgramBinary, glGetProgramBinary) are in
-/// gl/Platform.cpp and gl/Program.cpp.
+/// The file I/O lives in core/FileCache.cpp; the GL calls (glProgramBinary,
+/// glGetProgramBinary) are in gl/Platform.cpp and gl/Program.cpp.
 
+#include "core/FileCache.h"
 #include "gl/Gl.h"
 
 #include <cstdint>
@@ -33,58 +32,30 @@ struct ProgramBinary {
     std::vector<std::uint8_t> bytes;
 };
 
-/// 64-bit FNV-1a of `text` continuing from `seed` (the cache's keys and source hashes).
-std::uint64_t hash64(std::string_view text, std::uint64_t seed = 0xcbf29ce484222325ull);
-
 /// The hash of a program's expanded stages, in order (what an entry is checked against).
 std::uint64_t hashSources(const std::vector<std::string_view>& stages);
 
 /// "vendor | renderer | version": what a binary is valid for.
 std::string driverIdentity(const GlInfo& info);
 
-class ProgramCache {
+class ProgramCache : public FileCache {
 public:
     /// `dir` is made on the first store; `driver` is driverIdentity() of the context.
     ProgramCache(std::filesystem::path dir, std::string driver);
 
-    /// What became of each lookup and store since the cache was made.
-    struct Counts {
-        int loaded = 0;      ///< entries used
-        int missing = 0;     ///< no entry for the variant
-        int stale = 0;       ///< made from another source
-        int otherDriver = 0; ///< made by another driver (or driver version)
-        int corrupt = 0;     ///< unreadable, short, garbled or a bad checksum
-        int refused = 0;     ///< the driver would not load the binary
-        int stored = 0;      ///< entries written
-        int storeFailed = 0; ///< entries that could not be written
-    };
-
     /// The binary stored for variant `key` when it was linked by this driver from sources
     /// hashing to `sourceHash`; nullopt (and the reason counted) otherwise.
     std::optional<ProgramBinary> load(std::string_view key, std::uint64_t sourceHash);
-    /// Writes (or replaces) the entry of `key`, atomically: a reader sees the old entry or
-    /// the new one. A failure is counted and kept in problem(), never thrown.
     void store(std::string_view key, std::uint64_t sourceHash, const ProgramBinary& binary);
-    /// The driver refused the binary load() returned (glProgramBinary did not link).
-    void refused() {
-        --m_counts.loaded;
-        ++m_counts.refused;
-    }
-
-    const Counts& counts() const { return m_counts; }
-    /// The first problem met writing the cache ("" when none), for a note to the user.
-    const std::string& problem() const { return m_problem; }
-    const std::filesystem::path& dir() const { return m_dir; }
-    /// The file that holds variant `key`.
-    std::filesystem::path fileOf(std::string_view key) const;
-    /// "12 loaded, 3 compiled (2 missing, 1 stale)", for the start-up reports.
+    /// store() of a binary read again after the program's first draws, counted apart.
+    void storeAgain(std::string_view key, std::uint64_t sourceHash, const ProgramBinary& binary);
+    /// How many binaries storeAgain() wrote.
+    int storedAgain() const { return m_storedAgain; }
+    /// FileCache's summary, with ", N stored again after their first draws" where N > 0.
     std::string summary() const;
 
 private:
-    std::filesystem::path m_dir;
-    std::string m_driver;
-    Counts m_counts;
-    std::string m_problem;
+    int m_storedAgain = 0;
 };
 
 } // namespace pfx::gl

@@ -50,6 +50,14 @@ void ShaderLibrary::endBatch() {
     }
 }
 
+int ShaderLibrary::storeAgainIfChanged() {
+    int stored = 0;
+    for (auto& [key, program] : m_programs) {
+        stored += program->storeAgainIfChanged() ? 1 : 0;
+    }
+    return stored;
+}
+
 ShaderLibrary::ReloadResult ShaderLibrary::reload(std::shared_ptr<const ShaderFiles> files) {
     if (files) {
         m_files = std::move(files);

@@ -35,6 +35,9 @@ public:
     /// threads instead of one program after another.
     void beginBatch();
     void endBatch();
+    /// Program::storeAgainIfChanged() of every program (called once, after the first
+    /// frame); how many were stored again.
+    int storeAgainIfChanged();
 
     struct ReloadResult {
         int rebuilt = 0;

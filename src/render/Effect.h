@@ -26,6 +26,7 @@ namespace pfx {
 
 class Renderer;
 class Settings;
+class TextureCache;
 struct EffectInfo;
 struct FrameBlock;
 struct Scene;
@@ -54,6 +55,8 @@ public:
 
     gl::ShaderLibrary& shaders();
     const gl::GlInfo& glInfo() const;
+    /// Where the CPU-made maps are read from or stored (scene/CachedMaps.h); null for none.
+    TextureCache* textureCache() const;
     /// Every setting (techniques may read the lights' and the scene's).
     const Settings& settings() const;
     /// The binding point of a uniform block one of its ShadingOptions declares.

@@ -18,6 +18,10 @@ const gl::GlInfo& EffectSetup::glInfo() const {
     return m_renderer.m_context.info();
 }
 
+TextureCache* EffectSetup::textureCache() const {
+    return m_renderer.m_context.textureCache().get();
+}
+
 const Settings& EffectSetup::settings() const {
     return *m_renderer.m_settings;
 }

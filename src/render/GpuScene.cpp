@@ -5,7 +5,7 @@
 #include "gl/Program.h"
 #include "render/GpuMesh.h"
 #include "render/Uniforms.h"
-#include "scene/ProceduralTextures.h"
+#include "scene/CachedMaps.h"
 #include "scene/VertexCache.h"
 
 #include <glm/matrix.hpp>
@@ -33,13 +33,13 @@ constexpr std::uint32_t kSurfaceSeed = 20160127u;
 
 } // namespace
 
-gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info) {
+gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info, TextureCache* cache) {
     // The surfaces are pure functions of their seeds and most of the start-up's time: made
     // on threads of their own, one a surface (made here in turn where no thread can be
     // started), and uploaded here on the GL thread in order.
     std::vector<std::future<Image>> made;
     for (int i = 0; i < kSurfaceCount; ++i) {
-        made.push_back(startTask(makeSurfaceTexture, static_cast<Surface>(i), size,
+        made.push_back(startTask(cachedSurfaceTexture, cache, static_cast<Surface>(i), size,
                                  kSurfaceSeed + static_cast<std::uint32_t>(i)));
     }
     gl::Texture2DArray tex({size, size}, kSurfaceCount, GL_SRGB8_ALPHA8, gl::kFullMipChain);

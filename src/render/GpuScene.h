@@ -4,6 +4,7 @@
 /// every material in one uniform buffer (one aligned range each), and the
 /// surface textures in one sRGB, mipmapped 2D array.
 
+#include "core/TextureCache.h"
 #include "gl/Buffer.h"
 #include "gl/Debug.h"
 #include "gl/Texture.h"
@@ -82,8 +83,9 @@ struct DrawCount {
     }
 };
 
-/// The surface textures of the park (Surface order), sRGB with full mip chains.
-gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info);
+/// The surface textures of the park (Surface order), sRGB with full mip chains, read from
+/// `cache` where it holds them (made where it is null).
+gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info, TextureCache* cache);
 
 class GpuScene {
 public:

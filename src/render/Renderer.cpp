@@ -66,7 +66,8 @@ Renderer::Renderer(gl::Context& context, std::shared_ptr<const gl::ShaderFiles> 
       m_shaders(std::move(shaders), context.info().shaderTarget(), context.programCache()),
       m_settings(std::make_unique<Settings>()),
       // Every uniform block is claimed before the first program is asked for.
-      m_scene(context.info(), claimBlocks(m_shaders.blocks()).at("Material")),
+      m_scene(context.info(), claimBlocks(m_shaders.blocks()).at("Material"),
+              context.textureCache().get()),
       m_lit(m_shaders, {[](int) { return phongProgramDesc(); }},
             {[](int) { return skyProgramDesc(); }}),
       m_profiler(context.info().hasTimerQuery) {
@@ -331,6 +332,10 @@ void Renderer::render(const FrameInput& input) {
         m_profiler.endPass(i);
     }
     gl::Framebuffer::bindDefault();
+    if (!m_storedAgain) { // the programs' binaries after their first draws
+        m_shaders.storeAgainIfChanged();
+        m_storedAgain = true;
+    }
     m_profiler.endFrame(m_enabled, ctx.draws, msSince(start));
 }
 

@@ -193,6 +193,7 @@ private:
     FrameProfiler m_profiler;
     TargetInspector m_inspector;
     StartUpTimes m_startUpTimes;
+    bool m_storedAgain = false; ///< the programs stored again after the first frame
     std::vector<EffectAction> m_actions;
     std::vector<std::pair<int, std::function<void(FrameBlock&)>>> m_cameraAdjusts;
     struct Stat {

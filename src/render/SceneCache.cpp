@@ -9,7 +9,7 @@ namespace pfx {
 
 void SceneCache::update(const SceneSettings& s, bool vertexCache) {
     if (s.textureSide() != m_surfaceSide) {
-        m_surfaces = makeSurfaceTextures(s.textureSide(), m_info);
+        m_surfaces = makeSurfaceTextures(s.textureSide(), m_info, m_textureCache);
         m_surfaceSide = s.textureSide();
         m_surfaceAnisotropy = 0.0f;
     }

@@ -16,8 +16,9 @@ namespace pfx {
 class SceneCache {
 public:
     /// `materialBinding`: the Material block's binding point.
-    SceneCache(const gl::GlInfo& info, GLuint materialBinding)
-        : m_info(info), m_materialBinding(materialBinding) {}
+    /// `textureCache`: where the surfaces are read from or stored (none when null).
+    SceneCache(const gl::GlInfo& info, GLuint materialBinding, TextureCache* textureCache)
+        : m_info(info), m_materialBinding(materialBinding), m_textureCache(textureCache) {}
 
     /// Makes the park, its GpuScene or the surfaces again where `scene` or `vertexCache`
     /// changed since the last call; cheap otherwise.
@@ -35,6 +36,7 @@ public:
 private:
     const gl::GlInfo& m_info;
     GLuint m_materialBinding;
+    TextureCache* m_textureCache;
     std::unique_ptr<Scene> m_scene;
     std::unique_ptr<GpuScene> m_gpuScene;
     bool m_custom = false;

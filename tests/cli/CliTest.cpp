@@ -263,7 +263,54 @@ TEST_F(Cli, TheSecondStartLoadsEveryProgramFromTheCacheAndNoProgramCacheWritesNo
     EXPECT_EQ(run("unused", {"--no-program-cache"}), "off (--no-program-cache)");
     EXPECT_EQ(run("unused", {}, "no-program-binary"),
               "off: this driver offers no program binary format");
-    EXPECT_FALSE(fs::exists(path("unused")));
+    EXPECT_FALSE(fs::exists(path("unused") + "/programs"));
+}
+
+TEST_F(Cli, TheSecondStartReadsEveryTextureFromTheCacheAndDrawsTheSameImage) {
+    // `all` makes every CPU-made texture: the park's surfaces, the tonal art map and the
+    // relief maps. The first start makes and stores them, the second reads them all, and
+    // its image is the one drawn with --no-texture-cache, which reads and writes nothing.
+    const auto run = [&](const std::string& cache, std::vector<std::string> extra,
+                         const std::string& png) {
+        std::vector<std::string> args = {"/usr/bin/env", "PARKFX_CACHE_DIR=" + path(cache),
+                                         PARKFX_BINARY,  "bench",
+                                         "--preset",     "all",
+                                         "--size",       "64x48",
+                                         "--frames",     "1",
+                                         "--warmup",     "0",
+                                         "--no-limits",  "--json",
+                                         path("b.json")};
+        args.insert(args.end(), extra.begin(), extra.end());
+        RunResult r = pfx::test::runProcess(args);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        const std::string summary =
+            nlohmann::json::parse(readFile(path("b.json"))).value("texture_cache", "");
+        args = {"/usr/bin/env", "PARKFX_CACHE_DIR=" + path(cache),
+                PARKFX_BINARY,  "render",
+                "--preset",     "all",
+                "--size",       "96x64",
+                "-o",           path(png)};
+        args.insert(args.end(), extra.begin(), extra.end());
+        r = pfx::test::runProcess(args);
+        EXPECT_EQ(r.exitCode, 0) << r;
+        return summary;
+    };
+    const std::string first = run("cache", {}, "first.png");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(first, m, std::regex("^0 loaded, ([0-9]+) made \\(\\1 new\\)")))
+        << first;
+    const int made = std::stoi(m[1]);
+    EXPECT_GE(made, 13) << first; // 9 surfaces, 1 tonal art map, 3 relief sets
+    EXPECT_EQ(std::distance(fs::directory_iterator(path("cache") + "/textures"),
+                            fs::directory_iterator{}),
+              made);
+    EXPECT_EQ(run("cache", {}, "cached.png").rfind(std::to_string(made) + " loaded, 0 made", 0),
+              0u);
+    EXPECT_EQ(run("unused", {"--no-texture-cache"}, "uncached.png"), "off (--no-texture-cache)");
+    EXPECT_FALSE(fs::exists(path("unused") + "/textures"));
+    EXPECT_TRUE(readFile(path("cached.png")) == readFile(path("uncached.png")))
+        << "the image drawn from cached textures differs from the one drawn from made ones";
+    EXPECT_TRUE(readFile(path("first.png")) == readFile(path("uncached.png")));
 }
 
 TEST_F(Cli, BenchReportsTheReliefWallsCostPerCoveredPixel) {

@@ -157,7 +157,7 @@ TEST_F(ProgramCacheTest, AnEntryOfAnotherDriverIsNotUsed) {
 
     auto ours = newCache();
     EXPECT_EQ(drawWith(fillShaders("1.0, 0.0, 0.0"), ours), kRed);
-    EXPECT_EQ(ours->counts().otherDriver, 1) << ours->summary();
+    EXPECT_EQ(ours->counts().otherIdentity, 1) << ours->summary();
     EXPECT_EQ(ours->counts().loaded, 0);
     EXPECT_EQ(ours->counts().stored, 1) << "replaced by this driver's";
 
@@ -241,16 +241,22 @@ TEST_F(ProgramCacheTest, TheAllPresetFromCachedProgramsIsTheSameImage) {
     auto compiled = makeRenderer(findPreset("all"), {});
     const Image fromSource = renderImage(*compiled, {96, 72}, camera, 2);
     const gl::ProgramCache::Counts first = context().programCache()->counts();
+    // Each program is stored at its link, and again after the first frame where the
+    // driver's binary changed with its first draws (these are the ones loaded below).
+    const int storedAgain = context().programCache()->storedAgain();
+    const int programs = first.stored - storedAgain;
     compiled.reset();
-    EXPECT_GT(first.stored, 20) << context().programCache()->summary();
+    EXPECT_GT(programs, 20) << context().programCache()->summary();
+    EXPECT_LE(storedAgain, programs);
     EXPECT_EQ(first.loaded, 0);
 
     context().setProgramCache(newCache());
     auto cached = makeRenderer(findPreset("all"), {});
     const Image fromCache = renderImage(*cached, {96, 72}, camera, 2);
     const gl::ProgramCache::Counts second = context().programCache()->counts();
-    EXPECT_EQ(second.loaded, first.stored) << context().programCache()->summary();
-    EXPECT_EQ(second.stored, 0) << context().programCache()->summary();
+    EXPECT_EQ(second.loaded, programs) << context().programCache()->summary();
+    EXPECT_EQ(second.stored, 0) << "a loaded program was stored again: "
+                                << context().programCache()->summary();
     EXPECT_EQ(differingFraction(fromSource, fromCache), 0.0);
 }
 

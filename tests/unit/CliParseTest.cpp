@@ -27,18 +27,25 @@ Exit fails(const std::vector<std::string>& args) {
     return {};
 }
 
-TEST(CliParseTest, EveryCommandThatDrawsTakesNoProgramCache) {
+TEST(CliParseTest, EveryCommandThatDrawsTakesNoProgramCacheAndNoTextureCache) {
     EXPECT_TRUE(ok({"render", "-o", "x.png"}).programCache);
+    EXPECT_TRUE(ok({"render", "-o", "x.png"}).textureCache);
     for (const char* command : {"view", "render", "gallery", "bench", "soak", "record"}) {
         SCOPED_TRACE(command);
-        std::vector<std::string> args = {command, "--no-program-cache"};
-        if (std::string(command) == "render" || std::string(command) == "gallery" ||
-            std::string(command) == "record") {
-            args.insert(args.end(), {"-o", std::string(command) == "record" ? "x.webp" : "x.png"});
+        for (const char* flag : {"--no-program-cache", "--no-texture-cache"}) {
+            std::vector<std::string> args = {command, flag};
+            if (std::string(command) == "render" || std::string(command) == "gallery" ||
+                std::string(command) == "record") {
+                args.insert(args.end(),
+                            {"-o", std::string(command) == "record" ? "x.webp" : "x.png"});
+            }
+            const bool program = std::string(flag) == "--no-program-cache";
+            EXPECT_EQ(ok(args).programCache, !program) << flag;
+            EXPECT_EQ(ok(args).textureCache, program) << flag;
         }
-        EXPECT_FALSE(ok(args).programCache);
     }
     EXPECT_FALSE(ok({"--no-program-cache"}).programCache);
+    EXPECT_FALSE(ok({"--no-texture-cache"}).textureCache);
 }
 
 TEST(CliParseTest, NoSubcommandIsTheViewer) {

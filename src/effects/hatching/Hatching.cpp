@@ -19,7 +19,7 @@
 #include "gl/ShaderLibrary.h"
 #include "render/FrameContext.h"
 #include "render/Settings.h"
-#include "scene/TonalArtMaps.h"
+#include "scene/CachedMaps.h"
 
 #include <glm/trigonometric.hpp>
 
@@ -91,6 +91,7 @@ std::vector<gl::ProgramDesc> Hatching::programs() {
 
 void Hatching::init(EffectSetup& setup) {
     m_settings = &setup.settings();
+    m_textureCache = setup.textureCache();
     m_hasAnisotropy = setup.glInfo().hasAnisotropy;
     m_software = setup.glInfo().softwareRenderer();
     m_outline = &setup.shaders().get(m_outlineHandles.desc);
@@ -139,7 +140,7 @@ void Hatching::startResources() {
         return;
     }
     m_startedSide = m_params.mapSide();
-    m_startedMap = startTask(makeTonalArtMap, m_startedSide, kMapSeed);
+    m_startedMap = startTask(cachedTonalArtMap, m_textureCache, m_startedSide, kMapSeed);
 }
 
 void Hatching::ensureMaps() {
@@ -149,7 +150,8 @@ void Hatching::ensureMaps() {
     TonalArtMap map;
     if (m_params.tones.empty()) {
         const bool started = m_startedSide == m_params.mapSide();
-        map = started ? m_startedMap.get() : makeTonalArtMap(m_params.mapSide(), kMapSeed);
+        map = started ? m_startedMap.get()
+                      : cachedTonalArtMap(m_textureCache, m_params.mapSide(), kMapSeed);
         m_mapsFromStart += started ? 1 : 0;
         m_startedMap = {}; // of another side: waited for and dropped
         m_startedSide = 0;

@@ -109,7 +109,8 @@ private:
     gl::Texture2D m_tonesB; ///< tones 3, 4, 5
     int m_builtSide = 0;
     std::string m_builtTones = "-";
-    std::future<TonalArtMap> m_startedMap; ///< procedural, m_startedSide
+    TextureCache* m_textureCache = nullptr; ///< where the procedural map is read or stored
+    std::future<TonalArtMap> m_startedMap;  ///< procedural, m_startedSide
     int m_startedSide = 0;
     int m_mapsFromStart = 0;
     gl::Texture2D m_output;

@@ -17,7 +17,7 @@
 #include "core/Error.h"
 #include "gl/ShaderLibrary.h"
 #include "render/FrameContext.h"
-#include "scene/ReliefMaps.h"
+#include "scene/CachedMaps.h"
 
 #include <glm/trigonometric.hpp>
 
@@ -82,6 +82,7 @@ std::vector<gl::ProgramDesc> Relief::programs() {
 
 void Relief::init(EffectSetup& setup) {
     m_timer = &setup.addPartTimer("relief");
+    m_textureCache = setup.textureCache();
     if (setup.glInfo().hasSampleCounts) { // OpenGL ES counts no samples
         m_samples = std::make_unique<gl::QueryRing>(GL_SAMPLES_PASSED);
         setup.addStat("relief.covered_pixels", [this] {
@@ -120,7 +121,8 @@ void Relief::startResources() {
     m_startedSide = m_params.mapSide();
     for (int i = 0; i < 3; ++i) {
         m_startedMaps[static_cast<std::size_t>(i)] =
-            startTask(makeReliefMaps, static_cast<ReliefPattern>(i), m_startedSide, kMapSeed);
+            startTask(cachedReliefMaps, m_textureCache, static_cast<ReliefPattern>(i),
+                      m_startedSide, kMapSeed);
     }
 }
 
@@ -134,8 +136,8 @@ void Relief::ensureMaps() {
         for (int i = 0; i < 3; ++i) {
             const auto k = static_cast<std::size_t>(i);
             sets[k] = started ? m_startedMaps[k].get()
-                              : makeReliefMaps(static_cast<ReliefPattern>(i), m_params.mapSide(),
-                                               kMapSeed);
+                              : cachedReliefMaps(m_textureCache, static_cast<ReliefPattern>(i),
+                                                 m_params.mapSide(), kMapSeed);
         }
         m_mapsFromStart += started ? 1 : 0;
         m_startedMaps = {}; // of another side: waited for and dropped

@@ -99,6 +99,7 @@ private:
     gl::Texture2DArray m_relief;
     int m_builtSide = 0;
     std::string m_builtMaps = "-";
+    TextureCache* m_textureCache = nullptr; ///< where the procedural maps are read or stored
     std::array<std::future<ReliefMaps>, 3> m_startedMaps; ///< procedural, m_startedSide
     int m_startedSide = 0;
     int m_mapsFromStart = 0;
