@@ -11,7 +11,7 @@ namespace {
 
 constexpr const char* kEmulationAllowed =
     "allowed: no-debug, no-timer, no-anisotropy, no-polygon-mode, no-clip-distance, "
-    "no-float-linear, no-readback, no-program-binary, max-size=N (1..65536), memory=N (MiB, "
+    "no-float-linear, no-readback, no-program-binary, no-base-instance, max-size=N (1..65536), memory=N (MiB, "
     "1..16777216)";
 
 long long emulationNumber(std::string_view item, std::string_view value, long long max) {
@@ -56,6 +56,8 @@ DriverEmulation parseDriverEmulation(std::string_view text) {
             e.noTextureReadback = true;
         } else if (item == "no-program-binary") {
             e.noProgramBinary = true;
+        } else if (item == "no-base-instance") {
+            e.noBaseInstance = true;
         } else if (name == "max-size" && eq != std::string_view::npos) {
             e.maxTargetSize = static_cast<int>(emulationNumber(item, value, 65536));
         } else if (name == "memory" && eq != std::string_view::npos) {
@@ -77,6 +79,7 @@ void applyEmulation(GlInfo& info, const DriverEmulation& e) {
     info.hasFloatLinear = info.hasFloatLinear && !e.noFloatLinear;
     info.hasTextureReadback = info.hasTextureReadback && !e.noTextureReadback;
     info.hasProgramBinary = info.hasProgramBinary && !e.noProgramBinary;
+    info.hasBaseInstance = info.hasBaseInstance && !e.noBaseInstance;
     if (e.maxTargetSize > 0) {
         info.maxTextureSize = std::min(info.maxTextureSize, e.maxTargetSize);
         info.maxRenderbufferSize = std::min(info.maxRenderbufferSize, e.maxTargetSize);

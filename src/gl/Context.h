@@ -29,6 +29,7 @@ struct DriverEmulation {
     bool noFloatLinear = false;
     bool noTextureReadback = false;
     bool noProgramBinary = false; ///< "no-program-binary": as if no program binary format
+    bool noBaseInstance = false;  ///< "no-base-instance": as if OpenGL 3.3 without base instance
     int maxTargetSize = 0;        ///< "max-size=N": GL_MAX_TEXTURE_SIZE at most N
     long long memoryMiB = 0;      ///< "memory=N": N MiB of GPU memory
 };

@@ -103,6 +103,7 @@ GlInfo queryGlInfo() {
     info.hasFloatLinear = !es || hasExtension("GL_OES_texture_float_linear");
     info.hasTextureReadback = !es;
     info.hasBaseVertex = !es;
+    info.hasBaseInstance = !es && (v >= 42 || hasExtension("GL_ARB_base_instance"));
     info.hasSampleCounts = !es;
     info.hasSrgbSwitch = !es;
     info.hasProgramBinary = programBinaryFormats() > 0;
@@ -161,6 +162,10 @@ std::vector<std::string> driverNotes(const GlInfo& info) {
     }
     if (!info.hasTextureReadback) {
         notes.emplace_back("no texture read-back: targets are read through a framebuffer");
+    }
+    if (!info.hasBaseInstance && info.dialect == ShaderDialect::Glsl330Core) { // ES never has it
+        notes.emplace_back("no base instance (OpenGL 4.2): each run of instances re-points its "
+                           "attributes before its draw (more CPU a draw call)");
     }
     return notes;
 }

@@ -36,6 +36,9 @@ struct GlInfo {
     bool hasFloatLinear = true;     ///< linear filtering of 32-bit float textures
     bool hasTextureReadback = true; ///< glGetTexImage (else reads go through a framebuffer)
     bool hasBaseVertex = true;      ///< glDrawElementsInstancedBaseVertex (not in ES 3.0)
+    /// glDrawElementsInstancedBaseVertexBaseInstance (desktop 4.2 or ARB_base_instance):
+    /// a run of instances is drawn without re-pointing the instance attributes.
+    bool hasBaseInstance = false;
     bool hasSampleCounts = true;    ///< GL_SAMPLES_PASSED queries (ES: any-samples only)
     bool hasSrgbSwitch = true;      ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
     /// glGetProgramBinary with at least one format (not in WebGL2): the program cache.

@@ -3,6 +3,7 @@
 
 #include "gl/Platform.h"
 
+#include "core/Error.h"
 #include "gl/ProgramCache.h"
 
 #include <algorithm>
@@ -97,6 +98,9 @@ void loadProgramBinary(GLuint, const ProgramBinary&) {}
 ProgramBinary readProgramBinary(GLuint) {
     return {};
 }
+void drawInstancesFrom(GLsizei, GLsizei, GLsizei, GLint, GLuint) {
+    throw RuntimeError("internal error: WebGL2 draws no instances from a base instance");
+}
 bool hasComputeShaders() {
     return false;
 }
@@ -135,6 +139,14 @@ ProgramBinary readProgramBinary(GLuint id) {
     glGetProgramBinary(id, length, &written, &binary.format, binary.bytes.data());
     binary.bytes.resize(static_cast<std::size_t>(std::max(written, 0)));
     return binary;
+}
+
+void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances,
+                       GLint baseVertex, GLuint baseInstance) {
+    glDrawElementsInstancedBaseVertexBaseInstance(
+        GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<std::size_t>(firstIndex) * 4u), instances,
+        baseVertex, baseInstance);
 }
 
 bool hasComputeShaders() {

@@ -16,6 +16,8 @@
 /// linear filter | core             | OES_texture_float_linear             | nearest reads of R32F
 /// targets | | texture read-back  | glGetTexImage    | none: read through a framebuffer     | the
 /// framebuffer path |
+/// Base instance (desktop 4.2 or ARB_base_instance; not in ES 3.0 or WebGL2): without it,
+/// each run of scene instances re-points the instance attributes before its draw.
 
 #include "gl/Gl.h"
 
@@ -65,6 +67,12 @@ void keepProgramBinary(GLuint id);
 void loadProgramBinary(GLuint id, const ProgramBinary& binary);
 /// Program `id`'s binary; empty bytes where the driver gives none.
 ProgramBinary readProgramBinary(GLuint id);
+
+/// Draws `instances` instances of `indexCount` indices from index `firstIndex` (32-bit),
+/// counted from vertex `baseVertex`, the instance attributes from instance `baseInstance`
+/// on (glDrawElementsInstancedBaseVertexBaseInstance: GlInfo::hasBaseInstance only).
+void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances,
+                       GLint baseVertex, GLuint baseInstance);
 
 /// Whether the context runs compute shaders (desktop OpenGL 4.3 or ARB_compute_shader).
 bool hasComputeShaders();

@@ -2,6 +2,7 @@
 
 #include "core/Error.h"
 #include "core/Tasks.h"
+#include "gl/Platform.h"
 #include "gl/Program.h"
 #include "render/GpuMesh.h"
 #include "render/Uniforms.h"
@@ -56,7 +57,8 @@ gl::Texture2DArray makeSurfaceTextures(int size, const gl::GlInfo& info, Texture
 
 GpuScene::GpuScene(const Scene& scene, const gl::GlInfo& info, GLuint materialBinding,
                    bool vertexCache)
-    : m_scene(scene), m_vertexCache(vertexCache), m_materialBinding(materialBinding) {
+    : m_scene(scene), m_vertexCache(vertexCache), m_baseInstance(info.hasBaseInstance),
+      m_materialBinding(materialBinding) {
     // One vertex and one index buffer for every mesh.
     // Where the context has no base vertex (OpenGL ES 3.0), each mesh's indices are stored
     // counted from the buffer's first vertex instead, and drawn from 0.
@@ -177,7 +179,7 @@ void GpuScene::setInstanceAttributes() const {
 }
 
 void GpuScene::pointInstances(int firstInstance) const {
-    // Only the offsets change from batch to batch (OpenGL 3.3 has no base instance):
+    // Only the offsets change from run to run (where there is no base instance):
     // the vertex array and the instance buffer are bound by draw().
     constexpr auto stride = static_cast<GLsizei>(sizeof(InstanceData));
     const std::size_t base = static_cast<std::size_t>(firstInstance) * sizeof(InstanceData);
@@ -245,11 +247,16 @@ DrawCount GpuScene::draw(const DrawFilter& filter,
         };
         const auto drawRun = [&](int first, int instances, int level) {
             const MeshRange& r = rangeAt(level);
-            pointInstances(first);
-            glDrawElementsInstancedBaseVertex(
-                GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
-                reinterpret_cast<const void*>(static_cast<std::size_t>(r.firstIndex) * 4u),
-                instances, r.baseVertex);
+            if (m_baseInstance) { // the attributes stay where the constructor pointed them
+                gl::drawInstancesFrom(r.indexCount, r.firstIndex, instances, r.baseVertex,
+                                      static_cast<GLuint>(first));
+            } else {
+                pointInstances(first);
+                glDrawElementsInstancedBaseVertex(
+                    GL_TRIANGLES, r.indexCount, GL_UNSIGNED_INT,
+                    reinterpret_cast<const void*>(static_cast<std::size_t>(r.firstIndex) * 4u),
+                    instances, r.baseVertex);
+            }
             ++count.calls;
             count.instances += instances;
             count.triangles += static_cast<long long>(r.indexCount / 3) * instances;

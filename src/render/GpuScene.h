@@ -135,6 +135,7 @@ private:
 
     const Scene& m_scene;
     bool m_vertexCache = true;
+    bool m_baseInstance = false; ///< runs drawn from a base instance (GlInfo::hasBaseInstance)
     std::vector<MeshRange> m_meshes;
     std::vector<Batch> m_batches;
     std::vector<Sphere> m_bounds; ///< world bounding sphere per instance, in batch order
