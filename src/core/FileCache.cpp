@@ -110,7 +110,7 @@ std::filesystem::path FileCache::fileOf(std::string_view key) const {
     return m_dir / (hex(hash64(key)) + ".bin");
 }
 
-void FileCache::count(int Counts::* which) {
+void FileCache::count(int Counts::*which) {
     const std::lock_guard lock(m_mutex);
     ++(m_counts.*which);
 }
@@ -237,8 +237,8 @@ void FileCache::store(std::string_view key, std::uint64_t version, std::uint32_t
 std::string FileCache::summary() const {
     const Counts c = counts();
     const int made = c.missing + c.stale + c.otherIdentity + c.corrupt + c.refused;
-    std::string s = std::to_string(c.loaded) + " loaded, " + std::to_string(made) + " " +
-                    m_words.made;
+    std::string s =
+        std::to_string(c.loaded) + " loaded, " + std::to_string(made) + " " + m_words.made;
     std::string why;
     const auto add = [&](int n, const char* what) {
         if (n > 0) {

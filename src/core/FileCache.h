@@ -76,7 +76,7 @@ public:
     std::string summary() const;
 
 private:
-    void count(int Counts::* which);
+    void count(int Counts::*which);
 
     std::filesystem::path m_dir;
     std::array<char, 8> m_magic;

@@ -32,7 +32,8 @@ std::string pack(const std::vector<Image>& images) {
 }
 
 /// The images of `payload` when it holds exactly `shapes`; empty otherwise.
-std::vector<Image> unpack(std::string_view payload, const std::vector<TextureCache::Shape>& shapes) {
+std::vector<Image> unpack(std::string_view payload,
+                          const std::vector<TextureCache::Shape>& shapes) {
     std::size_t at = 0;
     const auto get32 = [&](std::uint32_t& v) {
         if (payload.size() - at < sizeof v) {
@@ -76,7 +77,7 @@ TextureCache::TextureCache(std::filesystem::path dir, std::uint64_t build)
                 {"made", "of another build", "of the wrong shape"}) {}
 
 std::vector<Image> TextureCache::get(std::string_view key, const std::vector<Shape>& shapes,
-                                   const std::function<std::vector<Image>()>& make) {
+                                     const std::function<std::vector<Image>()>& make) {
     if (const std::optional<Entry> entry = load(key, 0)) {
         std::vector<Image> images = unpack(entry->payload, shapes);
         if (!images.empty()) {

@@ -11,7 +11,8 @@ namespace {
 
 constexpr const char* kEmulationAllowed =
     "allowed: no-debug, no-timer, no-anisotropy, no-polygon-mode, no-clip-distance, "
-    "no-float-linear, no-readback, no-program-binary, no-base-instance, max-size=N (1..65536), memory=N (MiB, "
+    "no-float-linear, no-readback, no-program-binary, no-base-instance, max-size=N (1..65536), "
+    "memory=N (MiB, "
     "1..16777216)";
 
 long long emulationNumber(std::string_view item, std::string_view value, long long max) {

@@ -39,8 +39,8 @@ struct GlInfo {
     /// glDrawElementsInstancedBaseVertexBaseInstance (desktop 4.2 or ARB_base_instance):
     /// a run of instances is drawn without re-pointing the instance attributes.
     bool hasBaseInstance = false;
-    bool hasSampleCounts = true;    ///< GL_SAMPLES_PASSED queries (ES: any-samples only)
-    bool hasSrgbSwitch = true;      ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
+    bool hasSampleCounts = true; ///< GL_SAMPLES_PASSED queries (ES: any-samples only)
+    bool hasSrgbSwitch = true;   ///< GL_FRAMEBUFFER_SRGB (ES: sRGB targets always encode)
     /// glGetProgramBinary with at least one format (not in WebGL2): the program cache.
     bool hasProgramBinary = false;
     /// Compute shaders (desktop OpenGL 4.3): the limit reference's compute rates.

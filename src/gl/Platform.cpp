@@ -141,8 +141,8 @@ ProgramBinary readProgramBinary(GLuint id) {
     return binary;
 }
 
-void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances,
-                       GLint baseVertex, GLuint baseInstance) {
+void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances, GLint baseVertex,
+                       GLuint baseInstance) {
     glDrawElementsInstancedBaseVertexBaseInstance(
         GL_TRIANGLES, indexCount, GL_UNSIGNED_INT,
         reinterpret_cast<const void*>(static_cast<std::size_t>(firstIndex) * 4u), instances,

@@ -71,8 +71,8 @@ ProgramBinary readProgramBinary(GLuint id);
 /// Draws `instances` instances of `indexCount` indices from index `firstIndex` (32-bit),
 /// counted from vertex `baseVertex`, the instance attributes from instance `baseInstance`
 /// on (glDrawElementsInstancedBaseVertexBaseInstance: GlInfo::hasBaseInstance only).
-void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances,
-                       GLint baseVertex, GLuint baseInstance);
+void drawInstancesFrom(GLsizei indexCount, GLsizei firstIndex, GLsizei instances, GLint baseVertex,
+                       GLuint baseInstance);
 
 /// Whether the context runs compute shaders (desktop OpenGL 4.3 or ARB_compute_shader).
 bool hasComputeShaders();

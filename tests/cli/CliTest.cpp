@@ -618,15 +618,15 @@ TEST_F(Cli, WithoutBaseInstanceEveryRunOfInstancesIsRepointedToTheSameImage) {
     // `all` draws every batch kind (culled runs, levels of detail, the cube map's faces,
     // the shadow cascades): a run drawn from a wrong first instance moves or drops trees.
     const auto render = [&](const char* name, const std::string& emulate) {
-        const RunResult r = runParkfx(
-            {"render", "--preset", "all", "--size", "128x96", "-o", path(name)}, emulate);
+        const RunResult r =
+            runParkfx({"render", "--preset", "all", "--size", "128x96", "-o", path(name)}, emulate);
         EXPECT_EQ(r.exitCode, 0) << r;
         return std::make_pair(r, readFile(path(name)));
     };
     const auto based = render("based.png", "");
     const auto repointed = render("repointed.png", "no-base-instance");
     EXPECT_FALSE(mentions(based.first, "no base instance")) << "this driver has no base "
-                                                                "instance: nothing is compared";
+                                                               "instance: nothing is compared";
     EXPECT_TRUE(mentions(repointed.first, "note: no base instance"));
     EXPECT_TRUE(based.second == repointed.second)
         << "the runs drawn from a base instance differ from the re-pointed ones";

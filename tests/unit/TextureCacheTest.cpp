@@ -164,9 +164,8 @@ TEST_F(TextureCacheTest, ACorruptFileIsMadeAgainNeverTrusted) {
 TEST_F(TextureCacheTest, AnEntryOfAnotherShapeIsRefusedAndMadeAgain) {
     // A whole, well-formed entry holding a 16 x 16 image under the key asked for at 32.
     TextureCache c = cache();
-    c.get("stone 32", {{16, 16, 4}}, [] {
-        return std::vector<Image>{makeSurfaceTexture(Surface::Stone, 16, 5u)};
-    });
+    c.get("stone 32", {{16, 16, 4}},
+          [] { return std::vector<Image>{makeSurfaceTexture(Surface::Stone, 16, 5u)}; });
     TextureCache next = cache();
     const Image image = stone(next);
     EXPECT_EQ(image.width, 32);
