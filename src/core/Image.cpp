@@ -43,6 +43,12 @@ void checkImageSize(long long w, long long h, const std::string& what, const std
                          std::to_string(h) + "; images up to " + std::to_string(kMaxImageSide) +
                          "x" + std::to_string(kMaxImageSide) + " are accepted");
     }
+    if (w * h > kMaxImagePixels) { // the decoder would hold gigabytes before it failed
+        throw UsageError(what + " '" + name + "' is " + std::to_string(w) + "x" +
+                         std::to_string(h) + " (" + std::to_string(w * h) +
+                         " pixels); images of up to " + std::to_string(kMaxImagePixels) +
+                         " pixels (8192x8192) are accepted");
+    }
 }
 
 } // namespace

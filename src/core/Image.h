@@ -42,6 +42,9 @@ struct ImageF {
 
 /// Largest side accepted when loading an image file.
 inline constexpr int kMaxImageSide = 16384;
+/// Most pixels accepted when loading an image file (8192 x 8192): the decoder's buffer and
+/// the image of a larger one take gigabytes, which a file of a few bytes can ask for.
+inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 
 /// Reads a PNG/JPEG/BMP/TGA file as `channels` channels (1..4). Throws
 /// UsageError naming the file and the reason for missing, unreadable, empty,

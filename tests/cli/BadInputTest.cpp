@@ -56,12 +56,15 @@ void writePng(const fs::path& path, int side, int channels, std::uint8_t value) 
     pfx::savePng(path, img);
 }
 
-/// A PNG signature and IHDR that declare a 20000x20000 RGB image, and nothing else.
-std::string hugePngHeader() {
-    const unsigned char bytes[] = {0x89, 'P', 'N',  'G',  '\r', '\n', 0x1a, '\n', // signature
-                                   0,    0,   0,    13,   'I',  'H',  'D',  'R',  // chunk
-                                   0,    0,   0x4e, 0x20, 0,    0,    0x4e, 0x20, // 20000 x 20000
-                                   8,    2,   0,    0,    0,    0,    0,    0,
+/// A PNG signature and IHDR that declare a `side` x `side` RGB image (side < 65536), and
+/// nothing else.
+std::string hugePngHeader(unsigned side = 20000) {
+    const auto hi = static_cast<unsigned char>(side >> 8);
+    const auto lo = static_cast<unsigned char>(side & 0xff);
+    const unsigned char bytes[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', // signature
+                                   0,    0,   0,   13,  'I',  'H',  'D',  'R',  // chunk
+                                   0,    0,   hi,  lo,  0,    0,    hi,   lo,   // side x side
+                                   8,    2,   0,   0,   0,    0,    0,    0,
                                    0}; // 8-bit RGB, crc
     return {reinterpret_cast<const char*>(bytes), sizeof(bytes)};
 }
@@ -77,6 +80,8 @@ void writeBadImage(const fs::path& file, const std::string& kind, const fs::path
         writeFile(file, bytes.substr(0, bytes.size() / 2));
     } else if (kind == "huge") {
         writeFile(file, hugePngHeader());
+    } else if (kind == "many-pixels") { // within the side limit, over the pixel limit
+        writeFile(file, hugePngHeader(16384));
     }
 }
 
@@ -84,6 +89,7 @@ void writeBadImage(const fs::path& file, const std::string& kind, const fs::path
 void writeInputs(const fs::path& dir) {
     const fs::path good = dir / "good.png";
     writePng(good, 32, 4, 100);
+    writeBadImage(dir / "image-many-pixels.png", "many-pixels", good);
     for (const std::string kind : {"empty", "text", "truncated", "huge"}) {
         writeBadImage(dir / ("image-" + kind + ".png"), kind, good);
         // Tonal art maps: six good tones but the third.
@@ -217,6 +223,7 @@ const std::vector<Row> kRows = {
     {"PaintImageNotAnImage", {"render", "--preset", "paint", "--set", "paint.image={dir}/image-text.png"}, 2, {"{dir}/image-text.png", "not a readable image"}},
     {"PaintImageTruncated", {"render", "--preset", "paint", "--set", "paint.image={dir}/image-truncated.png"}, 2, {"{dir}/image-truncated.png", "truncated"}},
     {"PaintImageHuge", {"render", "--preset", "paint", "--set", "paint.image={dir}/image-huge.png"}, 2, {"{dir}/image-huge.png", "20000x20000", "16384x16384"}},
+    {"PaintImageTooManyPixels", {"render", "--preset", "paint", "--set", "paint.image={dir}/image-many-pixels.png"}, 2, {"{dir}/image-many-pixels.png", "16384x16384", "268435456 pixels", "8192x8192"}},
     // --- relief maps ---
     {"ReliefMapsMissingDirectory", {"render", "--preset", "relief", "--set", "relief.maps={dir}/no-such"}, 2, {"relief.maps", "{dir}/no-such", "does not exist"}},
     {"ReliefMapMissing", {"render", "--preset", "relief", "--set", "relief.maps={dir}/maps-missing"}, 2, {"{dir}/maps-missing/relief.png", "does not exist"}},

@@ -24,6 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const pfx::Image img = pfx::loadImage(file, channels, "fuzz image");
             if (img.width <= 0 || img.height <= 0 || img.width > pfx::kMaxImageSide ||
                 img.height > pfx::kMaxImageSide ||
+                static_cast<long long>(img.width) * img.height > pfx::kMaxImagePixels ||
                 img.pixels.size() != std::size_t(img.width) * img.height * channels) {
                 __builtin_trap();
             }
